@@ -1,0 +1,284 @@
+"""System II: absorber moving along the pendulum axis (TLP damper analogy).
+
+Equations of motion: eq. (14), re-derived from T and U of eq. (12)
+(``tests/validation/test_derivation.py``). Eq. (14) is printed correctly; the
+dimensional eq. (13) has the damping typo ``b0 u̇`` for ``b0 φ̇``.
+
+Harmonic balance: eqs. (15)–(20), with the corrected sign in eq. (19): the R²
+coefficient is (1 − η²)² **+** κ0²η². Written with x = R²:
+
+    c3 x³ + c2 x² + c1 x − ε² = 0,
+    c3 = μ̄² (a² + b²),  c2 = 2 μ̄ [(1 − η²) a − κ0 η b],  c1 = (1 − η²)² + κ0² η²,
+    a = h₋H0 + ½ h₊H1,  b = ½ h₊H2                                  (eqs. 19, 20)
+
+Stability: eigenvalues of the Jacobian of the slow-flow (first-order averaged)
+equations, tested by Routh–Hurwitz; see :func:`slow_flow`. The saddle-node
+criterion on the cubic (dP/dx < 0 is unstable) is available as a second route,
+:meth:`SystemII.saddle_node_unstable`; det J has the sign of dP/dx.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..cubic import real_cubic_roots
+from ..params import Params
+from ._base import Branches, System, routh_hurwitz_quartic
+
+__all__ = ["SystemII", "SYSTEM_II", "Coefficients", "slow_flow", "slow_flow_jacobian"]
+
+
+@dataclass(frozen=True)
+class Coefficients:
+    """η-dependent harmonic-balance coefficients of System II (arrays of shape ``(N,)``).
+
+    Attributes
+    ----------
+    h_minus, h_plus : ndarray
+        Eq. (17).
+    H0, H1, H2 : ndarray
+        Eq. (20): w0 = H0 R², A = H1 R², B = H2 R².
+    s : ndarray of complex
+        a − ib with a = h₋H0 + ½h₊H1, b = ½h₊H2: the pendulum equation reads
+        Φ (z0 + μ̄ s |Φ|²) = ε with z0 = 1 − η² + iκ0η.
+    z0 : ndarray of complex
+    d2 : ndarray of complex
+        Q² − 4η² + 2iκη, the absorber's second-harmonic operator.
+    cubic : tuple of ndarray
+        (c3, c2, c1, c0) of eq. (19) in x = R², corrected; c0 = −ε².
+    """
+
+    h_minus: np.ndarray
+    h_plus: np.ndarray
+    H0: np.ndarray
+    H1: np.ndarray
+    H2: np.ndarray
+    s: np.ndarray
+    z0: np.ndarray
+    d2: np.ndarray
+    cubic: tuple
+
+
+def coefficients(params: Params, eta) -> Coefficients:
+    """Harmonic-balance coefficients of eqs. (17), (19) and (20), vectorised over ``eta``."""
+    p = params
+    eta = np.asarray(eta, dtype=float)
+    hm, hp = p.h_minus(eta), p.h_plus(eta)
+    d2 = p.Q**2 - 4.0 * eta**2 + 2j * p.kappa * eta
+    den = np.abs(d2) ** 2  # (Q² − 4η²)² + 4κ²η²
+    with np.errstate(divide="ignore", invalid="ignore"):
+        H0 = -hm / (4.0 * p.Q**2)
+        H1 = -0.25 * hp * (p.Q**2 - 4.0 * eta**2) / den
+        H2 = -0.25 * hp * (2.0 * p.kappa * eta) / den
+    a = hm * H0 + 0.5 * hp * H1
+    b = 0.5 * hp * H2
+    s = a - 1j * b
+    z0 = 1.0 - eta**2 + 1j * p.kappa0 * eta
+    mb = p.mu_bar
+    c3 = mb**2 * (a * a + b * b)
+    c2 = 2.0 * mb * ((1.0 - eta**2) * a - p.kappa0 * eta * b)
+    c1 = (1.0 - eta**2) ** 2 + (p.kappa0 * eta) ** 2
+    c0 = np.full_like(c1, -(p.eps**2))
+    return Coefficients(hm, hp, H0, H1, H2, s, z0, d2, (c3, c2, c1, c0))
+
+
+# ---------------------------------------------------------------------------------------
+# Slow flow (first-order averaging)
+# ---------------------------------------------------------------------------------------
+# Truncated to second order (the order of eqs. 16), eq. (14) reads
+#   φ'' + κ0φ' + φ + μ̄[2(1+α)(wφ')' + q² w φ] = ε cos ητ
+#   w'' + κw' + Q²w = (1+α)φ'² − ½ q² φ².
+# With φ = Re(Φ e^{iητ}), w = w0 + Re(W e^{2iητ}), Φ and W slowly varying, and the
+# non-resonant mean w0 = H0 |Φ|² slaved (it relaxes at the absorber's own frequency),
+# first-order averaging (x'' ≈ Re[(2iΩX' − Ω²X) e^{iΩτ}], damping × X' neglected) gives
+#   2iη Φ' = ε − z0 Φ − μ̄ (h₋ w0 Φ + ½ h₊ W Φ̄)
+#   4iη W' = −¼ h₊ Φ² − d2 W
+# whose equilibria are exactly eqs. (16).
+
+
+def slow_flow(params: Params, eta, v):
+    """Right-hand side of the slow-flow equations in real form.
+
+    Parameters
+    ----------
+    params : Params
+    eta : float or ndarray
+    v : ndarray, shape ``(..., 4)``
+        (Re Φ, Im Φ, Re W, Im W).
+
+    Returns
+    -------
+    ndarray, shape ``(..., 4)``
+    """
+    p = params
+    eta = np.asarray(eta, dtype=float)
+    c = coefficients(p, eta)
+    Phi = v[..., 0] + 1j * v[..., 1]
+    W = v[..., 2] + 1j * v[..., 3]
+    w0 = c.H0 * np.abs(Phi) ** 2
+    dPhi = (p.eps - c.z0 * Phi - p.mu_bar * (c.h_minus * w0 * Phi + 0.5 * c.h_plus * W * np.conj(Phi))) / (
+        2j * eta
+    )
+    dW = (-0.25 * c.h_plus * Phi**2 - c.d2 * W) / (4j * eta)
+    return np.stack([dPhi.real, dPhi.imag, dW.real, dW.imag], axis=-1)
+
+
+def _real_block(dz, dzbar):
+    """2×2 real Jacobian of a complex function with Wirtinger derivatives (∂/∂z, ∂/∂z̄)."""
+    dx = dz + dzbar
+    dy = 1j * (dz - dzbar)
+    return np.stack([np.stack([dx.real, dy.real], -1), np.stack([dx.imag, dy.imag], -1)], -2)
+
+
+def slow_flow_jacobian(params: Params, eta, Phi, W, coeffs: Coefficients | None = None):
+    """Analytic Jacobian of :func:`slow_flow` at (Φ, W); shape ``Phi.shape + (4, 4)``.
+
+    ``eta`` (or ``coeffs``, precomputed at ``eta``) broadcasts against ``Phi``.
+    """
+    p = params
+    eta = np.asarray(eta, dtype=float)
+    c = coeffs if coeffs is not None else coefficients(p, eta)
+    mb = p.mu_bar
+    k1 = 1.0 / (2j * eta)
+    k2 = 1.0 / (4j * eta)
+    hmH0 = c.h_minus * c.H0
+    F_phi = k1 * (-c.z0 - 2.0 * mb * hmH0 * np.abs(Phi) ** 2)
+    F_phibar = k1 * (-mb * hmH0 * Phi**2 - 0.5 * mb * c.h_plus * W)
+    F_w = k1 * (-0.5 * mb * c.h_plus * np.conj(Phi))
+    G_phi = k2 * (-0.5 * c.h_plus * Phi)
+    G_w = k2 * (-c.d2) * np.ones_like(Phi)
+    zero = np.zeros_like(F_w)
+    top = np.concatenate([_real_block(F_phi, F_phibar), _real_block(F_w, zero)], axis=-1)
+    bottom = np.concatenate([_real_block(G_phi, zero), _real_block(G_w, zero)], axis=-1)
+    return np.concatenate([top, bottom], axis=-2)
+
+
+def _characteristic_quartic(J):
+    """(a1, a2, a3, a4) of det(λI − J) = λ⁴ + a1λ³ + a2λ² + a3λ + a4, batched.
+
+    From the traces of J, J², J³, J⁴ by Newton's identities.
+    """
+    Jt = np.swapaxes(J, -1, -2)
+    J2 = J @ J
+    p1 = np.trace(J, axis1=-2, axis2=-1)
+    p2 = np.sum(J * Jt, axis=(-2, -1))
+    p3 = np.sum(J2 * Jt, axis=(-2, -1))
+    p4 = np.sum(J2 * np.swapaxes(J2, -1, -2), axis=(-2, -1))
+    e1 = p1
+    e2 = (e1 * p1 - p2) / 2.0
+    e3 = (e2 * p1 - e1 * p2 + p3) / 3.0
+    e4 = (e3 * p1 - e2 * p2 + e1 * p3 - p4) / 4.0
+    return -e1, e2, -e3, e4
+
+
+class SystemII(System):
+    """System II of the paper: axial absorber, quadratic coupling (TLP damper)."""
+
+    name = "II"
+    max_solutions = 3
+    title = "axial absorber, quadratic coupling, 1:2 internal resonance (TLP damper)"
+
+    def accelerations(self, tau, phi, w, dphi, dw, params: Params, eta, psi=0.0):
+        """Solve eq. (14) for ``(φ'', w'')``; full nonlinear form, no truncation.
+
+        Eq. (14):
+            φ'' + κ0φ' + sin φ + μ̄{[2(1+α) + w] w φ'' + 2(1+α+w) w'φ' + q² w sin φ}
+                = ε cos(ητ+ψ)
+            w'' + κw' + Q²w − (1+α+w) φ'² + q²(1 − cos φ) = 0
+        The φ'' coefficient 1 + μ̄[2(1+α)+w]w = [1 + μ(1+α+w)²]/[1 + μ(1+α)²] > 0.
+        """
+        p = params
+        mb, a1, q2 = p.mu_bar, 1.0 + p.alpha, p.q2
+        sin_phi = np.sin(phi)
+        f1 = (
+            p.eps * np.cos(eta * tau + psi)
+            - p.kappa0 * dphi
+            - sin_phi
+            - mb * (2.0 * (a1 + w) * dw * dphi + q2 * w * sin_phi)
+        )
+        ddphi = f1 / (1.0 + mb * (2.0 * a1 + w) * w)
+        ddw = -p.kappa * dw - p.Q**2 * w + (a1 + w) * dphi**2 - q2 * (1.0 - np.cos(phi))
+        return ddphi, ddw
+
+    coefficients = staticmethod(coefficients)
+
+    def harmonic_balance(self, params: Params, eta) -> Branches:
+        """All real positive roots of eq. (19) with r, w0 (eq. 18) and stability.
+
+        Vectorised over ``eta``: closed-form cubic roots, then the slow-flow
+        Jacobian at every root, classified by Routh–Hurwitz.
+        """
+        eta, c, x, Phi, W = _equilibria(params, eta)
+        col = (slice(None), None)
+        resonant = (c.d2 == 0.0)[col]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = np.abs(c.h_plus[col]) * x / (4.0 * np.abs(c.d2[col]))  # eq. (18)
+        r = np.where(resonant & (x == 0.0), np.inf, r)
+        w0 = c.H0[col] * x  # eq. (18)
+        J = slow_flow_jacobian(params, eta[col], Phi, np.where(np.isfinite(W), W, 0.0),
+                               coeffs=_broadcast_coeffs(c))
+        stable = routh_hurwitz_quartic(*_characteristic_quartic(J)) & ~np.isnan(x) & ~resonant
+        return Branches(R=np.sqrt(x), r=r, w0=w0, stable=stable)
+
+    def saddle_node_unstable(self, params: Params, eta, R):
+        """Saddle-node criterion on the cubic: dP/dx < 0 at x = R² (True = unstable).
+
+        ``R`` has shape ``(N, K)`` (as :attr:`Branches.R`); NaN gives False.
+        """
+        c = coefficients(params, np.atleast_1d(np.asarray(eta, dtype=float)))
+        c3, c2, c1, _ = (v[:, None] for v in c.cubic)
+        x = np.asarray(R, dtype=float) ** 2
+        with np.errstate(invalid="ignore"):
+            return (3.0 * c3 * x + 2.0 * c2) * x + c1 < 0.0
+
+    def slow_flow_eigenvalues(self, params: Params, eta):
+        """Eigenvalues of the slow-flow Jacobian at every harmonic-balance solution.
+
+        Returns an array of shape ``(N, 3, 4)`` (NaN where there is no solution).
+        Slower than the Routh–Hurwitz flag used by :meth:`harmonic_balance`; for
+        inspection and tests.
+        """
+        eta, c, x, Phi, W = _equilibria(params, eta)
+        ok = np.isfinite(Phi) & np.isfinite(W)
+        J = slow_flow_jacobian(params, eta[:, None], np.where(ok, Phi, 0), np.where(ok, W, 0),
+                               coeffs=_broadcast_coeffs(c))
+        ev = np.linalg.eigvals(J)
+        ev[~ok] = np.nan
+        return ev
+
+
+def _equilibria(params: Params, eta):
+    """Roots x = R² of eq. (19) and the phasors (Φ, W) of each; shapes ``(N, 3)``."""
+    p = params
+    eta = np.atleast_1d(np.asarray(eta, dtype=float))
+    c = coefficients(p, eta)
+    x = real_cubic_roots(*c.cubic)  # ascending, NaN-padded
+    with np.errstate(invalid="ignore"):
+        x = np.where(x > 0.0, x, np.nan)
+    if p.eps == 0.0:  # only the trivial solution; other roots would be |Z| = 0 artefacts
+        x = np.full_like(x, np.nan)
+        x[:, 0] = 0.0
+    resonant = c.d2 == 0.0  # κ = 0 and Q = 2η: the limit of eq. (21), R → 0, r → ∞
+    x[resonant] = np.nan
+    x[resonant, 0] = 0.0
+    col = (slice(None), None)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        Z = c.z0[col] + p.mu_bar * c.s[col] * x
+        Phi = np.where(x > 0.0, p.eps / Z, 0.0)  # Φ Z(|Φ|²) = ε
+        Phi = np.where(np.isnan(x), np.nan, Phi)
+        W = -0.25 * c.h_plus[col] * Phi**2 / c.d2[col]  # eq. (16), third and fourth
+    return eta, c, x, Phi, W
+
+
+def _broadcast_coeffs(c: Coefficients) -> Coefficients:
+    """Coefficients with a trailing axis, to broadcast against ``(N, K)`` roots."""
+    col = (slice(None), None)
+    return Coefficients(
+        c.h_minus[col], c.h_plus[col], c.H0[col], c.H1[col], c.H2[col], c.s[col], c.z0[col],
+        c.d2[col], tuple(v[col] for v in c.cubic)
+    )
+
+
+SYSTEM_II = SystemII()

@@ -1,0 +1,84 @@
+"""Units at the boundary: a pint registry with the aliases naval architects write.
+
+Inside the package everything is SI (kg, m, s, N·m, rad). This module is imported
+only by the I/O layer; pint is not needed below it.
+"""
+
+from __future__ import annotations
+
+import functools
+
+__all__ = ["registry", "to_si", "UnitProblem", "DIMENSIONS"]
+
+#: each kind of column: its SI unit (which fixes the dimension), examples, and a noun
+DIMENSIONS = {
+    "mass": ("kg", "t, kg, LT", "a mass"),
+    "length": ("m", "m, ft", "a length"),
+    "inertia": ("kg * m ** 2", "t*m^2, kg*m^2", "a moment of inertia"),
+    "time": ("s", "s", "a time"),
+    "moment": ("N * m", "kN*m, kNm, MN*m", "a moment"),
+    "dimensionless": ("", "-, %", "a dimensionless ratio"),
+}
+
+# Aliases pint lacks or reads wrongly. Plain pint parses "kNm" silently as something
+# of dimension length/mass; define it explicitly as kilonewton-metre.
+_DEFINITIONS = [
+    "kNm = kilonewton * meter",
+    "MNm = meganewton * meter",
+    "Nm = newton * meter",
+    "LT = long_ton",
+]
+
+
+class UnitProblem(ValueError):
+    """A unit that does not parse, or has the wrong dimension."""
+
+
+@functools.lru_cache(maxsize=1)
+def registry():
+    """The shared pint UnitRegistry (built once, on first use)."""
+    import pint
+
+    ureg = pint.UnitRegistry()
+    for definition in _DEFINITIONS:
+        ureg.define(definition)
+    return ureg
+
+
+@functools.lru_cache(maxsize=256)
+def to_si(unit: str, kind: str) -> float:
+    """Factor converting a value in ``unit`` to SI, checking the dimension ``kind``.
+
+    ``unit`` may be empty or ``-`` for dimensionless quantities.
+
+    Raises
+    ------
+    UnitProblem
+        If the unit is unknown or of the wrong dimension; the message says what is valid.
+    """
+    import pint
+
+    expected, examples, noun = DIMENSIONS[kind]
+    text = unit.strip()
+    if text in ("", "-"):
+        if kind == "dimensionless":
+            return 1.0
+        raise UnitProblem(f"a unit is required for {noun}, e.g. {examples}")
+    ureg = registry()
+    try:
+        quantity = ureg.Quantity(1.0, text.replace("·", "*"))
+    except Exception:  # pint raises many kinds (even ZeroDivisionError) on odd text
+        raise UnitProblem(f"unknown unit {text!r}: expected a unit of {noun[2:]} such as {examples}") from None
+    want = ureg.Quantity(1.0, expected).dimensionality
+    if quantity.dimensionality != want:
+        got = str(quantity.dimensionality) or "dimensionless"
+        raise UnitProblem(
+            f"unit {text!r} has dimension {got}, but {noun} is needed, e.g. {examples}"
+        )
+    try:
+        factor = float(quantity.to_base_units().magnitude)
+    except pint.errors.PintError:  # offset units and the like
+        raise UnitProblem(f"unit {text!r} cannot be converted to SI") from None
+    if not (factor > 0.0 and factor < float("inf")):
+        raise UnitProblem(f"unit {text!r} has a non-positive or infinite scale; write a plain unit such as {examples}")
+    return factor

@@ -1,0 +1,378 @@
+"""Vessel data → dimensionless parameters and physical scales (paper, Section 3).
+
+Everything here is SI (kg, m, s, N·m, rad) and pure: no files, units or pandas.
+
+The analogy of Section 3
+------------------------
+The vessel rolling about its centre of gravity is modelled as a pendulum whose length
+is the metacentric height, ``l = GM``; the absorber (tank water or damper mass) sits
+``l0 = KG − absorber_KG`` below the centre of gravity. Then
+
+    ω0 = 2π / T0                      (the vessel's still-water roll period)
+    μ  = m / M                        (absorber mass over displacement)
+    α  = l0 / l = (KG − KG_B) / GM
+    ε  = M_w H / (I ω0²)              (wave moment per metre of wave height × H,
+                                       over the roll inertia incl. added inertia)
+    κ0 = 2 ζ0                         (roll damping ratio ζ0, fraction of critical)
+    Q  = T0 / T_a                     (if the absorber period T_a is given)
+    κ  = 2 ζ_a Q                      (absorber damping ratio ζ_a: b = 2 ζ_a m ω_a)
+
+Results map back with: roll angle R [rad]; absorber displacement u = w·GM [m];
+time t = τ/ω0 [s]; absorber period T_a = T0/Q [s]; absorber damping
+b = κ m ω0 [N·s/m].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from .errors import InputError, Problem
+from .params import Params
+
+__all__ = ["Vessel", "VesselMapping", "Scales", "map_vessel", "G", "NOMINAL_Q", "FIELDS"]
+
+#: standard gravity [m/s²]
+G = 9.80665
+
+#: the paper's optimal tuning rule: Q = η = 1 (System I, TMD), Q = 2η = 2 (System II)
+NOMINAL_Q = {"I": 1.0, "II": 2.0, "tmd": 1.0}
+
+#: usual mass ratios (lower, upper, where the range comes from)
+USUAL_MASS_RATIO = {
+    "I": (0.01, 0.05, "anti-roll U-tanks hold a few per cent of the displacement"),
+    "II": (0.002, 0.01, "TLP dampers are 0.2–1 % of the total mass (paper, Section 3.2)"),
+}
+
+#: bare-vessel resonant roll beyond which the harmonic balance is doubtful [rad]
+LARGE_ROLL = math.radians(15.0)
+
+#: relative disagreement of the two GM values that triggers a warning
+GM_TOLERANCE = 0.05
+
+#: the Vessel fields, in template order: name -> (kind, required, description)
+FIELDS = {
+    "name": ("text", True, "vessel or loading-condition name, unique in the file"),
+    "system": ("text", True, "absorber system: I (U-tank, transversal), II (TLP damper, axial) or tmd"),
+    "displacement": ("mass", True, "mass displacement M"),
+    "KG": ("length", True, "centre of gravity above keel"),
+    "KM": ("length", True, "metacentre above keel"),
+    "roll_inertia": ("inertia", True, "roll moment of inertia I, including added inertia"),
+    "roll_period": ("time", True, "natural roll period T0 in still water"),
+    "wave_moment": ("moment", True, "roll exciting moment per metre of wave height, synchronous beam wave"),
+    "wave_height": ("length", False, "wave height H (default 1 m)"),
+    "absorber_mass": ("mass", True, "absorber mass m (tank water, damper mass)"),
+    "absorber_KG": ("length", True, "absorber centre of gravity above keel, KG_B"),
+    "roll_damping_ratio": ("dimensionless", True, "roll damping, fraction of critical ζ0; κ0 = 2ζ0"),
+    "absorber_damping_ratio": ("dimensionless", False, "absorber damping, fraction of critical ζ_a; κ = 2ζ_a Q"),
+    "absorber_period": ("time", False, "absorber natural period T_a; Q = T0/T_a"),
+    "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),
+    "notes": ("text", False, "free text"),
+}
+
+GM_SOURCES = ("hydrostatic", "period")
+
+
+@dataclass(frozen=True)
+class Vessel:
+    """One vessel or loading condition, in SI units.
+
+    Parameters mirror the template columns (see :data:`FIELDS`): masses in kg,
+    lengths in m, inertia in kg·m², periods in s, ``wave_moment`` in N·m per metre of
+    wave height, damping ratios as fractions of critical.
+
+    Raises
+    ------
+    InputError
+        Listing every impossible value, each naming the field, the value and what is
+        valid. (The I/O layer adds the file, row and column.)
+    """
+
+    name: str
+    system: str
+    displacement: float
+    KG: float
+    KM: float
+    roll_inertia: float
+    roll_period: float
+    wave_moment: float
+    absorber_mass: float
+    absorber_KG: float
+    roll_damping_ratio: float
+    wave_height: float = 1.0
+    absorber_damping_ratio: float | None = None
+    absorber_period: float | None = None
+    gm_source: str = "hydrostatic"
+    notes: str = ""
+
+    def __post_init__(self) -> None:
+        problems: list[Problem] = []
+
+        def bad(name, message):
+            problems.append(Problem(message, column=name, value=getattr(self, name)))
+
+        if not str(self.name).strip():
+            bad("name", "a vessel needs a non-empty name")
+        system = {"1": "I", "2": "II", "i": "I", "ii": "II", "tmd": "tmd"}.get(str(self.system).strip().lower())
+        if system is None:
+            bad("system", "valid systems are I, II and tmd")
+        else:
+            object.__setattr__(self, "system", system)
+        source = str(self.gm_source).strip().lower() or "hydrostatic"
+        if source not in GM_SOURCES:
+            bad("gm_source", "valid are 'hydrostatic' (GM = KM − KG) and 'period' (GM = I ω0²/(M g))")
+        else:
+            object.__setattr__(self, "gm_source", source)
+
+        if self.wave_height is None:
+            object.__setattr__(self, "wave_height", 1.0)
+        numeric = [n for n, (kind, _, _) in FIELDS.items() if kind != "text"]
+        for name in numeric:
+            value = getattr(self, name)
+            if value is None:
+                if FIELDS[name][1]:
+                    bad(name, "a value is required")
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                bad(name, "must be a finite number")
+                continue
+            object.__setattr__(self, name, float(value))  # whole numbers must not change the arithmetic
+        if problems:
+            raise InputError(problems)
+
+        positive = {
+            "displacement": "the displacement must be > 0",
+            "roll_inertia": "the roll inertia must be > 0",
+            "roll_period": "the roll period must be > 0",
+            "absorber_mass": "the absorber mass must be > 0",
+            "wave_height": "the wave height must be > 0",
+            "absorber_period": "the absorber period must be > 0",
+        }
+        for name, message in positive.items():
+            value = getattr(self, name)
+            if value is not None and not value > 0.0:
+                bad(name, message)
+        for name in ("roll_damping_ratio", "absorber_damping_ratio"):
+            value = getattr(self, name)
+            if value is not None and value < 0.0:
+                bad(name, "a damping ratio must be ≥ 0 (fraction of critical, e.g. 0.05 or 5 %)")
+        if self.wave_moment < 0.0:
+            bad("wave_moment", "the wave moment is an amplitude and must be ≥ 0")
+        if self.KG < 0.0:
+            bad("KG", "KG must be ≥ 0 (the centre of gravity cannot be below the keel)")
+        if self.absorber_KG < 0.0:
+            bad("absorber_KG", "absorber_KG must be ≥ 0: the absorber cannot sit below the keel")
+        if self.KM <= self.KG:
+            bad("KM", f"KM must exceed KG = {self.KG:g} m: KM ≤ KG means no positive metacentric height GM")
+        if problems:
+            raise InputError(problems)
+
+        # the locked system must have a positive restoring moment: 1 + μ(1+α) > 0
+        m = self.mapping_inputs()
+        if 1.0 + m["mu"] * (1.0 + m["alpha"]) <= 0.0:
+            bad("absorber_KG", "the absorber is so high and heavy that the vessel with the absorber locked "
+                               "has no positive restoring moment (1 + μ(1+α) ≤ 0)")
+            raise InputError(problems)
+
+    # -- derived quantities ----------------------------------------------------------
+    @property
+    def omega0(self) -> float:
+        """Roll natural frequency ω0 = 2π/T0 [rad/s]."""
+        return 2.0 * math.pi / self.roll_period
+
+    @property
+    def GM_hydrostatic(self) -> float:
+        """GM = KM − KG [m]."""
+        return self.KM - self.KG
+
+    @property
+    def GM_period(self) -> float:
+        """GM implied by inertia and period, I ω0² / (M g) [m]."""
+        return self.roll_inertia * self.omega0**2 / (self.displacement * G)
+
+    @property
+    def GM(self) -> float:
+        """The metacentric height used as pendulum length l [m], per ``gm_source``."""
+        return self.GM_hydrostatic if self.gm_source == "hydrostatic" else self.GM_period
+
+    def mapping_inputs(self) -> dict[str, float]:
+        """μ, α, ε, κ0 of Section 3 (see the module docstring)."""
+        return {
+            "mu": self.absorber_mass / self.displacement,
+            "alpha": (self.KG - self.absorber_KG) / self.GM,
+            "eps": self.wave_moment * self.wave_height / (self.roll_inertia * self.omega0**2),
+            "kappa0": 2.0 * self.roll_damping_ratio,
+        }
+
+
+@dataclass(frozen=True)
+class Scales:
+    """Physical scales that map dimensionless results back to SI.
+
+    Attributes
+    ----------
+    length : float
+        l = GM [m]; absorber displacement u = w · length.
+    omega0 : float
+        [rad/s]; time t = τ / omega0.
+    period : float
+        T0 [s].
+    moment : float
+        I ω0² [N·m]; the exciting moment amplitude is ε · moment.
+    wave_height : float
+        H [m] at which ε was computed (ε is proportional to H).
+    """
+
+    length: float
+    omega0: float
+    period: float
+    moment: float
+    wave_height: float
+
+
+@dataclass(frozen=True)
+class VesselMapping:
+    """The dimensionless parameters and scales of one vessel (Section 3).
+
+    ``Q`` and ``kappa`` are ``None`` when the vessel data do not fix them;
+    :meth:`params` then needs them passed in.
+    """
+
+    vessel: Vessel
+    mu: float
+    alpha: float
+    eps: float
+    kappa0: float
+    Q: float | None
+    kappa: float | None
+    Q_source: str
+    scales: Scales
+    l0: float
+    warnings: tuple[str, ...] = field(default=())
+
+    @property
+    def system(self) -> str:
+        return self.vessel.system
+
+    @property
+    def GM(self) -> float:
+        return self.scales.length
+
+    @property
+    def omega0(self) -> float:
+        return self.scales.omega0
+
+    def params(self, Q: float | None = None, kappa: float | None = None, **overrides) -> Params:
+        """A :class:`Params` for this vessel; explicit arguments override the data.
+
+        Raises
+        ------
+        ValueError
+            If Q or κ is neither given nor fixed by the vessel data.
+        """
+        Q = Q if Q is not None else self.Q if self.Q is not None else NOMINAL_Q[self.system]
+        if kappa is None:
+            if self.vessel.absorber_damping_ratio is None:
+                raise ValueError(
+                    f"vessel {self.vessel.name!r}: absorber damping κ is not fixed by the data "
+                    "(no absorber_damping_ratio); pass kappa"
+                )
+            kappa = 2.0 * self.vessel.absorber_damping_ratio * Q
+        values = {"eps": self.eps, "mu": self.mu, "alpha": self.alpha, "kappa0": self.kappa0,
+                  "kappa": kappa, "Q": Q}
+        values.update(overrides)
+        return Params(**values)
+
+    def to_dict(self) -> dict:
+        """JSON-ready summary (the ``stabilizer map --json`` record)."""
+        v = self.vessel
+        return {
+            "name": v.name,
+            "system": v.system,
+            "GM": self.GM,
+            "GM_hydrostatic": v.GM_hydrostatic,
+            "GM_period": v.GM_period,
+            "gm_source": v.gm_source,
+            "omega0": self.omega0,
+            "T0": v.roll_period,
+            "l0": self.l0,
+            "mu": self.mu,
+            "alpha": self.alpha,
+            "eps": self.eps,
+            "eps_per_metre": self.eps / v.wave_height,
+            "wave_height": v.wave_height,
+            "kappa0": self.kappa0,
+            "Q": self.Q,
+            "kappa": self.kappa,
+            "Q_source": self.Q_source,
+            "warnings": list(self.warnings),
+        }
+
+
+def map_vessel(vessel: Vessel) -> VesselMapping:
+    """Dimensionless parameters, scales and data warnings for ``vessel`` (Section 3)."""
+    v = vessel
+    m = v.mapping_inputs()
+    if v.absorber_period is not None:
+        Q, Q_source = v.roll_period / v.absorber_period, "absorber_period"
+    else:
+        Q, Q_source = None, f"not given; the paper's tuning rule suggests Q = {NOMINAL_Q[v.system]:g}"
+    kappa = None
+    if v.absorber_damping_ratio is not None:
+        kappa = 2.0 * v.absorber_damping_ratio * (Q if Q is not None else NOMINAL_Q[v.system])
+    scales = Scales(length=v.GM, omega0=v.omega0, period=v.roll_period,
+                    moment=v.roll_inertia * v.omega0**2, wave_height=v.wave_height)
+    return VesselMapping(
+        vessel=v, mu=m["mu"], alpha=m["alpha"], eps=m["eps"], kappa0=m["kappa0"], Q=Q, kappa=kappa,
+        Q_source=Q_source, scales=scales, l0=v.KG - v.absorber_KG, warnings=tuple(_warnings(v, m)),
+    )
+
+
+def _warnings(v: Vessel, m: dict[str, float]) -> list[str]:
+    """Cross-checks of redundant or unusual data; each names the values involved."""
+    out = []
+    gm_h, gm_p = v.GM_hydrostatic, v.GM_period
+    if abs(gm_h - gm_p) > GM_TOLERANCE * v.GM:
+        used = "KM − KG" if v.gm_source == "hydrostatic" else "the period"
+        out.append(
+            f"GM = KM − KG = {gm_h:.3f} m and GM implied by roll_inertia and roll_period "
+            f"(I ω0²/(M g)) = {gm_p:.3f} m differ by {abs(gm_h - gm_p) / v.GM:.0%} (more than "
+            f"{GM_TOLERANCE:.0%}); using GM from {used} (gm_source = {v.gm_source})"
+        )
+    alpha = m["alpha"]
+    if v.absorber_KG > v.KM:
+        out.append(
+            f"absorber_KG = {v.absorber_KG:.3f} m is above the metacentre KM = {v.KM:.3f} m "
+            f"(α = {alpha:.2f} < −1): the absorber is above the pendulum's pivot, where absorbers do not sit"
+        )
+    elif v.system == "I" and abs(alpha) < 0.5:
+        out.append(
+            f"absorber_KG = {v.absorber_KG:.3f} m is within half a GM of KG = {v.KG:.3f} m (α = {alpha:.2f}): "
+            "the paper's Figure 3 shows an absorber near the centre of gravity has almost no effect"
+        )
+    elif v.system == "II" and alpha < 0.0:
+        out.append(
+            f"absorber_KG = {v.absorber_KG:.3f} m is above KG = {v.KG:.3f} m (α = {alpha:.2f} < 0): "
+            "System II quenching diminishes for α < 0 and is least at the pivot, α = −1 (paper Section 4.2)"
+        )
+    usual = USUAL_MASS_RATIO.get(v.system)
+    if usual is not None:
+        lo, hi, why = usual
+        mu = m["mu"]
+        if mu < lo * (1 - 1e-9) or mu > hi * (1 + 1e-9):
+            out.append(f"mass ratio μ = absorber_mass/displacement = {mu:.4f} is outside the usual "
+                       f"{lo:g}–{hi:g}: {why}")
+    if m["kappa0"] == 0.0:
+        out.append("roll_damping_ratio = 0: the bare vessel's resonant roll is unbounded")
+    elif m["eps"] / m["kappa0"] > LARGE_ROLL:
+        out.append(
+            f"the bare vessel's resonant roll ε/κ0 = {math.degrees(m['eps'] / m['kappa0']):.1f}° exceeds 15°: "
+            "the harmonic balance drops third-order terms and underpredicts such amplitudes (paper Section 4.3)"
+        )
+    if v.roll_damping_ratio >= 1.0:
+        out.append(f"roll_damping_ratio = {v.roll_damping_ratio:g} ≥ 1: the roll would be overdamped; "
+                   "is it a percentage written without '[%]'?")
+    if v.absorber_damping_ratio is not None and v.absorber_damping_ratio >= 1.0:
+        out.append(f"absorber_damping_ratio = {v.absorber_damping_ratio:g} ≥ 1: an overdamped absorber; "
+                   "is it a percentage written without '[%]'?")
+    return out
