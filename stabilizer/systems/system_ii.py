@@ -27,7 +27,8 @@ from ..cubic import real_cubic_roots
 from ..params import Params
 from ._base import Branches, System, routh_hurwitz_quartic
 
-__all__ = ["SystemII", "SYSTEM_II", "Coefficients", "slow_flow", "slow_flow_jacobian"]
+__all__ = ["SystemII", "SYSTEM_II", "Coefficients", "coefficients", "slow_flow", "slow_flow_jacobian",
+           "characteristic_quartic"]
 
 
 @dataclass(frozen=True)
@@ -132,15 +133,13 @@ def _real_block(dz, dzbar):
     return np.stack([np.stack([dx.real, dy.real], -1), np.stack([dx.imag, dy.imag], -1)], -2)
 
 
-def slow_flow_jacobian(params: Params, eta, Phi, W, coeffs: Coefficients | None = None):
-    """Analytic Jacobian of :func:`slow_flow` at (Φ, W); shape ``Phi.shape + (4, 4)``.
+def _wirtinger(params: Params, eta, Phi, W, c: Coefficients):
+    """Wirtinger derivatives of the slow flow at (Φ, W).
 
-    ``eta`` (or ``coeffs``, precomputed at ``eta``) broadcasts against ``Phi``.
+    With Φ' = F and W' = G (see above), returns (F_Φ, F_Φ̄, F_W, G_Φ, G_W);
+    F does not depend on W̄ and G depends on neither Φ̄ nor W̄.
     """
-    p = params
-    eta = np.asarray(eta, dtype=float)
-    c = coeffs if coeffs is not None else coefficients(p, eta)
-    mb = p.mu_bar
+    mb = params.mu_bar
     k1 = 1.0 / (2j * eta)
     k2 = 1.0 / (4j * eta)
     hmH0 = c.h_minus * c.H0
@@ -149,28 +148,45 @@ def slow_flow_jacobian(params: Params, eta, Phi, W, coeffs: Coefficients | None 
     F_w = k1 * (-0.5 * mb * c.h_plus * np.conj(Phi))
     G_phi = k2 * (-0.5 * c.h_plus * Phi)
     G_w = k2 * (-c.d2) * np.ones_like(Phi)
+    return F_phi, F_phibar, F_w, G_phi, G_w
+
+
+def slow_flow_jacobian(params: Params, eta, Phi, W, coeffs: Coefficients | None = None):
+    """Analytic Jacobian of :func:`slow_flow` at (Φ, W); shape ``Phi.shape + (4, 4)``.
+
+    ``eta`` (or ``coeffs``, precomputed at ``eta``) broadcasts against ``Phi``.
+    """
+    eta = np.asarray(eta, dtype=float)
+    c = coeffs if coeffs is not None else coefficients(params, eta)
+    F_phi, F_phibar, F_w, G_phi, G_w = _wirtinger(params, eta, Phi, W, c)
     zero = np.zeros_like(F_w)
     top = np.concatenate([_real_block(F_phi, F_phibar), _real_block(F_w, zero)], axis=-1)
     bottom = np.concatenate([_real_block(G_phi, zero), _real_block(G_w, zero)], axis=-1)
     return np.concatenate([top, bottom], axis=-2)
 
 
-def _characteristic_quartic(J):
-    """(a1, a2, a3, a4) of det(λI − J) = λ⁴ + a1λ³ + a2λ² + a3λ + a4, batched.
+def characteristic_quartic(params: Params, eta, Phi, W, coeffs: Coefficients | None = None):
+    """(a1, a2, a3, a4) of the slow-flow Jacobian's det(λI − J) = λ⁴ + a1λ³ + a2λ² + a3λ + a4.
 
-    From the traces of J, J², J³, J⁴ by Newton's identities.
+    In the variables (δΦ, δW, δΦ̄, δW̄) the linearised flow is
+        δΦ' = F_Φ δΦ + F_Φ̄ δΦ̄ + F_W δW,   δW' = G_Φ δΦ + G_W δW   (and conjugates).
+    Eliminating δW and δW̄ gives det(λI − J) = P(λ) P̄(λ) − |F_Φ̄|² K(λ), with
+    P(λ) = (λ − F_Φ)(λ − G_W) − F_W G_Φ = λ² + p1 λ + p0 and K(λ) = |λ − G_W|²; so
+        a1 = 2 Re p1,   a2 = 2 Re p0 + |p1|² − |F_Φ̄|²,
+        a3 = 2 Re(p1 p̄0) + 2 |F_Φ̄|² Re G_W,   a4 = |p0|² − |F_Φ̄|² |G_W|².
+    Closed form, vectorised; checked against the eigenvalues of :func:`slow_flow_jacobian`.
     """
-    Jt = np.swapaxes(J, -1, -2)
-    J2 = J @ J
-    p1 = np.trace(J, axis1=-2, axis2=-1)
-    p2 = np.sum(J * Jt, axis=(-2, -1))
-    p3 = np.sum(J2 * Jt, axis=(-2, -1))
-    p4 = np.sum(J2 * np.swapaxes(J2, -1, -2), axis=(-2, -1))
-    e1 = p1
-    e2 = (e1 * p1 - p2) / 2.0
-    e3 = (e2 * p1 - e1 * p2 + p3) / 3.0
-    e4 = (e3 * p1 - e2 * p2 + e1 * p3 - p4) / 4.0
-    return -e1, e2, -e3, e4
+    eta = np.asarray(eta, dtype=float)
+    c = coeffs if coeffs is not None else coefficients(params, eta)
+    F_phi, F_phibar, F_w, G_phi, G_w = _wirtinger(params, eta, Phi, W, c)
+    p1 = -(F_phi + G_w)
+    p0 = F_phi * G_w - F_w * G_phi
+    fb2 = F_phibar.real**2 + F_phibar.imag**2
+    a1 = 2.0 * p1.real
+    a2 = 2.0 * p0.real + (p1.real**2 + p1.imag**2) - fb2
+    a3 = 2.0 * (p1 * np.conj(p0)).real + 2.0 * fb2 * G_w.real
+    a4 = (p0.real**2 + p0.imag**2) - fb2 * (G_w.real**2 + G_w.imag**2)
+    return a1, a2, a3, a4
 
 
 class SystemII(System):
@@ -217,9 +233,9 @@ class SystemII(System):
             r = np.abs(c.h_plus[col]) * x / (4.0 * np.abs(c.d2[col]))  # eq. (18)
         r = np.where(resonant & (x == 0.0), np.inf, r)
         w0 = c.H0[col] * x  # eq. (18)
-        J = slow_flow_jacobian(params, eta[col], Phi, np.where(np.isfinite(W), W, 0.0),
-                               coeffs=_broadcast_coeffs(c))
-        stable = routh_hurwitz_quartic(*_characteristic_quartic(J)) & ~np.isnan(x) & ~resonant
+        quartic = characteristic_quartic(params, eta[col], Phi, np.where(np.isfinite(W), W, 0.0),
+                                         coeffs=_broadcast_coeffs(c))
+        stable = routh_hurwitz_quartic(*quartic) & ~np.isnan(x) & ~resonant
         return Branches(R=np.sqrt(x), r=r, w0=w0, stable=stable)
 
     def saddle_node_unstable(self, params: Params, eta, R):
