@@ -272,7 +272,9 @@ def _equilibria(params: Params, eta):
     c = coefficients(p, eta)
     x = real_cubic_roots(*c.cubic)  # ascending, NaN-padded
     with np.errstate(invalid="ignore"):
-        x = np.where(x > 0.0, x, np.nan)
+        # real roots are positive (P(x) = x|Z(x)|² ≥ 0); a root that overflows (spurious
+        # x ~ 1/μ̄ at denormal μ) cannot be represented and is dropped
+        x = np.where((x > 0.0) & np.isfinite(x), x, np.nan)
     if p.eps == 0.0:  # only the trivial solution; other roots would be |Z| = 0 artefacts
         x = np.full_like(x, np.nan)
         x[:, 0] = 0.0
