@@ -179,8 +179,6 @@ def _curve_inputs(args):
         else:
             chosen = vessels
         mapping = map_vessel(chosen[0])
-        for w in mapping.warnings:
-            print(f"stabilizer curve: warning: {mapping.vessel.name}: {w}", file=sys.stderr)
     elif args.name is not None:
         raise UsageError("stabilizer curve: error: option --name needs --vessel FILE")
 
@@ -227,6 +225,9 @@ def cmd_curve(args) -> int:
                          "of eq. 15 degenerates at η = 0)")
     if args.csv is not None:
         _check_writable(args.csv, "--csv")
+    if mapping is not None:  # only once the inputs are known to be good
+        for w in mapping.warnings:
+            print(f"stabilizer curve: warning: {mapping.vessel.name}: {w}", file=sys.stderr)
     response = frequency_response(system, params, np.linspace(start, stop, n))
     records = response.solutions()
     if mapping is not None:
@@ -288,11 +289,11 @@ def _print_json(obj) -> None:
 def _check_writable(path: str, option: str) -> None:
     directory = os.path.dirname(os.path.abspath(path))
     if os.path.isdir(path):
-        raise UsageError(f"stabilizer: error: option {option}: {path!r} is a directory; give a file name")
+        raise UsageError(f"stabilizer curve: error: option {option}: {path!r} is a directory; give a file name")
     if not os.path.isdir(directory):
-        raise UsageError(f"stabilizer: error: option {option}: directory {directory!r} does not exist")
+        raise UsageError(f"stabilizer curve: error: option {option}: directory {directory!r} does not exist")
     if not os.access(directory, os.W_OK):
-        raise UsageError(f"stabilizer: error: option {option}: directory {directory!r} is not writable")
+        raise UsageError(f"stabilizer curve: error: option {option}: directory {directory!r} is not writable")
 
 
 def _write_csv_atomic(path: str, records: list[dict]) -> None:

@@ -101,6 +101,10 @@ class FrequencyResponse:
         }
 
 
+def _plural(n: int, one: str, many: str | None = None) -> str:
+    return f"{n} {one if n == 1 else (many or one + 's')}"
+
+
 def _finite_or_none(value):
     value = float(value)
     return value if np.isfinite(value) else None
@@ -140,9 +144,9 @@ def frequency_response(system: System | str, params: Params, eta) -> FrequencyRe
     ).all()
     n_multi = int(np.sum(branches.count > 1))
     n_unstable = int(np.sum(~branches.stable & ~np.isnan(branches.R)))
-    message = f"{eta.size} frequencies, {int(branches.count.sum())} solutions"
+    message = f"{_plural(eta.size, 'frequency', 'frequencies')}, {_plural(int(branches.count.sum()), 'solution')}"
     if n_multi:
-        message += f", {n_multi} frequencies with coexisting solutions"
+        message += f", {_plural(n_multi, 'frequency', 'frequencies')} with coexisting solutions"
     message += f", {n_unstable} unstable"
     if not finite:
         message += "; some amplitudes are unbounded (undamped resonance)"

@@ -49,6 +49,11 @@ def linear_phasors(params: Params, eta, f):
         denom = z0 * d - params.mu_bar * f**2
         phi = params.eps * d / denom
         w = -params.eps * f / denom
+    # an undamped resonance of the coupled system: the response is unbounded
+    # (also where 0/0 would give NaN, e.g. μ = 0 and η = Q = 1 without damping)
+    unbounded = (denom == 0) & (params.eps > 0)
+    phi = np.where(unbounded, np.inf, phi)
+    w = np.where(unbounded, np.inf, w)
     return phi, w
 
 
