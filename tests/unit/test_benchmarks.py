@@ -1,0 +1,19 @@
+"""The benchmark scripts run (small sizes) and their routes agree; no timing asserted."""
+
+import importlib.util
+from pathlib import Path
+
+BENCH = Path(__file__).resolve().parents[2] / "benchmarks"
+
+
+def load(name):
+    spec = importlib.util.spec_from_file_location(name, BENCH / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_harmonic_balance_benchmark_routes_agree(capsys):
+    figures = load("bench_harmonic_balance").main(n=3000, repeat=1)
+    assert figures["max_dR"] < 1e-10 and figures["flag_agree"] == 1.0
+    assert "ratios (same run)" in capsys.readouterr().out
