@@ -191,20 +191,20 @@ def _curve_inputs(args):
     except ValueError as exc:
         raise UsageError(f"stabilizer curve: error: option --system: {exc}") from None
 
-    if mapping is not None:
-        if given["kappa"] is None and mapping.vessel.absorber_damping_ratio is None:
-            raise UsageError(f"stabilizer curve: error: option --kappa is required: {args.vessel} gives no "
-                             "absorber_damping_ratio for this vessel")
-        overrides = {k: v for k, v in given.items() if v is not None and k not in ("Q", "kappa")}
-        make = lambda: mapping.params(Q=given["Q"], kappa=given["kappa"], **overrides)  # noqa: E731
-    else:
+    if mapping is not None and given["kappa"] is None and mapping.vessel.absorber_damping_ratio is None:
+        raise UsageError(f"stabilizer curve: error: option --kappa is required: {args.vessel} gives no "
+                         "absorber_damping_ratio for this vessel")
+    if mapping is None:
         missing = [option for option, (field, _) in PARAM_OPTIONS.items() if given[field] is None]
         if missing:
             raise UsageError(f"stabilizer curve: error: missing option(s) {', '.join(missing)} "
                              "(or give --vessel FILE)")
-        make = lambda: Params(**given)  # noqa: E731
     try:
-        params = make()
+        if mapping is None:
+            params = Params(**given)
+        else:  # the vessel's values, overridden by any option given
+            overrides = {k: v for k, v in given.items() if v is not None and k not in ("Q", "kappa")}
+            params = mapping.params(Q=given["Q"], kappa=given["kappa"], **overrides)
     except ParameterError as exc:
         option = next(o for o, (f, _) in PARAM_OPTIONS.items() if f == exc.name)
         source = "" if given.get(exc.name) is not None or mapping is None else f" (from {args.vessel})"
