@@ -22,7 +22,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Params", "ParameterError"]
+__all__ = ["Params", "ParameterError", "derived_groups"]
+
+
+def derived_groups(mu, alpha):
+    """(1 + μ(1+α)², μ̄, q²) of eq. (3), by plain arithmetic.
+
+    Works for floats, numpy arrays and CasADi expressions alike, so that the
+    optimiser's symbolic model and the numeric code share one formula.
+    """
+    inertia = 1.0 + mu * (1.0 + alpha) ** 2
+    return inertia, mu / inertia, inertia / (1.0 + mu * (1.0 + alpha))
 
 
 class ParameterError(ValueError):
@@ -113,17 +123,17 @@ class Params:
     @property
     def inertia_factor(self) -> float:
         """1 + μ(1+α)²: the locked system's inertia about the pivot over M l² (eq. 3)."""
-        return 1.0 + self.mu * (1.0 + self.alpha) ** 2
+        return derived_groups(self.mu, self.alpha)[0]
 
     @property
     def mu_bar(self) -> float:
         """μ̄ = μ / [1 + μ(1+α)²] (eq. 3)."""
-        return self.mu / self.inertia_factor
+        return derived_groups(self.mu, self.alpha)[1]
 
     @property
     def q2(self) -> float:
         """q² = g/(l ω0²) = l_c/l = [1 + μ(1+α)²] / [1 + μ(1+α)] (eq. 3)."""
-        return self.inertia_factor / (1.0 + self.mu * (1.0 + self.alpha))
+        return derived_groups(self.mu, self.alpha)[2]
 
     def f(self, eta):
         """System I coupling f(η) = q² − (1+α)η² (eq. 6). Vectorised over ``eta``."""

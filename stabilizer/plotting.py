@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["plot_response"]
+__all__ = ["plot_response", "plot_tuning"]
 
 
 def _segments(eta, values, mask):
@@ -62,3 +62,36 @@ def plot_response(response, ax=None, quantities=None, label=None):
     if label:
         axes[0].legend()
     return axes
+
+
+def plot_tuning(result, ax=None, eta=None, condition: int = 0):
+    """R(η) of a tuned design against the bare pendulum, with the band shaded.
+
+    Parameters
+    ----------
+    result : TuningResult
+    ax : matplotlib Axes, optional
+    eta : array_like, optional
+        Frequencies to plot; default the band widened by half its width each side.
+    condition : int
+        Which loading condition (robust tuning).
+    """
+    import matplotlib.pyplot as plt
+
+    from .response import frequency_response
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6, 3.2))
+    a, b = result.band
+    if eta is None:
+        width = b - a
+        eta = np.linspace(max(1e-3, a - 0.5 * width), b + 0.5 * width, 1201)
+    p = result.condition_params[condition]
+    tuned = frequency_response(result.system, p, eta)
+    bare = frequency_response(result.system, p.replace(mu=0.0), eta)
+    plot_response(bare, ax=[ax], quantities=["R"], label="bare")
+    plot_response(tuned, ax=[ax], quantities=["R"], label=f"tuned ({result.objective})")
+    ax.axvspan(a, b, color="0.9", zorder=0)
+    ax.plot([result.certified_peak_eta], [result.certified_peak_R], "kx", label="certified peak")
+    ax.legend()
+    return ax

@@ -15,7 +15,52 @@ import numpy as np
 from ..params import Params
 from ._base import Branches, System, routh_hurwitz_quartic
 
-__all__ = ["SystemI", "SYSTEM_I", "LinearSystem", "linear_phasors", "linear_stability"]
+__all__ = ["SystemI", "SYSTEM_I", "LinearSystem", "linear_phasors", "linear_stability",
+           "linear_response_squared", "linear_h2"]
+
+
+def linear_response_squared(Q, kappa, kappa0, mu_bar, f, eta):
+    """((R/ε)², (r/ε)²) of eqs. (7)–(8) in real arithmetic.
+
+    The same quantities as :func:`linear_phasors`, written with +, −, ×, ÷ only so that
+    floats, numpy arrays and CasADi expressions all work (the optimiser's model):
+
+        d = Q² − η² + iκη,  D = (1 − η² + iκ0η) d − μ̄f²,
+        (R/ε)² = |d|²/|D|²,  (r/ε)² = f²/|D|².
+    """
+    e2 = eta * eta
+    dr, di = Q * Q - e2, kappa * eta
+    zr, zi = 1.0 - e2, kappa0 * eta
+    Dr = zr * dr - zi * di - mu_bar * f * f
+    Di = zr * di + zi * dr
+    M = Dr * Dr + Di * Di
+    return (dr * dr + di * di) / M, f * f / M
+
+
+def linear_h2(Q, kappa, kappa0, mu_bar, alpha, k12, k21):
+    """∫₀^∞ (R/ε)² dη for the linear models (white-noise excitation), in closed form.
+
+    The transfer function ε → φ is H(s) = b(s)/a(s) with b = s² + κs + Q² and a(s) the
+    characteristic quartic of :func:`linear_stability` (m12 = μ̄(1+α), m21 = 1+α). The
+    mean-square integral of a quartic transfer function (solving the Lyapunov equation of
+    its companion form; derivation re-checked in the tests) is
+
+        (1/2π)∫|H(iω)|²dω = [a0a3b3² − a1a2b3² + 2a1a4b1b3 − a1a4b2² − a3a4b1²]
+                            / [2a4(a0a3² + a1²a4 − a1a2a3)],   (b1, b2, b3) = (1, κ, Q²),
+
+    and ∫₀^∞ = π times that. Plain arithmetic (works for CasADi expressions). Valid for an
+    asymptotically stable model.
+    """
+    m12, m21 = mu_bar * (1.0 + alpha), 1.0 + alpha
+    a0 = 1.0 - m12 * m21
+    a1 = kappa0 + kappa
+    a2 = 1.0 + Q * Q + kappa0 * kappa - m12 * k21 - k12 * m21
+    a3 = kappa0 * Q * Q + kappa
+    a4 = Q * Q - k12 * k21
+    b1, b2, b3 = 1.0, kappa, Q * Q
+    num = a0 * a3 * b3 * b3 - a1 * a2 * b3 * b3 + 2.0 * a1 * a4 * b1 * b3 - a1 * a4 * b2 * b2 - a3 * a4 * b1 * b1
+    den = 2.0 * a4 * (a0 * a3 * a3 + a1 * a1 * a4 - a1 * a2 * a3)
+    return 3.141592653589793 * num / den
 
 
 def linear_phasors(params: Params, eta, f):
@@ -88,13 +133,23 @@ class LinearSystem(System):
 
     max_solutions = 1
 
+    @staticmethod
     @abstractmethod
-    def coupling(self, params: Params, eta):
-        """The coupling function f(η) of the harmonic balance (eq. 6 for System I)."""
+    def coupling_expr(q2, alpha, eta):
+        """The coupling f(η) of the harmonic balance from q², α, η (plain arithmetic)."""
 
+    @staticmethod
     @abstractmethod
+    def cross_stiffness_expr(mu_bar, q2):
+        """Off-diagonal stiffness (k12, k21) of the linearised equations (plain arithmetic)."""
+
+    def coupling(self, params: Params, eta):
+        """The coupling function f(η) at ``params`` (eq. 6 for System I), vectorised."""
+        return self.coupling_expr(params.q2, params.alpha, np.asarray(eta, dtype=float))
+
     def cross_stiffness(self, params: Params) -> tuple[float, float]:
-        """Off-diagonal stiffness (k12, k21) of the linearised equations."""
+        """Off-diagonal stiffness (k12, k21) of the linearised equations at ``params``."""
+        return self.cross_stiffness_expr(params.mu_bar, params.q2)
 
     def stable(self, params: Params) -> bool:
         """Asymptotic stability of the linearised equations (independent of η)."""
@@ -140,13 +195,15 @@ class SystemI(LinearSystem):
         ddw = (m11 * f2 - a1 * f1) / det
         return ddphi, ddw
 
-    def coupling(self, params: Params, eta):
+    @staticmethod
+    def coupling_expr(q2, alpha, eta):
         """f(η) = q² − (1+α)η², eq. (6)."""
-        return params.f(eta)
+        return q2 - (1.0 + alpha) * eta * eta
 
-    def cross_stiffness(self, params: Params) -> tuple[float, float]:
+    @staticmethod
+    def cross_stiffness_expr(mu_bar, q2):
         """Gravity cross-coupling of the linearised eq. (3): (μ̄q², q²)."""
-        return params.mu_bar * params.q2, params.q2
+        return mu_bar * q2, q2
 
 
 SYSTEM_I = SystemI()

@@ -24,11 +24,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..cubic import real_cubic_roots
-from ..params import Params
+from ..params import Params, derived_groups
 from ._base import Branches, System, routh_hurwitz_quartic
 
-__all__ = ["SystemII", "SYSTEM_II", "Coefficients", "coefficients", "slow_flow", "slow_flow_jacobian",
-           "characteristic_quartic"]
+__all__ = ["SystemII", "SYSTEM_II", "Coefficients", "coefficients", "cubic_coefficients", "slow_flow",
+           "slow_flow_jacobian", "characteristic_quartic"]
 
 
 @dataclass(frozen=True)
@@ -62,27 +62,45 @@ class Coefficients:
     cubic: tuple
 
 
+def cubic_coefficients(Q, kappa, alpha, mu, kappa0, eps, eta):
+    """(c3, c2, c1, c0) of eq. (19) in x = R² (corrected sign), plus h₊ and |d2|².
+
+    Plain arithmetic (eqs. 17, 19, 20), so floats, numpy arrays and CasADi expressions
+    all work: the numeric harmonic balance and the optimiser's model share this formula.
+    |d2|² = (Q² − 4η²)² + 4κ²η² is returned for the stroke r = |h₊| x / (4|d2|) (eq. 18).
+    """
+    _, mb, q2 = derived_groups(mu, alpha)
+    e2 = eta * eta
+    hm = q2 - 2.0 * (1.0 + alpha) * e2
+    hp = q2 + 2.0 * (1.0 + alpha) * e2
+    d2r, d2i = Q * Q - 4.0 * e2, 2.0 * kappa * eta
+    den = d2r * d2r + d2i * d2i
+    H0 = -hm / (4.0 * Q * Q)
+    H1 = -0.25 * hp * d2r / den
+    H2 = -0.25 * hp * d2i / den
+    a = hm * H0 + 0.5 * hp * H1
+    b = 0.5 * hp * H2
+    c3 = mb * mb * (a * a + b * b)
+    c2 = 2.0 * mb * ((1.0 - e2) * a - kappa0 * eta * b)
+    c1 = (1.0 - e2) * (1.0 - e2) + kappa0 * kappa0 * e2
+    c0 = -(eps * eps) + 0.0 * eta
+    return (c3, c2, c1, c0), hp, den
+
+
 def coefficients(params: Params, eta) -> Coefficients:
     """Harmonic-balance coefficients of eqs. (17), (19) and (20), vectorised over ``eta``."""
     p = params
     eta = np.asarray(eta, dtype=float)
     hm, hp = p.h_minus(eta), p.h_plus(eta)
     d2 = p.Q**2 - 4.0 * eta**2 + 2j * p.kappa * eta
-    den = np.abs(d2) ** 2  # (Q² − 4η²)² + 4κ²η²
     with np.errstate(divide="ignore", invalid="ignore"):
+        cubic, _, den = cubic_coefficients(p.Q, p.kappa, p.alpha, p.mu, p.kappa0, p.eps, eta)
         H0 = -hm / (4.0 * p.Q**2)
         H1 = -0.25 * hp * (p.Q**2 - 4.0 * eta**2) / den
         H2 = -0.25 * hp * (2.0 * p.kappa * eta) / den
-    a = hm * H0 + 0.5 * hp * H1
-    b = 0.5 * hp * H2
-    s = a - 1j * b
+    s = hm * H0 + 0.5 * hp * H1 - 0.5j * hp * H2
     z0 = 1.0 - eta**2 + 1j * p.kappa0 * eta
-    mb = p.mu_bar
-    c3 = mb**2 * (a * a + b * b)
-    c2 = 2.0 * mb * ((1.0 - eta**2) * a - p.kappa0 * eta * b)
-    c1 = (1.0 - eta**2) ** 2 + (p.kappa0 * eta) ** 2
-    c0 = np.full_like(c1, -(p.eps**2))
-    return Coefficients(hm, hp, H0, H1, H2, s, z0, d2, (c3, c2, c1, c0))
+    return Coefficients(hm, hp, H0, H1, H2, s, z0, d2, cubic)
 
 
 # ---------------------------------------------------------------------------------------

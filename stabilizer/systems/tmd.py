@@ -92,11 +92,13 @@ class TunedMassDamper(LinearSystem):
         det = 1.0 - mb * a1 * a1
         return (f1 - mb * a1 * f2) / det, (f2 - a1 * f1) / det
 
-    def coupling(self, params: Params, eta):
+    @staticmethod
+    def coupling_expr(q2, alpha, eta):
         """−(1+α)η²: eq. (6) without the gravity term q²."""
-        return -(1.0 + params.alpha) * np.asarray(eta, dtype=float) ** 2
+        return -(1.0 + alpha) * eta * eta + 0.0 * q2
 
-    def cross_stiffness(self, params: Params) -> tuple[float, float]:
+    @staticmethod
+    def cross_stiffness_expr(mu_bar, q2):
         """No gravity cross-coupling: (0, 0)."""
         return 0.0, 0.0
 

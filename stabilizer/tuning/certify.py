@@ -1,0 +1,168 @@
+"""The true maximum of a response over a continuous frequency band.
+
+Two independent routes:
+
+* **exact** (linear models, System I and TMD): with u = η², the amplitudes are rational
+  in u. From the phasor form of eqs. (7)–(8),
+
+      (R/ε)² = N(u)/M(u),   (r/ε)² = f(u)²/M(u),
+      N = (Q² − u)² + κ²u,   M = Re(D)² + Im(D)²,
+      Re D = (1 − u)(Q² − u) − κ0κu − μ̄ f(u)²,  Im(D)² = u [(κ0Q² + κ) − (κ0 + κ)u]²,
+
+  with f(u) = q² − (1+α)u (System I, eq. 6) or −(1+α)u (TMD). The interior maxima are
+  among the real roots of N'M − NM' (degree ≤ 5 in u); with the band ends they give the
+  maximum exactly (up to rounding).
+* **refined** (any model): dense sampling, then bounded Brent maximisation around every
+  local maximum of the samples. For System II the function maximised is the largest
+  real root of eq. (19) (what the tuner bounds), and its stroke r.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.polynomial import polynomial as P
+
+from ..params import Params
+from ..systems import System
+from ..systems.system_i import LinearSystem
+
+__all__ = ["Certificate", "certify", "exact_linear_peaks", "refined_peaks"]
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """Certified maxima of R and r over a band.
+
+    Attributes
+    ----------
+    peak_R, peak_eta : float
+        max R over [η1, η2] and where it is.
+    stroke_r, stroke_eta : float
+        max r (absorber amplitude, units of l) over the band and where it is.
+    local_maxima : tuple of float
+        η of every interior local maximum of R (used to place refinement points).
+    stroke_maxima : tuple of float
+        η of every interior local maximum of r.
+    method : str
+        "exact" (polynomial route) or "refined" (sampling + Brent).
+    check_R : float or None
+        The other route's max R, for linear models (independent confirmation).
+    """
+
+    peak_R: float
+    peak_eta: float
+    stroke_r: float
+    stroke_eta: float
+    local_maxima: tuple = field(default=())
+    stroke_maxima: tuple = field(default=())
+    method: str = "exact"
+    check_R: float | None = None
+
+
+def _linear_polynomials(system: LinearSystem, p: Params):
+    """(N, M, F) as coefficient arrays in u = η² (low → high), F the coupling f(u)."""
+    c0 = float(system.coupling(p, 0.0))
+    c1 = float(system.coupling(p, 1.0)) - c0  # f is linear in η² for both linear models
+    F = np.array([c0, c1])
+    Q2, k, k0, mb = p.Q**2, p.kappa, p.kappa0, p.mu_bar
+    N = np.array([Q2 * Q2, k * k - 2.0 * Q2, 1.0])
+    re = P.polysub(P.polymul([1.0, -1.0], [Q2, -1.0]), [0.0, k0 * k])
+    re = P.polysub(re, mb * P.polymul(F, F))
+    lin = np.array([k0 * Q2 + k, -(k0 + k)])
+    im2 = P.polymul([0.0, 1.0], P.polymul(lin, lin))
+    M = P.polyadd(P.polymul(re, re), im2)
+    return N, M, F
+
+
+def _critical_points(num, den, u1, u2):
+    """Real roots in (u1, u2) of d/du (num/den) = 0, i.e. of num' den − num den'."""
+    poly = P.polysub(P.polymul(P.polyder(num), den), P.polymul(num, P.polyder(den)))
+    poly = np.trim_zeros(poly, "b")
+    if poly.size <= 1:
+        return np.array([])
+    roots = P.polyroots(poly)
+    scale = max(1.0, u2)
+    real = roots[np.abs(roots.imag) <= 1e-8 * scale].real
+    return np.sort(real[(real > u1) & (real < u2)])
+
+
+def exact_linear_peaks(system: LinearSystem, params: Params, band):
+    """Exact band maxima of R and r for System I or the TMD (polynomial route).
+
+    Returns
+    -------
+    (peak_R, peak_eta, R_maxima, peak_r, r_eta, r_maxima)
+        ``R_maxima`` and ``r_maxima`` are the η of interior local maxima.
+    """
+    eta1, eta2 = float(band[0]), float(band[1])
+    u1, u2 = eta1**2, eta2**2
+    N, M, F = _linear_polynomials(system, params)
+    F2 = P.polymul(F, F)
+    out = []
+    for num in (N, F2):
+        crit = _critical_points(num, M, u1, u2)
+        cand = np.concatenate([[u1, u2], crit])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            values = P.polyval(cand, num) / P.polyval(cand, M)
+        values = np.where(P.polyval(cand, M) == 0.0, np.inf, values)
+        best = int(np.argmax(values))
+        # interior local maxima: critical points with a value above both neighbours' side
+        maxima = []
+        for u in crit:
+            h = 1e-6 * max(u, 1e-6)
+            mid = P.polyval(u, num) / P.polyval(u, M)
+            if mid >= P.polyval(u - h, num) / P.polyval(u - h, M) and mid >= P.polyval(u + h, num) / P.polyval(
+                    u + h, M):
+                maxima.append(float(np.sqrt(u)))
+        amplitude = params.eps * float(np.sqrt(values[best]))
+        out += [amplitude, float(np.sqrt(cand[best])), tuple(maxima)]
+    return tuple(out)
+
+
+def refined_peaks(system: System, params: Params, band, n: int = 2001, xtol: float = 1e-12):
+    """Band maxima of R and r by dense sampling and bounded Brent refinement (any model).
+
+    For System II the sampled function is the largest real root (and its r).
+
+    Returns
+    -------
+    (peak_R, peak_eta, R_maxima, peak_r, r_eta, r_maxima)
+    """
+    from scipy.optimize import minimize_scalar
+
+    eta1, eta2 = float(band[0]), float(band[1])
+    grid = np.linspace(eta1, eta2, n)
+
+    def curves(eta):
+        br = system.harmonic_balance(params, np.atleast_1d(eta))
+        k = np.nanargmax(br.R, axis=1)  # the largest root (one solution for linear models)
+        rows = np.arange(br.R.shape[0])
+        return br.R[rows, k], br.r[rows, k]
+
+    R, r = curves(grid)
+    out = []
+    for index, values in ((0, R), (1, r)):
+        best_eta, best = grid[int(np.argmax(values))], float(np.max(values))
+        maxima = []
+        interior = np.flatnonzero((values[1:-1] >= values[:-2]) & (values[1:-1] >= values[2:])) + 1
+        for i in interior:
+            res = minimize_scalar(lambda e: -curves(e)[index][0], bounds=(grid[i - 1], grid[i + 1]),
+                                  method="bounded", options={"xatol": xtol})
+            value = -float(res.fun)
+            maxima.append(float(res.x))
+            if value > best:
+                best, best_eta = value, float(res.x)
+        out += [best, float(best_eta), tuple(maxima)]
+    return tuple(out)
+
+
+def certify(system: System, params: Params, band) -> Certificate:
+    """Certified band maxima of R and r; for linear models confirmed by both routes."""
+    if isinstance(system, LinearSystem):
+        R, eta, maxima, r, r_eta, r_maxima = exact_linear_peaks(system, params, band)
+        check = refined_peaks(system, params, band)[0]
+        return Certificate(R, eta, r, r_eta, maxima, r_maxima, "exact", check)
+    R, eta, maxima, r, r_eta, r_maxima = refined_peaks(system, params, band)
+    return Certificate(R, eta, r, r_eta, maxima, r_maxima, "refined", None)
