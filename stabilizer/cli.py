@@ -70,6 +70,55 @@ def _eta_range(text: str):
     return start, stop, n
 
 
+def _range(text: str):
+    """``A:B`` → (a, b) with a ≤ b, finite."""
+    parts = text.split(":")
+    try:
+        a, b = (float(v) for v in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: expected A:B with finite A ≤ B, e.g. 0.8:1.2") from None
+    if not (math.isfinite(a) and math.isfinite(b)) or a > b:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: expected A:B with finite A ≤ B, e.g. 0.8:1.2")
+    return a, b
+
+
+def _band(text: str):
+    """``A:B`` with 0 < A < B, or a single frequency ``A`` > 0 (the harmonic objective)."""
+    valid = "expected A:B with 0 < A < B (e.g. 0.8:1.2), or one frequency A > 0 for --objective harmonic"
+    parts = text.split(":")
+    try:
+        values = [float(v) for v in parts]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: {valid}") from None
+    if len(values) == 1:
+        values = values * 2
+    if len(values) != 2 or not all(math.isfinite(v) for v in values) or values[0] <= 0 or values[0] > values[1]:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: {valid}")
+    return tuple(values)
+
+
+def _vary(text: str):
+    names = {"q": "Q", "kappa": "kappa", "κ": "kappa", "alpha": "alpha", "α": "alpha"}
+    out = []
+    for item in (t.strip() for t in text.split(",") if t.strip()):
+        if item.lower() not in names:
+            raise argparse.ArgumentTypeError(f"invalid value {item!r}: valid are Q, kappa, alpha (comma-separated)")
+        out.append(names[item.lower()])
+    if not out:
+        raise argparse.ArgumentTypeError("invalid value '': name at least one of Q, kappa, alpha")
+    return tuple(dict.fromkeys(out))
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: expected a whole number ≥ 1") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: expected a whole number ≥ 1")
+    return value
+
+
 # -- parser --------------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
@@ -108,6 +157,40 @@ def build_parser() -> argparse.ArgumentParser:
     p_curve.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_curve.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
     p_curve.set_defaults(func=cmd_curve)
+
+    p_tune = sub.add_parser(
+        "tune", help="tune the absorber (Q, κ, α) by CasADi/IPOPT, certified over the band",
+        description=(
+            "Choose the absorber's Q, κ (and α) to minimise the roll: the peak over a band (minimax), the "
+            "band mean, the response at one frequency (harmonic) or the white-noise variance (h2; linear "
+            "models). Give the parameters, or a vessel file: then every row is tuned and reported in physical "
+            "units (absorber period, damping, height, stroke, roll), and --robust tunes one absorber for all "
+            "rows. Exit status 1 when an optimisation is not certified optimal."
+        ),
+    )
+    p_tune.add_argument("file", nargs="?", metavar="VESSEL_FILE", help="vessel CSV file (optional)")
+    p_tune.add_argument("--system", help="I, II or tmd (parameter mode)")
+    for option, (_, help_text) in PARAM_OPTIONS.items():
+        extra = " (start / fixed value)" if option in ("--Q", "--kappa", "--alpha") else ""
+        p_tune.add_argument(option, type=_finite, metavar=option[2:].upper(), help=help_text + extra)
+    p_tune.add_argument("--objective", default="minimax", choices=["minimax", "mean", "harmonic", "h2"],
+                        help="what to minimise (default minimax)")
+    p_tune.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
+                        help="frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η")
+    p_tune.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
+                        help="the variables to tune (default Q,kappa)")
+    p_tune.add_argument("--Q-range", dest="Q_range", type=_range, metavar="A:B", help="bounds on Q")
+    p_tune.add_argument("--kappa-range", dest="kappa_range", type=_range, metavar="A:B",
+                        help="bounds on κ (the lower one is κ_min)")
+    p_tune.add_argument("--alpha-range", dest="alpha_range", type=_range, metavar="A:B",
+                        help="bounds on α (a vessel's hull bounds it too)")
+    p_tune.add_argument("--stroke-max", dest="stroke_max", type=_finite, metavar="X",
+                        help="stroke limit: in units of l (parameters) or metres (vessel file)")
+    p_tune.add_argument("--starts", type=_positive_int, default=4, metavar="N", help="multi-start count (default 4)")
+    p_tune.add_argument("--robust", action="store_true", help="one absorber for every row of the vessel file")
+    p_tune.add_argument("--name", help="tune only this vessel row")
+    p_tune.add_argument("--json", action="store_true", help="print JSON to stdout")
+    p_tune.set_defaults(func=cmd_tune)
     return parser
 
 
@@ -280,6 +363,195 @@ def _format_curve(response, records, mapping) -> str:
     return "\n".join(lines)
 
 
+def cmd_tune(args) -> int:
+    objective = args.objective
+    band = args.band
+    if objective != "harmonic" and band[0] == band[1]:
+        raise UsageError(f"stabilizer tune: error: option --band: invalid value '{band[0]:g}': the {objective} "
+                         "objective needs a band A:B with A < B")
+    if objective == "harmonic" and band[0] != band[1]:
+        raise UsageError("stabilizer tune: error: option --band: the harmonic objective takes one frequency, "
+                         f"e.g. --band {0.5 * (band[0] + band[1]):g}")
+    if args.stroke_max is not None and not args.stroke_max > 0:
+        raise UsageError(f"stabilizer tune: error: option --stroke-max: invalid value {args.stroke_max:g}: "
+                         "the stroke limit must be > 0")
+    for option, rng in (("--Q-range", args.Q_range), ("--kappa-range", args.kappa_range)):
+        if rng is not None and not rng[0] > 0:
+            raise UsageError(f"stabilizer tune: error: option {option}: invalid value '{rng[0]:g}:{rng[1]:g}': "
+                             "the lower bound must be > 0")
+    if args.file is not None:
+        return _tune_vessels(args, objective, band)
+    if args.robust or args.name:
+        raise UsageError("stabilizer tune: error: options --robust and --name need a VESSEL_FILE")
+    return _tune_params(args, objective, band)
+
+
+def _tune_params(args, objective, band):
+    from .params import ParameterError, Params
+    from .systems import get_system
+    from .tuning import Bounds, default_bounds, tune
+    from .tuning.design import detuning
+
+    if args.system is None:
+        raise UsageError("stabilizer tune: error: option --system is required (I, II or tmd) without a VESSEL_FILE")
+    try:
+        system = get_system(args.system)
+    except ValueError as exc:
+        raise UsageError(f"stabilizer tune: error: option --system: {exc}") from None
+    missing = [o for o in ("--eps", "--mu", "--kappa0") if getattr(args, o[2:]) is None]
+    if missing:
+        raise UsageError(f"stabilizer tune: error: missing option(s) {', '.join(missing)}")
+    if "alpha" not in args.vary and args.alpha is None:
+        raise UsageError("stabilizer tune: error: option --alpha is required unless --vary includes alpha")
+    base = default_bounds(system)
+    bounds = Bounds(Q=args.Q_range or base.Q, kappa=args.kappa_range or base.kappa,
+                    alpha=args.alpha_range or base.alpha)
+    start = dict(eps=args.eps, mu=args.mu, kappa0=args.kappa0,
+                 alpha=args.alpha if args.alpha is not None else 0.5 * sum(bounds.alpha),
+                 Q=args.Q if args.Q is not None else 0.5 * sum(bounds.Q) if system.name != "II" else 2.0,
+                 kappa=args.kappa if args.kappa is not None else 0.1)
+    try:
+        params = Params(**start)
+    except ParameterError as exc:
+        option = next(o for o, (f, _) in PARAM_OPTIONS.items() if f == exc.name)
+        raise UsageError(f"stabilizer tune: error: option {option}: {exc}") from None
+    try:
+        result = tune(system, params, objective=objective, band=band, vary=args.vary, bounds=bounds,
+                      stroke_max=args.stroke_max, eta_star=band[0] if objective == "harmonic" else None,
+                      starts=args.starts)
+    except ValueError as exc:
+        raise UsageError(f"stabilizer tune: error: {exc}") from None
+    out = result.to_dict()
+    out["detuning"] = detuning(system, result.params, band)
+    if args.json:
+        _print_json(_clean(out))
+    else:
+        print(_format_tuning(result))
+        print(_format_detuning(out["detuning"]))
+    return _tuning_exit([("", result)])
+
+
+def _tune_vessels(args, objective, band):
+    from .tuning.design import detuning, physical_design, tune_robust, tune_vessel
+    from .vessel import map_vessel
+
+    vessels = _load_vessels(args.file)
+    if args.name is not None:
+        vessels = [v for v in vessels if v.name == args.name]
+        if not vessels:
+            raise UsageError(f"stabilizer tune: error: option --name: no vessel {args.name!r} in {args.file}")
+    mappings = [map_vessel(v) for v in vessels]
+    kwargs = dict(objective=objective, band=band, vary=args.vary, Q_range=args.Q_range,
+                  kappa_range=args.kappa_range, alpha_range=args.alpha_range,
+                  eta_star=band[0] if objective == "harmonic" else None, starts=args.starts)
+    cert_band = band  # (η*, η*) for the harmonic objective: a single frequency
+    rows, results = [], []
+    for i, m in enumerate(mappings):
+        _progress(f"tuning {m.vessel.name!r} ({i + 1}/{len(mappings)})")
+        try:
+            r = tune_vessel(m, stroke_max_m=args.stroke_max, **kwargs)
+        except ValueError as exc:
+            raise UsageError(f"stabilizer tune: error: {args.file}: vessel {m.vessel.name!r}: {exc}") from None
+        results.append((m.vessel.name, r))
+        rows.append(dict(name=m.vessel.name, **r.to_dict(), physical=physical_design(m, r.params, cert_band).to_dict(),
+                         detuning=detuning(m.system, r.params, cert_band), warnings=list(m.warnings)))
+    robust = None
+    if args.robust:
+        _progress(f"robust tuning over {len(mappings)} conditions")
+        try:
+            r = tune_robust(mappings, **kwargs)
+        except ValueError as exc:
+            raise UsageError(f"stabilizer tune: error: {args.file}: --robust: {exc}") from None
+        results.append(("robust", r))
+        robust = dict(**r.to_dict(), conditions=[
+            dict(name=m.vessel.name, Q=p.Q, kappa=p.kappa, alpha=p.alpha,
+                 physical=physical_design(m, p, cert_band).to_dict())
+            for m, p in zip(mappings, r.condition_params)])
+    if args.json:
+        _print_json(_clean({"objective": objective, "band": list(band), "vessels": rows, "robust": robust}))
+    else:
+        blocks = []
+        for (name, r), row in zip(results, rows):
+            blocks.append(f"{name}\n" + _format_tuning(r) + "\n" + _format_physical(row["physical"]) + "\n"
+                          + _format_detuning(row["detuning"]))
+        if robust is not None:
+            r = results[-1][1]
+            text = [f"robust design for all {len(mappings)} rows\n" + _format_tuning(r)]
+            for cond in robust["conditions"]:
+                text.append(f"  {cond['name']}:\n" + _format_physical(cond["physical"], indent="    "))
+            blocks.append("\n".join(text))
+        print("\n\n".join(blocks))
+    return _tuning_exit(results)
+
+
+def _progress(message: str) -> None:
+    if sys.stderr.isatty():
+        print(f"stabilizer tune: {message}", file=sys.stderr)
+
+
+def _tuning_exit(results) -> int:
+    """0 when every optimisation is certified optimal; else 1, one line per failure on stderr."""
+    failed = [(name, r) for name, r in results if r.status != "optimal"]
+    for name, r in failed:
+        where = f"{name}: " if name else ""
+        print(f"stabilizer tune: {where}{r.status}: {r.message}", file=sys.stderr)
+    return 1 if failed else 0
+
+
+def _format_tuning(r) -> str:
+    vary = ", ".join({"Q": "Q", "kappa": "κ", "alpha": "α"}[v] for v in r.vary)
+    band = f"η = {r.eta_star:g}" if r.objective == "harmonic" else f"η {r.band[0]:g}–{r.band[1]:g}"
+    fixed = lambda name: "" if name in r.vary else " (fixed)"  # noqa: E731
+    lines = [
+        f"  System {r.system}, {r.objective} over {band}, varying {vary}: {r.status} — {r.message}",
+        f"  Q = {r.Q:.6g}{fixed('Q')}   κ = {r.kappa:.6g}{fixed('kappa')}   α = {r.alpha:.6g}{fixed('alpha')}",
+        f"  objective {r.value:.8g}; certified {r.certified_value:.8g}",
+        f"  peak R {r.certified_peak_R:.6g} rad ({math.degrees(r.certified_peak_R):.4g}°) at η = "
+        f"{r.certified_peak_eta:.5g}, certified over the continuous band (grid: {r.peak_R:.6g})",
+        f"  {r.iterations} IPOPT iterations, {len(r.starts)} starts, IPOPT status {r.ipopt_status}",
+    ]
+    return "\n".join(lines)
+
+
+def _format_physical(d, indent="  ") -> str:
+    per = " per m wave height" if d["roll_deg_per_m"] is not None else f" at H = {d['wave_height']:g} m"
+    rows = [
+        ("absorber period T_a", f"{d['T_a']:.4g} s"),
+        ("damping coefficient b", f"{d['damping']:.4g} kN·s/m (ζ_a = {d['zeta_a']:.4g})"),
+        ("absorber height KG_B", f"{d['KG_B']:.4g} m"),
+        ("worst frequency", f"η = {d['worst_eta']:.4g} (wave period {d['worst_period']:.4g} s)"),
+        ("roll amplitude", f"{d['roll_deg']:.4g}°{per} (bare {d['bare_roll_deg']:.4g}°, "
+                           f"reference {d['reference_roll_deg']:.4g}°)"),
+        ("roll reduction", f"{d['reduction_bare']:.1f} % against the bare vessel, "
+                           f"{d['reduction_reference']:.1f} % against the reference absorber "
+                           f"(Q = {d['reference']['Q']:.4g}, κ = {d['reference']['kappa']:.4g}: "
+                           f"{d['reference']['source']})"),
+        ("stroke at worst frequency", f"{d['stroke']:.4g} m{per} (largest over the band {d['stroke_max']:.4g} m)"),
+    ]
+    return "\n".join(f"{indent}{label:<26} {value}" for label, value in rows)
+
+
+def _format_detuning(rows) -> str:
+    lines = ["  detuning        Q          κ     peak R   change"]
+    for row in rows:
+        lines.append(f"  {row['case']:<9} {row['Q']:>8.5g} {row['kappa']:>10.5g} {row['peak_R']:>10.5g} "
+                     f"{row['change_pct']:>+7.2f} %")
+    return "\n".join(lines)
+
+
+def _clean(obj):
+    """JSON-ready: non-finite floats become null, tuples lists."""
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if hasattr(obj, "item") and not isinstance(obj, (str, bytes)):  # numpy scalars
+        return _clean(obj.item())
+    return obj
+
+
 # -- output helpers ------------------------------------------------------------------------
 def _print_json(obj) -> None:
     json.dump(obj, sys.stdout, indent=2, ensure_ascii=False, allow_nan=False)
@@ -333,6 +605,10 @@ def main(argv: list[str] | None = None) -> int:
         for problem in exc.problems:
             print(prefix + str(problem), file=sys.stderr)
         return EXIT_BAD_INPUT
+    except BrokenPipeError:  # the reader went away (e.g. piped into head): stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

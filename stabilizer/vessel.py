@@ -66,6 +66,8 @@ FIELDS = {
     "roll_damping_ratio": ("dimensionless", True, "roll damping, fraction of critical ζ0; κ0 = 2ζ0"),
     "absorber_damping_ratio": ("dimensionless", False, "absorber damping, fraction of critical ζ_a; κ = 2ζ_a Q"),
     "absorber_period": ("time", False, "absorber natural period T_a; Q = T0/T_a"),
+    "depth": ("length", False, "moulded depth, keel to deck: the highest an absorber can sit (default KM)"),
+    "stroke_max": ("length", False, "largest absorber stroke amplitude the absorber allows (tuning limit)"),
     "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),
     "notes": ("text", False, "free text"),
 }
@@ -102,6 +104,8 @@ class Vessel:
     wave_height: float = 1.0
     absorber_damping_ratio: float | None = None
     absorber_period: float | None = None
+    depth: float | None = None
+    stroke_max: float | None = None
     gm_source: str = "hydrostatic"
     notes: str = ""
 
@@ -147,6 +151,8 @@ class Vessel:
             "absorber_mass": "the absorber mass must be > 0",
             "wave_height": "the wave height must be > 0",
             "absorber_period": "the absorber period must be > 0",
+            "depth": "the depth must be > 0",
+            "stroke_max": "the stroke limit must be > 0",
         }
         for name, message in positive.items():
             value = getattr(self, name)
@@ -164,6 +170,9 @@ class Vessel:
             bad("absorber_KG", "absorber_KG must be ≥ 0: the absorber cannot sit below the keel")
         if self.KM <= self.KG:
             bad("KM", f"KM must exceed KG = {self.KG:g} m: KM ≤ KG means no positive metacentric height GM")
+        if self.depth is not None and self.depth > 0 and self.absorber_KG > self.depth:
+            bad("absorber_KG", f"the absorber is outside the hull: absorber_KG must not exceed the depth "
+                               f"{self.depth:g} m")
         if problems:
             raise InputError(problems)
 
@@ -194,6 +203,12 @@ class Vessel:
     def GM(self) -> float:
         """The metacentric height used as pendulum length l [m], per ``gm_source``."""
         return self.GM_hydrostatic if self.gm_source == "hydrostatic" else self.GM_period
+
+    def alpha_range(self) -> tuple[float, float]:
+        """The α an absorber inside the hull can have: KG_B from the keel (0) up to the
+        depth, or up to the metacentre KM when no depth is given; α = (KG − KG_B)/GM."""
+        top = self.depth if self.depth is not None else self.KM
+        return (self.KG - top) / self.GM, self.KG / self.GM
 
     def mapping_inputs(self) -> dict[str, float]:
         """μ, α, ε, κ0 of Section 3 (see the module docstring)."""
@@ -305,6 +320,8 @@ class VesselMapping:
             "Q": self.Q,
             "kappa": self.kappa,
             "Q_source": self.Q_source,
+            "alpha_range": list(v.alpha_range()),
+            "stroke_max": None if v.stroke_max is None else v.stroke_max / self.GM,
             "warnings": list(self.warnings),
         }
 

@@ -89,35 +89,53 @@ def _critical_points(num, den, u1, u2):
 
 
 def exact_linear_peaks(system: LinearSystem, params: Params, band):
-    """Exact band maxima of R and r for System I or the TMD (polynomial route).
+    """Band maxima of R and r for System I or the TMD by the algebraic route.
+
+    Every critical point in the band is a real root of N'M − NM' (or of the stroke's
+    analogue); that finds all local maxima, however narrow. Near a sharp resonance the
+    expanded polynomials cancel heavily (M ≈ 1e-5 from O(1) coefficients), so each
+    critical point is then polished by a bounded Brent step on the phasor form of
+    eqs. (7)–(8), which is accurate to rounding.
 
     Returns
     -------
     (peak_R, peak_eta, R_maxima, peak_r, r_eta, r_maxima)
         ``R_maxima`` and ``r_maxima`` are the η of interior local maxima.
     """
+    from scipy.optimize import minimize_scalar
+
+    from ..systems.system_i import linear_phasors
+
     eta1, eta2 = float(band[0]), float(band[1])
     u1, u2 = eta1**2, eta2**2
     N, M, F = _linear_polynomials(system, params)
     F2 = P.polymul(F, F)
+
+    def amplitudes(eta):
+        phi, w = linear_phasors(params, np.atleast_1d(eta), system.coupling(params, np.atleast_1d(eta)))
+        return np.abs(phi), np.abs(w)
+
     out = []
-    for num in (N, F2):
-        crit = _critical_points(num, M, u1, u2)
-        cand = np.concatenate([[u1, u2], crit])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            values = P.polyval(cand, num) / P.polyval(cand, M)
-        values = np.where(P.polyval(cand, M) == 0.0, np.inf, values)
-        best = int(np.argmax(values))
-        # interior local maxima: critical points with a value above both neighbours' side
-        maxima = []
-        for u in crit:
+    for index, num in enumerate((N, F2)):
+        maxima, values = [], []
+        for u in _critical_points(num, M, u1, u2):
             h = 1e-6 * max(u, 1e-6)
-            mid = P.polyval(u, num) / P.polyval(u, M)
-            if mid >= P.polyval(u - h, num) / P.polyval(u - h, M) and mid >= P.polyval(u + h, num) / P.polyval(
-                    u + h, M):
-                maxima.append(float(np.sqrt(u)))
-        amplitude = params.eps * float(np.sqrt(values[best]))
-        out += [amplitude, float(np.sqrt(cand[best])), tuple(maxima)]
+            mid, lo, hi = (P.polyval(v, num) / P.polyval(v, M) for v in (u, u - h, u + h))
+            if not (mid >= lo and mid >= hi):
+                continue  # a minimum or an inflection
+            e = float(np.sqrt(u))
+            res = minimize_scalar(lambda x: -amplitudes(x)[index][0], bounds=(max(eta1, e * (1 - 1e-4)),
+                                  min(eta2, e * (1 + 1e-4))), method="bounded", options={"xatol": 1e-13})
+            best_e, best_v = (float(res.x), -float(res.fun))
+            if amplitudes(e)[index][0] > best_v:
+                best_e, best_v = e, float(amplitudes(e)[index][0])
+            maxima.append(best_e)
+            values.append(best_v)
+        ends = amplitudes(np.array([eta1, eta2]))[index]
+        cand_eta = [eta1, eta2] + maxima
+        cand_val = list(ends) + values
+        best = int(np.argmax(cand_val))
+        out += [float(cand_val[best]), float(cand_eta[best]), tuple(maxima)]
     return tuple(out)
 
 
@@ -159,7 +177,15 @@ def refined_peaks(system: System, params: Params, band, n: int = 2001, xtol: flo
 
 
 def certify(system: System, params: Params, band) -> Certificate:
-    """Certified band maxima of R and r; for linear models confirmed by both routes."""
+    """Certified band maxima of R and r; for linear models confirmed by both routes.
+
+    A band (η*, η*) of zero width is the single frequency η*.
+    """
+    if band[0] == band[1]:
+        br = system.harmonic_balance(params, [band[0]])
+        k = int(np.nanargmax(br.R[0]))
+        return Certificate(float(br.R[0, k]), float(band[0]), float(br.r[0, k]), float(band[0]), (), (), "exact",
+                           None)
     if isinstance(system, LinearSystem):
         R, eta, maxima, r, r_eta, r_maxima = exact_linear_peaks(system, params, band)
         check = refined_peaks(system, params, band)[0]

@@ -239,7 +239,9 @@ class _Problem:
         self.conditions, self.lbz, self.ubz = conditions, lbz, ubz
         self.k = len(conditions)
         self.has_stroke = any(math.isfinite(c.stroke) for c in conditions)
-        n_slots = N_SLOTS if (objective == "minimax" or self.has_stroke) else 0
+        # slots: the minimax's exchange points, and where stroke maxima may sit (the harmonic
+        # objective's one frequency carries its own stroke constraint)
+        n_slots = N_SLOTS if (objective == "minimax" or (self.has_stroke and objective != "harmonic")) else 0
         if objective == "harmonic":
             fixed, fixed_w = np.array([float(eta_star)]), np.array([1.0])
         elif objective == "mean":
@@ -423,10 +425,13 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
     if objective == "h2" and not isinstance(model, LinearSystem):
         raise ValueError("objective 'h2' (white noise) needs a linear model: system I or tmd")
     band = (float(band[0]), float(band[1]))
-    if not (0.0 < band[0] < band[1]):
+    if objective == "harmonic":
+        if eta_star is None or not eta_star > 0:
+            raise ValueError("the harmonic objective needs the excitation frequency eta_star > 0")
+        if not 0.0 < band[0] <= band[1]:
+            raise ValueError(f"band {band[0]:g}:{band[1]:g} is invalid: need 0 < η1 ≤ η2")
+    elif not (0.0 < band[0] < band[1]):
         raise ValueError(f"band {band[0]:g}:{band[1]:g} is invalid: need 0 < η1 < η2")
-    if objective == "harmonic" and (eta_star is None or not eta_star > 0):
-        raise ValueError("the harmonic objective needs the excitation frequency eta_star > 0")
     bounds = bounds or default_bounds(model)
     lo, hi = bounds.as_arrays()
     if np.any(lo > hi):

@@ -17,3 +17,10 @@ def test_harmonic_balance_benchmark_routes_agree(capsys):
     figures = load("bench_harmonic_balance").main(n=3000, repeat=1)
     assert figures["max_dR"] < 1e-10 and figures["flag_agree"] == 1.0
     assert "ratios (same run)" in capsys.readouterr().out
+
+
+def test_tuning_benchmark_runs_and_ours_is_certified_no_worse(capsys):
+    figures = load("bench_tuning").main(repeats=1)
+    assert figures["status"] == "optimal"
+    assert figures["certified_ours"] <= figures["certified_baseline"] * (1 + 1e-9)
+    assert "baseline / ours time" in capsys.readouterr().out

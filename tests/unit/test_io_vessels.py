@@ -142,9 +142,9 @@ def test_too_many_cells(tmp_path):
 
 def test_template_header_reads_back(tmp_path):
     header = ",".join(template_header())
-    row = "ship,I,936,3.69,4.42,12655,8.63,163,1,28.8,1.56,0.05,0.1,8.5,hydrostatic,a note"
+    row = "ship,I,936,3.69,4.42,12655,8.63,163,1,28.8,1.56,0.05,0.1,8.5,5.2,0.4,hydrostatic,a note"
     (v,) = read_vessels(write(tmp_path, header + "\n" + row))
-    assert v.absorber_period == 8.5 and v.notes == "a note"
+    assert v.absorber_period == 8.5 and v.notes == "a note" and v.depth == 5.2 and v.stroke_max == 0.4
 
 
 @pytest.mark.parametrize("file", sorted(p.name for p in VESSELS.glob("*.csv")))

@@ -17,7 +17,7 @@ def imported_after(code: str) -> set[str]:
 
 
 @pytest.mark.parametrize("module", ["stabilizer.params", "stabilizer.systems", "stabilizer.cubic",
-                                    "stabilizer.response", "stabilizer.vessel"])
+                                    "stabilizer.response", "stabilizer.vessel", "stabilizer.tuning"])
 def test_physics_imports_no_io_libraries(module):
     loaded = imported_after(f"import {module}")
     assert not loaded & {"pandas", "matplotlib", "pint"}, loaded & set(HEAVY)
@@ -34,13 +34,16 @@ def test_lower_layers_never_import_upper_ones():
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2] / "stabilizer"
+    upper = {"tuning", "cli"}
     forbidden = {
-        "params.py": {"systems", "response", "vessel", "io", "cli", "plotting", "units"},
-        "cubic.py": {"params", "systems", "response", "vessel", "io", "cli", "plotting", "units"},
-        "systems": {"response", "vessel", "io", "cli", "plotting", "units"},
-        "response.py": {"vessel", "io", "cli", "units"},
-        "vessel.py": {"response", "io", "cli", "plotting", "units"},
-        "io": {"cli", "plotting", "response"},
+        "params.py": {"systems", "response", "vessel", "io", "plotting", "units"} | upper,
+        "cubic.py": {"params", "systems", "response", "vessel", "io", "plotting", "units"} | upper,
+        "classical.py": {"params", "systems", "response", "vessel", "io", "plotting", "units"} | upper,
+        "systems": {"response", "vessel", "io", "plotting", "units"} | upper,
+        "response.py": {"vessel", "io", "units"} | upper,
+        "vessel.py": {"response", "io", "plotting", "units"} | upper,
+        "io": {"plotting", "response"} | upper,
+        "tuning": {"io", "cli", "units"},
     }
     for name, banned in forbidden.items():
         files = [root / name] if name.endswith(".py") else sorted((root / name).glob("*.py"))
