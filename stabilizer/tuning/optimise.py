@@ -359,22 +359,30 @@ def _refine(problem: _Problem, z, rtol, max_refine):
     return z, status, iterations, refinements, value
 
 
-#: initial solves within this factor of the best are refined (the rest are not competitive)
-_COMPETITIVE = 1.01
+def _refine_in_order(problem: _Problem, runs, rtol, max_refine):
+    """Refine the starts' designs, best lower bound first, until no start can still win.
 
-
-def _candidates(runs, lbz, ubz):
-    """Distinct competitive designs from the initial solves, best first."""
-    span = np.where(ubz > lbz, ubz - lbz, 1.0)
-    ok = [r for r in runs if r["status"] in _CONVERGED + _ACCEPTABLE] or runs
-    ok = sorted(ok, key=lambda r: r["value"])
-    chosen = []
-    for r in ok:
-        if r["value"] > _COMPETITIVE * ok[0]["value"]:
+    A start's initial solve uses 16 band points: a subset of the continuous problem's
+    constraints, i.e. a relaxation, so its value bounds from below (locally, in that
+    start's basin) what refining that design can reach. Designs are refined in increasing order of that bound; the search
+    stops when the next bound is no better than the best refined value (and skips designs
+    that coincide with one already refined).
+    """
+    span = np.where(problem.ubz > problem.lbz, problem.ubz - problem.lbz, 1.0)
+    ordered = sorted(runs, key=lambda r: (r["status"] not in _CONVERGED + _ACCEPTABLE, r["value"]))
+    refined, iterations, best = [], 0, math.inf
+    for run in ordered:
+        if run["value"] >= best * (1 - rtol):
             break
-        if all(np.max(np.abs(r["z"] - c["z"]) / span) > 1e-3 for c in chosen):
-            chosen.append(r)
-    return chosen
+        if any(np.max(np.abs(run["z"] - r["start_z"]) / span) <= 1e-3 for r in refined):
+            continue
+        z, status, it, ref, value = _refine(problem, run["z"], rtol, max_refine)
+        iterations += it
+        refined.append(dict(run, start_z=run["z"], z=z, status=status if ref else run["status"], value=value,
+                            refinements=ref))
+        if status in _CONVERGED + _ACCEPTABLE or not ref:
+            best = min(best, value)
+    return refined, iterations
 
 
 def tune(system: System | str, params: Params, *, objective: str = "minimax", band=(0.8, 1.2),
@@ -456,11 +464,8 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
         # rescale so that the refined objective t is of order one (IPOPT's tolerances are
         # absolute; a bare-pendulum scale can be far off, e.g. without pendulum damping)
         problem.scale = max(min(r["value"] for r in runs), 1e-300)
-        refined = []
-        for run in _candidates(runs, lbz, ubz):
-            z, status, it, ref, value = _refine(problem, run["z"], rtol, max_refine)
-            iterations += it
-            refined.append(dict(run, z=z, status=status if ref else run["status"], value=value, refinements=ref))
+        refined, it = _refine_in_order(problem, runs, rtol, max_refine)
+        iterations += it
         ok = [r for r in refined if r["status"] in _CONVERGED + _ACCEPTABLE]
         best = min(ok or refined, key=lambda r: r["value"])
         z = best["z"]
