@@ -147,16 +147,53 @@ def build_parser() -> argparse.ArgumentParser:
             "mapping supplies them (explicit options override)."
         ),
     )
-    p_curve.add_argument("--system", help="I, II or tmd (default: the vessel's)")
-    for option, (_, help_text) in PARAM_OPTIONS.items():
-        p_curve.add_argument(option, type=_finite, metavar=option[2:].upper(), help=help_text)
-    p_curve.add_argument("--eta", type=_eta_range, required=True, metavar="START:STOP:N",
-                         help="frequency ratios η = ω/ω0: N points from START to STOP")
-    p_curve.add_argument("--vessel", metavar="FILE", help="take ε, μ, α, κ0 (and Q, κ if given) from this vessel file")
-    p_curve.add_argument("--name", help="vessel name in --vessel FILE (needed when it has several rows)")
+    _add_model_options(p_curve)
     p_curve.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_curve.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
     p_curve.set_defaults(func=cmd_curve)
+
+    p_sim = sub.add_parser(
+        "simulate", help="steady-state extremes of the full nonlinear equations (time domain)",
+        description=(
+            "Integrate the full equations (3) or (14), no truncation, to steady state at each η (successive "
+            "stroboscopic samples agree; shooting skips long transients) and report the extremes [φ], [w]. "
+            "--sweep up/down carries the state from one η to the next, so hysteresis and jumps show. A response "
+            "that does not settle is classified from its Poincaré samples (periodic: false)."
+        ),
+    )
+    _add_model_options(p_sim)
+    p_sim.add_argument("--sweep", choices=["rest", "up", "down"], default="rest",
+                       help="start each η from rest (default) or sweep up/down carrying the state")
+    p_sim.add_argument("--max-periods", dest="max_periods", type=_positive_int, default=3000, metavar="N",
+                       help="forcing periods before a response is classified as not settling (default 3000)")
+    p_sim.add_argument("--json", action="store_true", help="print JSON to stdout")
+    p_sim.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
+    p_sim.set_defaults(func=cmd_simulate)
+
+    p_per = sub.add_parser(
+        "periodic", help="exact periodic orbits of the full equations, continued in η, with Floquet stability",
+        description=(
+            "Periodic orbits of the full equations by shooting, continued in η by pseudo-arclength (folds are "
+            "passed), seeded also from up and down sweeps so that every branch they reach is traced. One record "
+            "per orbit at each requested η; R is max |φ|."
+        ),
+    )
+    _add_model_options(p_per)
+    p_per.add_argument("--json", action="store_true", help="print JSON to stdout")
+    p_per.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
+    p_per.set_defaults(func=cmd_periodic)
+
+    p_val = sub.add_parser(
+        "validate", help="how good is the paper's harmonic balance: every model against the exact orbits",
+        description=(
+            "Compare the paper's harmonic balance, the simulation dots, the first-harmonic and a multi-harmonic "
+            "balance of the full equations with the exact periodic orbits; write a plot and a CSV table."
+        ),
+    )
+    _add_model_options(p_val)
+    p_val.add_argument("--out", metavar="DIR", help="output directory (default reports/validate-<system>-Q<Q>)")
+    p_val.add_argument("--json", action="store_true", help="print JSON to stdout")
+    p_val.set_defaults(func=cmd_validate)
 
     p_tune = sub.add_parser(
         "tune", help="tune the absorber (Q, κ, α) by CasADi/IPOPT, certified over the band",
@@ -192,6 +229,17 @@ def build_parser() -> argparse.ArgumentParser:
     p_tune.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_tune.set_defaults(func=cmd_tune)
     return parser
+
+
+def _add_model_options(parser) -> None:
+    """The system, the six parameters (or a vessel file) and the frequencies."""
+    parser.add_argument("--system", help="I, II or tmd (default: the vessel's)")
+    for option, (_, help_text) in PARAM_OPTIONS.items():
+        parser.add_argument(option, type=_finite, metavar=option[2:].upper(), help=help_text)
+    parser.add_argument("--eta", type=_eta_range, required=True, metavar="START:STOP:N",
+                        help="frequency ratios η = ω/ω0: N points from START to STOP")
+    parser.add_argument("--vessel", metavar="FILE", help="take ε, μ, α, κ0 (and Q, κ if given) from this vessel file")
+    parser.add_argument("--name", help="vessel name in --vessel FILE (needed when it has several rows)")
 
 
 # -- subcommands ---------------------------------------------------------------------------
@@ -239,7 +287,7 @@ def _format_mapping(m) -> str:
     return "\n".join(lines)
 
 
-def _curve_inputs(args):
+def _curve_inputs(args, command="curve"):
     """Resolve the system, Params and (optional) vessel mapping from the options."""
     from .params import ParameterError, Params
     from .systems import get_system
@@ -253,34 +301,34 @@ def _curve_inputs(args):
             chosen = [v for v in vessels if v.name == args.name]
             if not chosen:
                 names = ", ".join(repr(v.name) for v in vessels)
-                raise UsageError(f"stabilizer curve: error: option --name: no vessel {args.name!r} in "
+                raise UsageError(f"stabilizer {command}: error: option --name: no vessel {args.name!r} in "
                                  f"{args.vessel}; valid names are {names}")
         elif len(vessels) > 1:
             names = ", ".join(repr(v.name) for v in vessels)
-            raise UsageError(f"stabilizer curve: error: option --name is required: {args.vessel} has "
+            raise UsageError(f"stabilizer {command}: error: option --name is required: {args.vessel} has "
                              f"{len(vessels)} vessels ({names})")
         else:
             chosen = vessels
         mapping = map_vessel(chosen[0])
     elif args.name is not None:
-        raise UsageError("stabilizer curve: error: option --name needs --vessel FILE")
+        raise UsageError(f"stabilizer {command}: error: option --name needs --vessel FILE")
 
     system_name = args.system if args.system is not None else (mapping.system if mapping else None)
     if system_name is None:
-        raise UsageError("stabilizer curve: error: option --system is required (I, II or tmd) "
+        raise UsageError(f"stabilizer {command}: error: option --system is required (I, II or tmd) "
                          "unless --vessel gives it")
     try:
         system = get_system(system_name)
     except ValueError as exc:
-        raise UsageError(f"stabilizer curve: error: option --system: {exc}") from None
+        raise UsageError(f"stabilizer {command}: error: option --system: {exc}") from None
 
     if mapping is not None and given["kappa"] is None and mapping.vessel.absorber_damping_ratio is None:
-        raise UsageError(f"stabilizer curve: error: option --kappa is required: {args.vessel} gives no "
+        raise UsageError(f"stabilizer {command}: error: option --kappa is required: {args.vessel} gives no "
                          "absorber_damping_ratio for this vessel")
     if mapping is None:
         missing = [option for option, (field, _) in PARAM_OPTIONS.items() if given[field] is None]
         if missing:
-            raise UsageError(f"stabilizer curve: error: missing option(s) {', '.join(missing)} "
+            raise UsageError(f"stabilizer {command}: error: missing option(s) {', '.join(missing)} "
                              "(or give --vessel FILE)")
     try:
         if mapping is None:
@@ -291,7 +339,7 @@ def _curve_inputs(args):
     except ParameterError as exc:
         option = next(o for o, (f, _) in PARAM_OPTIONS.items() if f == exc.name)
         source = "" if given.get(exc.name) is not None or mapping is None else f" (from {args.vessel})"
-        raise UsageError(f"stabilizer curve: error: option {option}{source}: {exc}") from None
+        raise UsageError(f"stabilizer {command}: error: option {option}{source}: {exc}") from None
     return system, params, mapping
 
 
@@ -361,6 +409,148 @@ def _format_curve(response, records, mapping) -> str:
                 row.append(fmt(rec["offset_m"]))
         lines.append("".join(row))
     return "\n".join(lines)
+
+
+def _nonlinear_inputs(args, command, min_points=1):
+    import numpy as np
+
+    system, params, mapping = _curve_inputs(args, command)
+    start, stop, n = args.eta
+    if min(start, stop) <= 0.0:
+        raise UsageError(f"stabilizer {command}: error: option --eta: invalid value '{start:g}:{stop:g}:{n}': "
+                         "the full equations are simulated at η > 0")
+    if n < min_points or (min_points > 1 and start == stop):
+        raise UsageError(f"stabilizer {command}: error: option --eta: invalid value '{start:g}:{stop:g}:{n}': "
+                         f"need at least {min_points} distinct frequencies")
+    if getattr(args, "csv", None) is not None:
+        _check_writable(args.csv, "--csv", command)
+    return system, params, mapping, np.linspace(start, stop, n)
+
+
+def cmd_simulate(args) -> int:
+    from .nonlinear import simulate
+
+    system, params, mapping, eta = _nonlinear_inputs(args, "simulate")
+    _progress(f"simulating {eta.size} frequencies ({args.sweep})", "simulate")
+    result = simulate(system, params, eta, sweep=args.sweep, max_periods=args.max_periods)
+    records = result.solutions()
+    if args.csv is not None:
+        _write_csv_atomic(args.csv, records)
+    if args.json:
+        _print_json(_clean(result.to_dict()))
+        return 0
+    head = [f"System {system.name}: full equations, steady state ({args.sweep}); {result.message}",
+            "  " + "  ".join(f"{k} = {v:g}" for k, v in params.as_dict().items()), ""]
+    cols = ["eta", "phi_max", "phi_min", "w_max", "w_min", "w_mean", "periodic", "periods"]
+    lines = head + [_table(records, cols)]
+    print("\n".join(lines))
+    return 0
+
+
+def cmd_periodic(args) -> int:
+    from .nonlinear.periodic import periodic_orbits
+
+    system, params, mapping, eta = _nonlinear_inputs(args, "periodic", min_points=2)
+    _progress(f"continuing periodic orbits over {eta.size} frequencies", "periodic")
+    try:
+        result = periodic_orbits(system, params, eta)
+    except RuntimeError as exc:
+        print(f"stabilizer periodic: {exc}", file=sys.stderr)
+        return 1
+    records = result.solutions()
+    if args.csv is not None:
+        _write_csv_atomic(args.csv, records)
+    if args.json:
+        _print_json(_clean(result.to_dict()))
+        return 0
+    cols = ["eta", "branch", "R", "w_max", "w_min", "w_mean", "stable", "floquet_max"]
+    lines = [f"System {system.name}: periodic orbits of the full equations; {result.message}",
+             "  " + "  ".join(f"{k} = {v:g}" for k, v in params.as_dict().items()), "",
+             _table(records, cols)]
+    print("\n".join(lines))
+    return 0
+
+
+def cmd_validate(args) -> int:
+    from .nonlinear.compare import compare
+
+    system, params, mapping, eta = _nonlinear_inputs(args, "validate", min_points=2)
+    out = args.out or os.path.join("reports", f"validate-{system.name}-Q{params.Q:g}")
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise UsageError(f"stabilizer validate: error: option --out: {out!r} exists and is not a directory")
+    parent = os.path.dirname(os.path.abspath(out))
+    if not os.path.isdir(parent):
+        raise UsageError(f"stabilizer validate: error: option --out: directory {parent!r} does not exist")
+    try:
+        comparison = compare(system, params, eta, progress=lambda m: _progress(m, "validate"))
+    except RuntimeError as exc:
+        print(f"stabilizer validate: {exc}", file=sys.stderr)
+        return 1
+    files = _write_comparison(comparison, out)
+    summary = comparison.summary()
+    if args.json:
+        _print_json(_clean({"system": system.name, "params": params.as_dict(), "summary": summary,
+                            "files": files}))
+        return 0
+    lines = [f"System {system.name}: how far each model is from the exact periodic orbits "
+             f"({comparison.eta.size} frequencies with one stable orbit)",
+             "  " + "  ".join(f"{k} = {v:g}" for k, v in params.as_dict().items()), "",
+             f"  {'model':<15}{'peak [φ]':>12}{'at η':>9}{'max |err [φ]|':>16}{'max |err [w]|':>16}"]
+    for row in summary:
+        lines.append(f"  {row['model']:<15}{row['peak_R']:>12.6g}{row['peak_eta']:>9.4g}"
+                     f"{row['max_error_R']:>16.3g}{row['max_error_w']:>16.3g}")
+    lines += ["", "  wrote " + ", ".join(files)]
+    print("\n".join(lines))
+    return 0
+
+
+def _table(records, cols) -> str:
+    """A fixed-width text table of records (floats to 6 significant digits)."""
+    def cell(v):
+        return f" {v:>12.6g}" if isinstance(v, float) else f" {str(v):>12}"
+
+    lines = ["".join(f" {c:>12}" for c in cols)]
+    lines += ["".join(cell(r[c]) for c in cols) for r in records]
+    return "\n".join(lines)
+
+
+def _write_comparison(comparison, out) -> list[str]:
+    """The comparison table (CSV), summary (CSV) and plot (SVG, PNG), each written atomically."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    os.makedirs(out, exist_ok=True)
+    files = []
+    for name, frame in (("comparison.csv", comparison.to_frame()),
+                        ("summary.csv", __import__("pandas").DataFrame(comparison.summary()))):
+        path = os.path.join(out, name)
+        _atomic(path, lambda tmp, f=frame: f.to_csv(tmp, index=False))
+        files.append(path)
+    axes = comparison.plot()
+    fig = axes[0].figure
+    fig.tight_layout()
+    for ext in ("svg", "png"):
+        path = os.path.join(out, f"comparison.{ext}")
+        _atomic(path, lambda tmp, e=ext: fig.savefig(tmp, format=e, dpi=110))
+        files.append(path)
+    plt.close(fig)
+    return files
+
+
+def _atomic(path, write) -> None:
+    """Call write(temporary path), then rename it onto ``path``: no partial output."""
+    directory = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".stabilizer-", dir=directory)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
 
 
 def cmd_tune(args) -> int:
@@ -484,9 +674,10 @@ def _tune_vessels(args, objective, band):
     return _tuning_exit(results)
 
 
-def _progress(message: str) -> None:
+def _progress(message: str, command: str = "tune") -> None:
+    """Progress of long work, on stderr when it is a terminal (logs and pipes stay clean)."""
     if sys.stderr.isatty():
-        print(f"stabilizer tune: {message}", file=sys.stderr)
+        print(f"stabilizer {command}: {message}", file=sys.stderr)
 
 
 def _tuning_exit(results) -> int:
@@ -558,34 +749,30 @@ def _print_json(obj) -> None:
     sys.stdout.write("\n")
 
 
-def _check_writable(path: str, option: str) -> None:
+def _check_writable(path: str, option: str, command: str = "curve") -> None:
     directory = os.path.dirname(os.path.abspath(path))
     if os.path.isdir(path):
-        raise UsageError(f"stabilizer curve: error: option {option}: {path!r} is a directory; give a file name")
+        raise UsageError(f"stabilizer {command}: error: option {option}: {path!r} is a directory; give a file name")
     if not os.path.isdir(directory):
-        raise UsageError(f"stabilizer curve: error: option {option}: directory {directory!r} does not exist")
+        raise UsageError(f"stabilizer {command}: error: option {option}: directory {directory!r} does not exist")
     if not os.access(directory, os.W_OK):
-        raise UsageError(f"stabilizer curve: error: option {option}: directory {directory!r} is not writable")
+        raise UsageError(f"stabilizer {command}: error: option {option}: directory {directory!r} is not writable")
 
 
 def _write_csv_atomic(path: str, records: list[dict]) -> None:
     """Write records as CSV via a temporary file and a rename: no partial output."""
     import csv
 
-    directory = os.path.dirname(os.path.abspath(path))
     fields = list(records[0]) if records else ["eta", "branch", "R", "r", "w0", "stable"]
-    fd, tmp = tempfile.mkstemp(prefix=".stabilizer-", suffix=".csv", dir=directory)
-    try:
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as handle:
+
+    def write(tmp):
+        with open(tmp, "w", newline="", encoding="utf-8") as handle:
             writer = csv.DictWriter(handle, fieldnames=fields)
             writer.writeheader()
             for rec in records:
                 writer.writerow({k: ("" if v is None else v) for k, v in rec.items()})
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+
+    _atomic(path, write)
 
 
 # -- entry point ---------------------------------------------------------------------------

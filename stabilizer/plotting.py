@@ -95,3 +95,88 @@ def plot_tuning(result, ax=None, eta=None, condition: int = 0):
     ax.plot([result.certified_peak_eta], [result.certified_peak_R], "kx", label="certified peak")
     ax.legend()
     return ax
+
+
+def plot_simulation(result, ax=None):
+    """Steady-state extremes [φ] and [w] of a :class:`~stabilizer.nonlinear.SimulationResult`:
+    dots, hollow where the response is not periodic."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, axes = plt.subplots(2, 1, sharex=True, figsize=(6, 4.8))
+    else:
+        axes = np.atleast_1d(ax).tolist()
+    periodic = result.periodic
+    for axis, (hi, lo, label) in zip(axes, ((result.phi_max, result.phi_min, "[φ] [rad]"),
+                                           (result.w_max, result.w_min, "[w] [-] (units of l)"))):
+        for values in (hi, lo):
+            axis.plot(result.eta[periodic], values[periodic], ".", color="C0", ms=3)
+            if (~periodic).any():
+                axis.plot(result.eta[~periodic], values[~periodic], "o", mfc="none", color="C3", ms=3)
+        axis.set_ylabel(label)
+        axis.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("η = ω/ω0 [-]")
+    axes[0].set_title(f"System {result.system.name}, simulation ({result.sweep})", fontsize=9)
+    return axes
+
+
+def plot_periodic(result, ax=None):
+    """max |φ| and the extremes of w of the periodic orbits; unstable ones dashed."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, axes = plt.subplots(2, 1, sharex=True, figsize=(6, 4.8))
+    else:
+        axes = np.atleast_1d(ax).tolist()
+    for b in np.unique(result.branch):
+        sel = result.branch == b
+        order = np.argsort(result.eta[sel])
+        for stable, style in ((True, "-"), (False, "--")):
+            mask = (result.stable[sel] == stable)[order]
+            for values, axis in ((result.R, axes[0]), (result.w_max, axes[1]), (result.w_min, axes[1])):
+                x = np.where(mask, result.eta[sel][order], np.nan)
+                axis.plot(x, np.where(mask, values[sel][order], np.nan), style, color=f"C{b % 10}")
+    axes[0].set_ylabel("R = max|φ| [rad]")
+    axes[1].set_ylabel("[w] [-] (units of l)")
+    axes[-1].set_xlabel("η = ω/ω0 [-]")
+    for axis in axes:
+        axis.grid(True, alpha=0.3)
+    return axes
+
+
+def plot_comparison(comparison, axes=None):
+    """R(η) and [w](η) by every model against the exact periodic orbits, and the errors."""
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        _, axes = plt.subplots(3, 1, sharex=True, figsize=(6.4, 7.5))
+    c = comparison
+    low, high = c.harmonics
+    style = {
+        "paper": ("-", "C1", "paper's harmonic balance"),
+        "improved": ("-.", "C2", f"{low}-harmonic balance, full equations"),
+        "multiharmonic": (":", "C4", f"{high}-harmonic balance"),
+        "simulation": (".", "k", "simulation (dots)"),
+    }
+    axes[0].plot(c.eta, c.exact["R"], "-", color="C0", lw=2.5, alpha=0.5, label="exact periodic orbit")
+    axes[1].plot(c.eta, c.exact["w_max"], "-", color="C0", lw=2.5, alpha=0.5)
+    axes[1].plot(c.eta, c.exact["w_min"], "-", color="C0", lw=2.5, alpha=0.5)
+    for m, v in c.values.items():
+        ls, col, label = style[m]
+        kw = dict(ms=3) if ls == "." else {}
+        axes[0].plot(c.eta, v["R"], ls, color=col, label=label, **kw)
+        axes[1].plot(c.eta, v["w_max"], ls, color=col, **kw)
+        axes[1].plot(c.eta, v["w_min"], ls, color=col, **kw)
+        err = np.abs(c.errors[m]["R"])
+        axes[2].semilogy(c.eta, np.where(err > 0, err, np.nan), ls, color=col, **kw)
+    axes[0].set_ylabel("[φ] = max|φ| [rad]")
+    axes[1].set_ylabel("[w] [-] (units of l)")
+    axes[2].set_ylabel("|error in [φ]| [rad]")
+    axes[2].set_xlabel("η = ω/ω0 [-]")
+    p = c.params
+    axes[0].set_title(f"System {c.system.name}: ε = {p.eps:g}, μ = {p.mu:g}, α = {p.alpha:g}, κ0 = {p.kappa0:g}, "
+                      f"κ = {p.kappa:g}, Q = {p.Q:g}", fontsize=9)
+    axes[0].legend(fontsize=7)
+    for axis in axes:
+        axis.grid(True, alpha=0.3, which="both")
+    return axes

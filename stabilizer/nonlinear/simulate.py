@@ -135,11 +135,14 @@ def _extreme(v, dv, av, h, sign):
         rows = np.arange(B)
         vals = sign * _hermite5(v[rows, i0][:, None], dv[rows, i0][:, None], av[rows, i0][:, None],
                                 v[rows, i1][:, None], dv[rows, i1][:, None], av[rows, i1][:, None], h[:, None], s)
-        j = np.clip(np.argmax(vals, axis=1), 1, s.shape[1] - 2)
+        top = np.argmax(vals, axis=1)
+        interior = (top > 0) & (top < s.shape[1] - 1)
+        j = np.clip(top, 1, s.shape[1] - 2)
         a, b, c = vals[rows, j - 1], vals[rows, j], vals[rows, j + 1]
         curv = 2 * b - a - c
-        # the vertex of the parabola through the three best fine-grid points
-        vertex = np.where(curv > 0, b + (c - a) ** 2 / (8 * np.where(curv > 0, curv, 1.0)), b)
+        # an interior fine-grid maximum: the vertex of the parabola through it and its neighbours
+        use = interior & (curv > 0)
+        vertex = np.where(use, b + (c - a) ** 2 / (8 * np.where(use, curv, 1.0)), b)
         best = np.maximum(best, np.maximum(np.max(vals, axis=1), vertex))
     return sign * best
 
@@ -169,25 +172,40 @@ def _accelerations_at(pm, y, p, eta):
 
 
 # ---------------------------------------------------------------------------------------
-def _newton(pm, y, p, eta, tol, max_iter=10):
-    """Shooting: solve P(y) = y for a batch; returns (y*, converged, Floquet multipliers)."""
+def _newton(pm, y, p, eta, tol, max_iter=10, max_step=0.5):
+    """Shooting: solve P(y) = y for a batch; returns (y*, converged, Floquet multipliers).
+
+    Steps are damped to at most ``max_step`` (∞-norm, state units); a member whose
+    iteration leaves the finite numbers is marked failed and left where it was.
+    """
+    start = y.copy()
     y = y.copy()
     b = y.shape[1]
     done = np.zeros(b, bool)
+    failed = np.zeros(b, bool)
     eye = np.eye(4)
     mult = np.full((b, 4), np.nan, complex)
     for _ in range(max_iter):
         yT, J = pm.run_flow(y, p, eta)
-        G = yT - y
-        done = np.max(np.abs(G), axis=0) < 0.1 * tol
+        finite = np.all(np.isfinite(yT), axis=0) & np.all(np.isfinite(J), axis=(1, 2)) & ~failed
+        failed |= ~finite
+        G = np.where(finite[None, :], yT - y, 0.0)
+        done = finite & (np.max(np.abs(G), axis=0) < 0.1 * tol)
         M = J[:, :, :4]
-        mult = np.linalg.eigvals(M)
-        if done.all():
+        if finite.any():
+            mult[finite] = np.linalg.eigvals(M[finite])
+        live = finite & ~done
+        if not live.any():
             break
-        step = np.linalg.solve(M - eye, -G.T[:, :, None])[:, :, 0].T
-        step = np.where(np.isfinite(step), step, 0.0)
-        y = np.where(done[None, :], y, y + step)
-    return y, done & np.all(np.isfinite(y), axis=0), mult
+        step = np.zeros_like(y)
+        step[:, live] = np.linalg.solve(M[live] - eye, -G[:, live].T[:, :, None])[:, :, 0].T
+        size = np.max(np.abs(step), axis=0)
+        step *= np.where(size > max_step, max_step / np.maximum(size, 1e-300), 1.0)[None, :]
+        bad = ~np.all(np.isfinite(step), axis=0)
+        failed |= bad
+        y = np.where((live & ~bad)[None, :], y + step, y)
+    y = np.where(failed[None, :], start, y)
+    return y, done & ~failed, mult
 
 
 def _advance_many(pm, y, p, eta, periods):
