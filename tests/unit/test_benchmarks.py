@@ -24,3 +24,15 @@ def test_tuning_benchmark_runs_and_ours_is_certified_no_worse(capsys):
     assert figures["status"] == "optimal"
     assert figures["certified_ours"] <= figures["certified_baseline"] * (1 + 1e-9)
     assert "baseline / ours time" in capsys.readouterr().out
+
+
+def test_simulation_benchmark_runs(capsys):
+    figures = load("bench_simulation").main(subset=1)
+    for name in ("I", "II"):
+        assert figures[name]["err_ours"] < 1e-4 and figures[name]["err_up"] < 1e-4
+    assert "ratio baseline / ours" in capsys.readouterr().out
+
+
+def test_periodic_benchmark_runs(capsys):
+    figures = load("bench_periodic").main(n=40)
+    assert all(f["same"] and f["orbits"] == 40 for f in figures.values())

@@ -17,7 +17,8 @@ def imported_after(code: str) -> set[str]:
 
 
 @pytest.mark.parametrize("module", ["stabilizer.params", "stabilizer.systems", "stabilizer.cubic",
-                                    "stabilizer.response", "stabilizer.vessel", "stabilizer.tuning"])
+                                    "stabilizer.response", "stabilizer.vessel", "stabilizer.tuning",
+                                    "stabilizer.nonlinear"])
 def test_physics_imports_no_io_libraries(module):
     loaded = imported_after(f"import {module}")
     assert not loaded & {"pandas", "matplotlib", "pint"}, loaded & set(HEAVY)
@@ -43,7 +44,8 @@ def test_lower_layers_never_import_upper_ones():
         "response.py": {"vessel", "io", "units"} | upper,
         "vessel.py": {"response", "io", "plotting", "units"} | upper,
         "io": {"plotting", "response"} | upper,
-        "tuning": {"io", "cli", "units"},
+        "tuning": {"io", "cli", "units", "nonlinear"},
+        "nonlinear": {"io", "cli", "units", "tuning", "vessel"},
     }
     for name, banned in forbidden.items():
         files = [root / name] if name.endswith(".py") else sorted((root / name).glob("*.py"))
