@@ -195,6 +195,44 @@ def build_parser() -> argparse.ArgumentParser:
     p_val.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_val.set_defaults(func=cmd_validate)
 
+    p_design = sub.add_parser(
+        "design", help="the main job: map, tune and check every row and write an HTML/PDF/JSON design report",
+        description=(
+            "Map every vessel row (paper Section 3), tune its absorber (certified), check the design (detuning, "
+            "a (Q, κ) map, the exact response of the full equations) and write reports/NAME.html (self-contained), "
+            "reports/NAME.pdf and reports/NAME.json (every number). Several rows of one system also get one "
+            "robust absorber for all of them. Exit status 1 when a step failed (the report shows it)."
+        ),
+    )
+    p_design.add_argument("file", metavar="VESSEL_FILE", help="vessel CSV file")
+    p_design.add_argument("--out", metavar="PATH", help="output path without extension (default reports/<file name>)")
+    p_design.add_argument("--objective", default="minimax", choices=["minimax", "mean", "harmonic", "h2"],
+                          help="what the tuning minimises (default minimax)")
+    p_design.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
+                          help="frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η")
+    p_design.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
+                          help="the variables to tune (default Q,kappa)")
+    p_design.add_argument("--robust", dest="robust", action="store_true", default=None,
+                          help="also one absorber for all rows (default when all rows share a system)")
+    p_design.add_argument("--no-robust", dest="robust", action="store_false", help="no robust design")
+    p_design.add_argument("--no-nonlinear", dest="nonlinear", action="store_false",
+                          help="skip the exact response of the full equations")
+    p_design.add_argument("--no-pdf", dest="pdf", action="store_false", help="write HTML and JSON only")
+    p_design.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p_design.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
+    p_design.set_defaults(func=cmd_design)
+
+    p_paper = sub.add_parser(
+        "paper", help="recompute the paper's Figures 3-12 into one HTML page with a note per figure",
+        description="Regenerate the paper's Figures 3-12 with the parameters of their captions, plus the exact "
+                    "and simulated results where the paper had dots; write PATH.html and PATH.json.",
+    )
+    p_paper.add_argument("--out", metavar="PATH", default=os.path.join("reports", "paper"),
+                         help="output path without extension (default reports/paper)")
+    p_paper.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p_paper.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
+    p_paper.set_defaults(func=cmd_paper)
+
     p_tune = sub.add_parser(
         "tune", help="tune the absorber (Q, κ, α) by CasADi/IPOPT, certified over the band",
         description=(
@@ -554,6 +592,105 @@ def _atomic(path, write) -> None:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def _output_stem(out, default, command) -> str:
+    stem = out if out is not None else default
+    stem = stem[:-5] if stem.endswith(".html") else stem
+    parent = os.path.dirname(os.path.abspath(stem))
+    if os.path.isdir(stem):
+        raise UsageError(f"stabilizer {command}: error: option --out: {stem!r} is a directory; give a path "
+                         "without extension, e.g. reports/ship")
+    if not os.path.isdir(parent):
+        if out is None and os.path.basename(parent) == "reports":
+            os.makedirs(parent, exist_ok=True)  # the default place is created on first use
+        else:
+            raise UsageError(f"stabilizer {command}: error: option --out: directory {parent!r} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise UsageError(f"stabilizer {command}: error: option --out: directory {parent!r} is not writable")
+    return stem
+
+
+def _say(command, quiet):
+    import time
+
+    start = time.perf_counter()
+
+    def say(message):
+        if not quiet:
+            print(f"stabilizer {command}: {message} ({time.perf_counter() - start:.1f} s)", file=sys.stderr)
+
+    return say
+
+
+def cmd_design(args) -> int:
+    band = args.band
+    if args.objective != "harmonic" and band[0] == band[1]:
+        raise UsageError(f"stabilizer design: error: option --band: invalid value '{band[0]:g}': the "
+                         f"{args.objective} objective needs a band A:B with A < B")
+    if args.objective == "harmonic" and band[0] != band[1]:
+        raise UsageError("stabilizer design: error: option --band: the harmonic objective takes one frequency, "
+                         f"e.g. --band {0.5 * (band[0] + band[1]):g}")
+    name = os.path.splitext(os.path.basename(args.file))[0]
+    stem = _output_stem(args.out, os.path.join("reports", name), "design")
+    _load_vessels(args.file)  # bad input: exit 2 before any work
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from .report.design import build_design
+    from .report.render import write_report
+
+    say = _say("design", args.quiet)
+    command = "stabilizer " + " ".join(sys.argv[1:]) if sys.argv and sys.argv[0].endswith("stabilizer") else \
+        "stabilizer design " + args.file
+    report = build_design(args.file, objective=args.objective, band=band, vary=args.vary, robust=args.robust,
+                          nonlinear=args.nonlinear, command=command, progress=say)
+    say("writing the report")
+    files = write_report(report, stem, pdf=args.pdf)
+    summary = {"files": files, "failures": report.failures,
+               "vessels": [{"name": r.name, "status": r.result.status if r.result else "failed",
+                            "roll_deg": r.physical["roll_deg"] if r.physical else None,
+                            "reduction_bare": r.physical["reduction_bare"] if r.physical else None}
+                           for r in report.rows]}
+    if args.json:
+        _print_json(_clean(summary))
+    else:
+        for r in report.rows:
+            if r.physical:
+                d = r.physical
+                print(f"{r.name}: {r.result.status}; T_a = {d['T_a']:.4g} s, b = {d['damping']:.4g} kN·s/m, "
+                      f"KG_B = {d['KG_B']:.4g} m; roll {d['roll_deg']:.4g}° (bare {d['bare_roll_deg']:.4g}°, "
+                      f"−{d['reduction_bare']:.1f} %)")
+        print("wrote " + ", ".join(files))
+    for failure in report.failures:
+        print(f"stabilizer design: {failure}", file=sys.stderr)
+    say("done")
+    return 1 if report.failures else 0
+
+
+def cmd_paper(args) -> int:
+    stem = _output_stem(args.out, os.path.join("reports", "paper"), "paper")
+    import datetime as dt
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from . import __version__
+    from .report.paper import build_paper
+    from .report.render import write_paper
+
+    say = _say("paper", args.quiet)
+    figures = build_paper(progress=say)
+    say("writing the page")
+    files = write_paper(figures, stem, __version__, dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"))
+    if args.json:
+        _print_json({"files": files, "figures": [{"number": f.number, "note": f.note} for f in figures]})
+    else:
+        for f in figures:
+            print(f"Figure {f.number}: {f.note}")
+        print("wrote " + ", ".join(files))
+    say("done")
+    return 0
 
 
 def cmd_tune(args) -> int:

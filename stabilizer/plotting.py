@@ -180,3 +180,145 @@ def plot_comparison(comparison, axes=None):
     for axis in axes:
         axis.grid(True, alpha=0.3, which="both")
     return axes
+
+
+# ---------------------------------------------------------------------------------------
+# report figures
+# ---------------------------------------------------------------------------------------
+def figure_to_svg(fig) -> str:
+    """A figure as an inline SVG element (text kept as text: ``svg.fonttype: none``)."""
+    import io
+
+    import matplotlib
+    import matplotlib.pyplot as plt
+
+    buffer = io.StringIO()
+    with matplotlib.rc_context({"svg.fonttype": "none", "font.family": "DejaVu Sans"}):
+        fig.savefig(buffer, format="svg", bbox_inches="tight")
+    plt.close(fig)
+    text = buffer.getvalue()
+    return text[text.index("<svg"):]
+
+
+def plot_design_curves(row):
+    """Roll, stroke (and offset for System II) against η for the bare vessel, the reference
+    and tuned absorbers, ±5 % detuning and the exact response of the full equations."""
+    import matplotlib.pyplot as plt
+
+    system = row.mapping.system
+    GM, H = row.mapping.GM, row.mapping.vessel.wave_height
+    panels = 3 if system == "II" else 2
+    fig, axes = plt.subplots(panels, 1, sharex=True, figsize=(7.0, 2.5 * panels + 0.6))
+    styles = {"bare": dict(color="0.45", lw=1.2, label="bare vessel"),
+              "reference": dict(color="C2", lw=1.0, ls=":", label="reference absorber"),
+              "Q -5 %": dict(color="C1", lw=0.9, alpha=0.8, label="tuned, Q −5 %"),
+              "Q +5 %": dict(color="C3", lw=0.9, alpha=0.8, label="tuned, Q +5 %"),
+              "tuned": dict(color="C0", lw=2.0, label="tuned absorber")}
+    scale = {"R": np.degrees(1.0), "r": GM, "w0": GM}
+    for name, style in styles.items():
+        resp = row.curves.get(name)
+        if resp is None:
+            continue
+        for axis, q in zip(axes, ("R", "r", "w0")):
+            if name == "bare" and q != "R":
+                continue
+            values = getattr(resp, q) * scale[q]
+            first = True
+            for k in range(values.shape[1]):
+                v = values[:, k]
+                for stable, ls in ((True, style.get("ls", "-")), (False, "--")):
+                    mask = ~np.isnan(v) & (resp.stable[:, k] == stable)
+                    for x, y in _segments(resp.eta, v, mask):
+                        kw = dict(style, ls=ls)
+                        if not first:
+                            kw.pop("label", None)
+                        axis.plot(x, y, **kw)
+                        first = False
+    if row.nonlinear is not None:
+        nl = row.nonlinear
+        for axis, (values, label) in zip(axes[:2], ((nl.R * scale["R"], "full equations (exact periodic)"),
+                                                    (0.5 * (nl.w_max - nl.w_min) * GM, None))):
+            axis.plot(nl.eta[nl.stable], values[nl.stable], "o", ms=3, color="k", label=label)
+            if (~nl.stable).any():
+                axis.plot(nl.eta[~nl.stable], values[~nl.stable], "o", ms=3, mfc="none", color="k",
+                          label="full equations, unstable" if label else None)
+    a, b = row.result.band if row.result is not None else (np.nan, np.nan)
+    for axis in axes:
+        if a < b:
+            axis.axvspan(a, b, color="0.92", zorder=0)
+        axis.grid(True, alpha=0.3)
+    per = " per m wave height" if system != "II" else f" (H = {H:g} m)"
+    axes[0].set_ylabel(f"roll amplitude [deg]{per if H == 1 or system == 'II' else ''}")
+    axes[1].set_ylabel("absorber stroke [m]")
+    if panels == 3:
+        axes[2].set_ylabel("absorber offset w0·GM [m]")
+    axes[-1].set_xlabel("η = ω/ω0 [-] (shaded: tuning band)")
+    axes[0].legend(fontsize=8, ncol=2)
+    axes[0].set_title(f"{row.name}: response curves (harmonic balance; wave height {H:g} m)", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def plot_qk_map(row):
+    """Peak roll over the band on a (Q, κ) map around the optimum."""
+    import matplotlib.pyplot as plt
+
+    m = row.qk_map
+    Q, k, peak = np.array(m["Q"]), np.array(m["kappa"]), np.degrees(np.array(m["peak_R"]))
+    fig, ax = plt.subplots(figsize=(6.2, 4.4))
+    levels = np.linspace(peak.min(), np.percentile(peak, 95), 16)
+    cs = ax.contourf(Q, k, peak, levels=levels, cmap="viridis", extend="max")
+    ax.contour(Q, k, peak, levels=levels[::3], colors="w", linewidths=0.5)
+    ax.set_yscale("log")
+    from matplotlib.ticker import FormatStrFormatter
+
+    ax.yaxis.set_major_formatter(FormatStrFormatter("%.3g"))
+    ax.yaxis.set_minor_formatter(FormatStrFormatter("%.3g"))
+    bar = fig.colorbar(cs, ax=ax)
+    bar.set_label("peak roll over the band [deg]")
+    r = row.result
+    ax.plot([r.Q], [r.kappa], "r*", ms=12, label=f"optimum: Q = {r.Q:.4g}, κ = {r.kappa:.4g}")
+    ax.set_xlabel("absorber frequency ratio Q [-]")
+    ax.set_ylabel("absorber damping κ [-] (log scale)")
+    ax.legend(fontsize=8, loc="upper right")
+    ax.set_title(f"{row.name}: peak roll around the optimum ({m['grid_points']}-point band grid)", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def plot_paper_figure(figure):
+    """One of the paper's Figures 3–12 as recomputed by :mod:`stabilizer.report.paper`."""
+    import matplotlib.pyplot as plt
+
+    symbol = {"alpha": "α", "kappa": "κ", "Q": "Q"}[figure.varied]
+    if figure.comparisons:
+        fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7.0, 5.6))
+        for i, (value, c) in enumerate(zip(figure.values, figure.comparisons)):
+            col = f"C{i}"
+            axes[0].plot(c.eta, c.values["paper"]["R"], "-", color=col, label=f"{symbol} = {value:g}: harmonic balance")
+            axes[0].plot(c.eta, c.exact["R"], "-", color=col, lw=0.8, alpha=0.6,
+                         label=f"{symbol} = {value:g}: exact periodic orbit")
+            sim = c.values["simulation"]
+            axes[0].plot(c.eta[::4], sim["R"][::4], ".", color="k", ms=3,
+                         label="simulation of the full equations" if i == 0 else None)
+            for key in ("w_max", "w_min"):
+                axes[1].plot(c.eta, c.values["paper"][key], "-", color=col)
+                axes[1].plot(c.eta, c.exact[key], "-", color=col, lw=0.8, alpha=0.6)
+                axes[1].plot(c.eta[::4], sim[key][::4], ".", color="k", ms=3)
+        axes[0].set_ylabel("[φ] = max|φ| [rad]")
+        axes[1].set_ylabel("[w] extremes [-] (units of l)")
+    else:
+        quantities = ["R", "r"] + (["w0"] if figure.system == "II" else [])
+        fig, axes = plt.subplots(len(quantities), 1, sharex=True, figsize=(7.0, 2.3 * len(quantities) + 0.5))
+        for i, (value, resp) in enumerate(zip(figure.values, figure.curves)):
+            plot_response(resp, ax=axes, quantities=quantities, label=f"{symbol} = {value:g}")
+        labels = {"R": "R [rad]", "r": "r [-] (units of l)", "w0": "w0 [-] (units of l)"}
+        for axis, q in zip(axes, quantities):
+            axis.set_ylabel(labels[q])
+    for axis in axes:
+        axis.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("η = ω/ω0 [-]")
+    axes[0].legend(fontsize=7)
+    axes[0].set_title(f"Figure {figure.number} (recomputed), System {figure.system}", fontsize=10)
+    fig.tight_layout()
+    return fig

@@ -164,12 +164,17 @@ def refined_peaks(system: System, params: Params, band, n: int = 2001, xtol: flo
     for index, values in ((0, R), (1, r)):
         best_eta, best = grid[int(np.argmax(values))], float(np.max(values))
         maxima = []
-        interior = np.flatnonzero((values[1:-1] >= values[:-2]) & (values[1:-1] >= values[2:])) + 1
-        for i in interior:
-            res = minimize_scalar(lambda e: -curves(e)[index][0], bounds=(grid[i - 1], grid[i + 1]),
-                                  method="bounded", options={"xatol": xtol})
+        candidates = list(np.flatnonzero((values[1:-1] >= values[:-2]) & (values[1:-1] >= values[2:])) + 1)
+        # a maximum can also hide inside the first or last sampling interval
+        ends = [k for k, nb in ((0, 1), (n - 1, n - 2)) if values[k] >= values[nb]]
+        for i in candidates + ends:
+            lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, n - 1)]
+            res = minimize_scalar(lambda e: -curves(e)[index][0], bounds=(lo, hi), method="bounded",
+                                  options={"xatol": xtol})
             value = -float(res.fun)
-            maxima.append(float(res.x))
+            interior = lo < float(res.x) < hi or i in candidates
+            if interior and eta1 < float(res.x) < eta2:
+                maxima.append(float(res.x))
             if value > best:
                 best, best_eta = value, float(res.x)
         out += [best, float(best_eta), tuple(maxima)]

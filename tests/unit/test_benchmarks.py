@@ -36,3 +36,9 @@ def test_simulation_benchmark_runs(capsys):
 def test_periodic_benchmark_runs(capsys):
     figures = load("bench_periodic").main(n=40)
     assert all(f["same"] and f["orbits"] == 40 for f in figures.values())
+
+
+def test_design_benchmark_runs(capsys):
+    figures = load("bench_design").main()
+    assert figures["failures"] == []
+    assert "goal ≤ 30 s" in capsys.readouterr().out

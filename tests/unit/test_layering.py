@@ -35,7 +35,7 @@ def test_lower_layers_never_import_upper_ones():
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2] / "stabilizer"
-    upper = {"tuning", "cli"}
+    upper = {"tuning", "cli", "report"}
     forbidden = {
         "params.py": {"systems", "response", "vessel", "io", "plotting", "units"} | upper,
         "cubic.py": {"params", "systems", "response", "vessel", "io", "plotting", "units"} | upper,
@@ -45,7 +45,8 @@ def test_lower_layers_never_import_upper_ones():
         "vessel.py": {"response", "io", "plotting", "units"} | upper,
         "io": {"plotting", "response"} | upper,
         "tuning": {"io", "cli", "units", "nonlinear"},
-        "nonlinear": {"io", "cli", "units", "tuning", "vessel"},
+        "nonlinear": {"io", "cli", "units", "tuning", "vessel", "report"},
+        "report": {"cli"},
     }
     for name, banned in forbidden.items():
         files = [root / name] if name.endswith(".py") else sorted((root / name).glob("*.py"))

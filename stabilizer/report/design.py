@@ -1,0 +1,267 @@
+"""The design pipeline: vessel file → mapping → tuning → checks → a finished report object.
+
+:func:`build_design` does all the computing; the renderer (:mod:`.render`) only reads the
+:class:`DesignReport` it returns. Every number the HTML or PDF shows is in
+:meth:`DesignReport.to_dict` (the report's JSON).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import hashlib
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .. import __version__
+from ..io import read_vessels
+from ..response import FrequencyResponse, frequency_response
+from ..systems import get_system
+from ..tuning.design import detuning, physical_design, reference_params, tune_robust, tune_vessel
+from ..vessel import FIELDS, VesselMapping, map_vessel
+
+__all__ = ["build_design", "DesignReport", "RowDesign", "DETUNE_CURVES"]
+
+#: the detuned curves drawn beside the tuned one
+DETUNE_CURVES = (0.95, 1.05)
+
+#: (Q, κ) map around the optimum: factors on Q (linear) and κ (logarithmic), points each way
+MAP_Q = (0.9, 1.1)
+MAP_KAPPA = (0.5, 2.0)
+MAP_POINTS = 41
+
+
+@dataclass
+class RowDesign:
+    """One vessel row: its mapping, tuning and every check of the design."""
+
+    mapping: VesselMapping
+    result: object | None = None  # TuningResult
+    error: str | None = None
+    physical: dict | None = None
+    detuning: list = field(default_factory=list)
+    curves: dict = field(default_factory=dict)  # name -> FrequencyResponse
+    qk_map: dict | None = None
+    nonlinear: object | None = None  # PeriodicResult of the full equations at the design
+    nonlinear_note: str = ""
+    plot_eta: np.ndarray | None = None
+
+    @property
+    def name(self) -> str:
+        return self.mapping.vessel.name
+
+    @property
+    def ok(self) -> bool:
+        return self.result is not None and self.result.status == "optimal"
+
+    @property
+    def failure(self) -> str | None:
+        """A one-line description of what went wrong, or None."""
+        if self.error:
+            return self.error
+        if self.result is not None and self.result.status != "optimal":
+            return f"{self.result.status}: {self.result.message}"
+        return None
+
+
+@dataclass
+class DesignReport:
+    """A finished design report: inputs, provenance and every computed result."""
+
+    source: Path
+    sha256: str
+    command: str
+    created: str
+    version: str
+    objective: str
+    band: tuple
+    vary: tuple
+    rows: list
+    robust: object | None = None  # TuningResult
+    robust_rows: list = field(default_factory=list)  # per-row physical designs of the robust absorber
+    robust_error: str | None = None
+
+    @property
+    def title(self) -> str:
+        names = ", ".join(r.name for r in self.rows)
+        return f"Absorber design: {names}"
+
+    @property
+    def failures(self) -> list[str]:
+        out = [f"{r.name}: {r.failure}" for r in self.rows if r.failure]
+        if self.robust_error:
+            out.append(f"robust design: {self.robust_error}")
+        elif self.robust is not None and self.robust.status != "optimal":
+            out.append(f"robust design: {self.robust.status}: {self.robust.message}")
+        return out
+
+    def to_dict(self) -> dict:
+        """Every number in the report (the JSON file)."""
+        rows = []
+        for r in self.rows:
+            v = r.mapping.vessel
+            row = {
+                "name": r.name,
+                "vessel": {k: getattr(v, k) for k in FIELDS},
+                "vessel_units": VESSEL_UNITS,
+                "mapping": r.mapping.to_dict(),
+                "tuning": r.result.to_dict() if r.result is not None else None,
+                "failure": r.failure,
+                "physical": r.physical,
+                "detuning": r.detuning,
+                "curves": {name: _curve_dict(resp) for name, resp in r.curves.items()},
+                "qk_map": r.qk_map,
+                "nonlinear": r.nonlinear.to_dict() if r.nonlinear is not None else None,
+                "nonlinear_note": r.nonlinear_note,
+            }
+            rows.append(row)
+        return {
+            "title": self.title, "source": str(self.source), "sha256": self.sha256, "command": self.command,
+            "created": self.created, "version": self.version, "objective": self.objective,
+            "band": list(self.band), "vary": list(self.vary), "rows": rows,
+            "robust": None if self.robust is None else {
+                **self.robust.to_dict(), "rows": self.robust_rows},
+            "robust_error": self.robust_error, "failures": self.failures,
+        }
+
+
+#: the unit in which the report shows each vessel field (SI values are converted)
+VESSEL_UNITS = {"displacement": "t", "KG": "m", "KM": "m", "roll_inertia": "t·m²", "roll_period": "s",
+                "wave_moment": "kN·m", "wave_height": "m", "absorber_mass": "t", "absorber_KG": "m",
+                "roll_damping_ratio": "-", "absorber_damping_ratio": "-", "absorber_period": "s",
+                "depth": "m", "stroke_max": "m"}
+#: SI → report unit factors
+VESSEL_FACTORS = {"displacement": 1e-3, "roll_inertia": 1e-3, "wave_moment": 1e-3, "absorber_mass": 1e-3}
+
+
+def _curve_dict(resp: FrequencyResponse) -> dict:
+    return {"eta": resp.eta.tolist(), "R": _nan_to_none(resp.R), "r": _nan_to_none(resp.r),
+            "w0": _nan_to_none(resp.w0), "stable": resp.stable.tolist()}
+
+
+def _nan_to_none(a):
+    return [[None if not np.isfinite(x) else float(x) for x in row] for row in np.asarray(a)]
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def _qk_map(system, params, band):
+    """Peak R over the band (601-point grid) on a (Q, κ) map around the design."""
+    Qs = params.Q * np.linspace(*MAP_Q, MAP_POINTS)
+    ks = params.kappa * np.exp(np.linspace(np.log(MAP_KAPPA[0]), np.log(MAP_KAPPA[1]), MAP_POINTS))
+    eta = np.linspace(band[0], band[1], 601)
+    peak = np.empty((MAP_POINTS, MAP_POINTS))
+    for i, Q in enumerate(Qs):
+        for j, k in enumerate(ks):
+            peak[j, i] = float(np.nanmax(system.harmonic_balance(params.replace(Q=Q, kappa=k), eta).R))
+    return {"Q": Qs.tolist(), "kappa": ks.tolist(), "peak_R": peak.tolist(), "grid_points": 601}
+
+
+def _plot_band(band):
+    a, b = band
+    width = b - a
+    return np.linspace(max(0.05, a - 0.5 * width), b + 0.5 * width, 601)
+
+
+def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say) -> RowDesign:
+    row = RowDesign(mapping=mapping)
+    system = get_system(mapping.system)
+    eta_star = band[0] if objective == "harmonic" else None
+    say(f"tuning {row.name!r}")
+    try:
+        row.result = tune_vessel(mapping, objective=objective, band=band, vary=vary, eta_star=eta_star)
+    except (ValueError, RuntimeError) as exc:
+        row.error = f"tuning failed: {exc}"
+        return row
+    params = row.result.params
+    row.physical = physical_design(mapping, params, band).to_dict()
+    row.detuning = detuning(system, params, band)
+    row.plot_eta = _plot_band(band) if band[0] < band[1] else _plot_band((0.8 * band[0], 1.2 * band[0]))
+    eta = row.plot_eta
+    row.curves["bare"] = frequency_response(system, params.replace(mu=0.0), eta)
+    row.curves["tuned"] = frequency_response(system, params, eta)
+    for f in DETUNE_CURVES:
+        row.curves[f"Q {100 * (f - 1):+.0f} %"] = frequency_response(system, params.replace(Q=params.Q * f), eta)
+    ref = reference_params(mapping, kappa=params.kappa)
+    row.curves["reference"] = frequency_response(system, ref, eta)
+    if band[0] < band[1]:
+        say(f"(Q, κ) map for {row.name!r}")
+        row.qk_map = _qk_map(system, params, band)
+    if nonlinear:
+        say(f"exact response of the full equations for {row.name!r}")
+        from ..nonlinear.periodic import periodic_orbits
+
+        try:
+            row.nonlinear = periodic_orbits(system, params, eta[::6])
+            diff = _nonlinear_difference(row)
+            row.nonlinear_note = diff
+        except (RuntimeError, ValueError) as exc:
+            row.nonlinear_note = f"the full equations could not be continued: {exc}"
+    return row
+
+
+def _nonlinear_difference(row) -> str:
+    """A sentence comparing the harmonic balance with the exact response at the design."""
+    nl = row.nonlinear
+    tuned = row.curves["tuned"]
+    stable = nl.stable
+    if not stable.any():
+        return "no stable periodic response of the full equations over the plotted band"
+    hb = np.nanmax(tuned.R, axis=1)
+    exact_peak = float(np.max(nl.R[stable]))
+    i = int(np.argmax(np.where(stable, nl.R, -np.inf)))
+    hb_at = float(np.interp(nl.eta[i], tuned.eta, hb))
+    diff = 100.0 * (exact_peak / hb_at - 1.0) if hb_at > 0 else float("nan")
+    return (f"full equations: largest stable periodic roll {math.degrees(exact_peak):.3f}° at η = {nl.eta[i]:.3f}, "
+            f"harmonic balance there {math.degrees(hb_at):.3f}° ({diff:+.2f} %)")
+
+
+def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), robust=None,
+                 nonlinear=True, command="", progress=None) -> DesignReport:
+    """Map, tune and check every row of a vessel file; see the module docstring.
+
+    Parameters
+    ----------
+    path : str or Path
+        Vessel CSV file.
+    objective, band, vary :
+        As for :func:`stabilizer.tuning.tune`.
+    robust : bool, optional
+        Also tune one absorber for all rows (default: when the file has several rows of one
+        system).
+    nonlinear : bool
+        Overlay the exact periodic response of the full equations (shooting).
+    progress : callable, optional
+        Called with a message before each step.
+    """
+    path = Path(path)
+    say = progress or (lambda message: None)
+    vessels = read_vessels(path)
+    mappings = [map_vessel(v) for v in vessels]
+    rows = [_row(m, objective, tuple(band), tuple(vary), nonlinear, say) for m in mappings]
+    report = DesignReport(
+        source=path, sha256=_sha256(path), command=command,
+        created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
+        objective=objective, band=tuple(band), vary=tuple(vary), rows=rows,
+    )
+    systems = {m.system for m in mappings}
+    if robust is None:
+        robust = len(mappings) > 1 and len(systems) == 1
+    if robust:
+        say("robust design over all rows")
+        try:
+            r = tune_robust(mappings, objective=objective, band=band, vary=vary,
+                            eta_star=band[0] if objective == "harmonic" else None)
+            report.robust = r
+            report.robust_rows = [dict(name=m.vessel.name, Q=p.Q, kappa=p.kappa, alpha=p.alpha,
+                                       physical=physical_design(m, p, band).to_dict())
+                                  for m, p in zip(mappings, r.condition_params)]
+        except (ValueError, RuntimeError) as exc:
+            report.robust_error = str(exc)
+    return report

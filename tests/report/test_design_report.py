@@ -1,0 +1,168 @@
+"""The design report, tested as a person would look at it.
+
+The PDF is rendered (pdftoppm) and its text extracted (pdftotext); its key numbers must
+equal the JSON's. The HTML is opened in headless Chromium: it must load without console
+messages (the page has no scripts, so any message is an error or a failed request),
+show its figures, and reference nothing outside itself.
+"""
+
+import json
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from stabilizer.cli import main
+from stabilizer.report.render import fmt
+
+ROOT = Path(__file__).resolve().parents[2]
+SHIP = ROOT / "vessels" / "paper_ship.csv"
+BOTH = ROOT / "vessels" / "paper_vessels.csv"
+
+
+@pytest.fixture(scope="module")
+def ship_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report") / "ship"
+    code = main(["design", str(SHIP), "--out", str(out), "--quiet"])
+    assert code == 0
+    return out
+
+
+def words(text):
+    return " ".join(text.split())
+
+
+def test_three_files_and_json_holds_every_number(ship_report):
+    files = sorted(p.name for p in ship_report.parent.iterdir())
+    assert files == ["ship.html", "ship.json", "ship.pdf"]
+    doc = json.loads(ship_report.with_suffix(".json").read_text())
+    row = doc["rows"][0]
+    assert doc["sha256"] and len(doc["sha256"]) == 64 and doc["version"] and doc["created"]
+    assert row["tuning"]["status"] == "optimal" and row["failure"] is None
+    assert {"T_a", "damping", "KG_B", "stroke", "roll_deg", "reduction_bare"} <= set(row["physical"])
+    assert len(row["detuning"]) == 7 and row["qk_map"]["grid_points"] == 601
+    assert row["mapping"]["warnings"]  # the ship's GM warning is carried
+
+
+@pytest.mark.skipif(shutil.which("pdftotext") is None, reason="poppler-utils (pdftotext, pdftoppm) not installed")
+def test_pdf_pages_render_and_numbers_match_the_json(ship_report, tmp_path):
+    pdf = ship_report.with_suffix(".pdf")
+    subprocess.run(["pdftoppm", "-r", "40", "-png", str(pdf), str(tmp_path / "page")], check=True)
+    pages = sorted(tmp_path.glob("page*.png"))
+    assert len(pages) >= 4
+    import matplotlib.image as mpimg
+
+    for page in pages:
+        assert mpimg.imread(page).std() > 0.01  # not blank
+    text = words(subprocess.run(["pdftotext", str(pdf), "-"], check=True, capture_output=True, text=True).stdout)
+    doc = json.loads(ship_report.with_suffix(".json").read_text())
+    phys = doc["rows"][0]["physical"]
+    tuning = doc["rows"][0]["tuning"]
+    for value in (phys["T_a"], phys["damping"], phys["KG_B"], phys["roll_deg"], phys["bare_roll_deg"],
+                  phys["stroke"], phys["zeta_a"]):
+        assert fmt(value) in text, value
+    assert fmt(phys["reduction_bare"], 3) in text
+    assert fmt(tuning["Q"], 6) in text and fmt(tuning["certified_peak_R"], 6) in text
+    assert doc["sha256"][:40] in text.replace(" ", "")
+    for heading in ("Vessel data", "Derived parameters", "Data warnings", "Detuning sensitivity",
+                    "Corrections to the printed paper", "Assumptions"):
+        assert heading in text
+
+
+def test_html_is_self_contained(ship_report):
+    html = ship_report.with_suffix(".html").read_text()
+    assert "<script" not in html and "<link" not in html
+    assert not re.search(r'(src|href)\s*=\s*["\']?(https?:|//)', html)
+    assert html.count("<svg") == 2  # response curves and the (Q, κ) map
+    assert 'font-family' in html and "svg.fonttype" not in html
+
+
+def chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+@pytest.mark.skipif(chromium() is None, reason="headless Chromium is not installed (Debian package 'chromium'); "
+                                                "the HTML was not opened in a browser")
+def test_html_opens_in_headless_chromium(ship_report, tmp_path):
+    html = ship_report.with_suffix(".html")
+    shot = tmp_path / "shot.png"
+    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
+             "--enable-logging=stderr", "--v=0"]
+    run = subprocess.run([chromium(), *flags, f"--screenshot={shot}", "--window-size=1100,4000", html.as_uri()],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr[-2000:]
+    console = [line for line in run.stderr.splitlines() if "CONSOLE" in line]
+    assert console == [], console
+    import matplotlib.image as mpimg
+
+    image = mpimg.imread(shot)
+    assert image.shape[0] >= 3000 and image.std() > 0.05
+    dom = subprocess.run([chromium(), *flags, "--dump-dom", html.as_uri()], capture_output=True, text=True,
+                         timeout=120).stdout
+    assert dom.count("<svg") == 2 and dom.count("<path") > 50  # the figures are there, with their curves
+
+
+def test_report_for_several_vessels_with_a_failure_shown(tmp_path, capsys):
+    """A row whose tuning fails appears in the report as a visible failure with its
+    message (never an empty table), and the exit status says so."""
+    lines = BOTH.read_text().splitlines()
+    header = lines[0] + ",stroke_max [m]"
+    rows = [lines[1] + ",", lines[2] + ",0.0005"]  # the TLP cannot meet a 0.5 mm stroke
+    bad = tmp_path / "two.csv"
+    bad.write_text("\n".join([header] + rows))
+    out = tmp_path / "out" / "two"
+    out.parent.mkdir()
+    code = main(["design", str(bad), "--out", str(out), "--quiet", "--no-pdf", "--no-nonlinear"])
+    err = capsys.readouterr().err
+    assert code == 1 and "TLP with dampers (paper 3.2)" in err
+    html = out.with_suffix(".html").read_text()
+    assert "Not every step succeeded" in html and "stroke limit" in html
+    doc = json.loads(out.with_suffix(".json").read_text())
+    assert doc["failures"] and doc["rows"][0]["failure"] is None and doc["rows"][1]["failure"]
+    assert doc["robust"] is None  # two systems: no shared absorber
+
+
+def test_no_partial_files_when_writing_fails(tmp_path, monkeypatch):
+    import stabilizer.report.render as render
+
+    def broken(html, target):
+        raise RuntimeError("disk full (simulated)")
+
+    monkeypatch.setattr(render, "render_pdf", broken)
+    out = tmp_path / "ship"
+    with pytest.raises(RuntimeError, match="disk full"):
+        main(["design", str(SHIP), "--out", str(out), "--quiet", "--no-nonlinear"])
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_default_output_name_and_bad_input(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    code = main(["design", str(SHIP), "--quiet", "--no-pdf", "--no-nonlinear", "--json"])
+    summary = json.loads(capsys.readouterr().out)
+    assert code == 0 and summary["files"] == ["reports/paper_ship.html", "reports/paper_ship.json"]
+    for argv, words_ in ((["design", "nope.csv"], "nope.csv: file not found"),
+                         (["design", str(SHIP), "--out", "/no/such/dir/x"], "option --out: directory"),
+                         (["design", str(SHIP), "--band", "1.0"], "needs a band A:B"),
+                         (["design", str(SHIP), "--objective", "rms"], "argument --objective: invalid choice")):
+        code = main(argv)
+        err = capsys.readouterr().err
+        assert code == 2 and words_ in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_paper_figures(tmp_path, capsys):
+    out = tmp_path / "paper"
+    assert main(["paper", "--out", str(out), "--quiet", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert [f["number"] for f in summary["figures"]] == list(range(3, 13))
+    html = out.with_suffix(".html").read_text()
+    assert html.count("<svg") == 10 and html.count("What matches the paper") == 10
+    notes = {f["number"]: f["note"] for f in summary["figures"]}
+    assert "practically does not influence" in notes[3] and "underpredicted" in notes[11]
