@@ -253,9 +253,15 @@ def plot_design_curves(row):
     if panels == 3:
         axes[2].set_ylabel("absorber offset w0·GM [m]")
     axes[-1].set_xlabel("η = ω/ω0 [-] (shaded: tuning band)")
-    axes[0].legend(fontsize=8, ncol=2)
+    handles, labels = [], []
+    for axis in axes:
+        for h, lab in zip(*axis.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
     axes[0].set_title(f"{row.name}: response curves (harmonic balance; wave height {H:g} m)", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07 if panels == 3 else 0.09, 1, 1))
     return fig
 
 
