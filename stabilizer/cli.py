@@ -109,6 +109,16 @@ def _vary(text: str):
     return tuple(dict.fromkeys(out))
 
 
+def _float_list(text: str):
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: expected numbers > 0 separated by commas") from None
+    if not values or not all(math.isfinite(v) and v > 0 for v in values):
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: expected numbers > 0 separated by commas")
+    return values
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
@@ -195,6 +205,33 @@ def build_parser() -> argparse.ArgumentParser:
     p_val.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_val.set_defaults(func=cmd_validate)
 
+    p_sea = sub.add_parser(
+        "seaway", help="roll statistics in irregular seas: bare, tuned for the sea state, and pass/fail",
+        description=(
+            "Roll statistics of every vessel row in a sea state: σ, significant amplitude (2σ), most probable "
+            "maximum in the duration, and pass/fail against an RMS criterion, for the vessel with the absorber "
+            "locked (bare), with the absorber tuned for the sea state (rms) unless the file gives Q and κ, and "
+            "with the absorber tuned for regular waves (minimax). System II, and any system with --monte-carlo, "
+            "uses Monte Carlo of the full equations."
+        ),
+    )
+    p_sea.add_argument("file", metavar="VESSEL_FILE", help="vessel CSV file")
+    _add_sea_options(p_sea, required=True)
+    p_sea.add_argument("--criterion", default="merchant ship", metavar="NAME|DEG",
+                       help="RMS roll limit: a NORDFORSK class (merchant ship 6°, naval vessel 4°, cruise liner 2°, "
+                            "...) or degrees (default merchant ship)")
+    p_sea.add_argument("--duration", type=_finite, default=3.0, metavar="HOURS",
+                       help="exposure for the most probable maximum (default 3 h)")
+    p_sea.add_argument("--angle", type=_finite, metavar="DEG", help="also the probability of exceeding this roll angle")
+    p_sea.add_argument("--monte-carlo", dest="monte_carlo", type=_positive_int, default=0, metavar="N",
+                       help="also N Monte Carlo realisations of the full equations (System II always uses 16)")
+    p_sea.add_argument("--seed", type=int, default=0, help="seed of the Monte Carlo phases (default 0)")
+    p_sea.add_argument("--name", help="only this vessel row")
+    p_sea.add_argument("--linearity", type=_float_list, metavar="H1,H2,...",
+                       help="compare linear statistics with Monte Carlo of the full equations at these Hs [m]")
+    p_sea.add_argument("--json", action="store_true", help="print JSON to stdout")
+    p_sea.set_defaults(func=cmd_seaway)
+
     p_design = sub.add_parser(
         "design", help="the main job: map, tune and check every row and write an HTML/PDF/JSON design report",
         description=(
@@ -218,6 +255,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_design.add_argument("--no-nonlinear", dest="nonlinear", action="store_false",
                           help="skip the exact response of the full equations")
     p_design.add_argument("--no-pdf", dest="pdf", action="store_false", help="write HTML and JSON only")
+    _add_sea_options(p_design, required=False)
+    p_design.add_argument("--criterion", metavar="NAME|DEG", help="RMS roll limit for the irregular-sea table")
     p_design.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p_design.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
     p_design.set_defaults(func=cmd_design)
@@ -248,8 +287,9 @@ def build_parser() -> argparse.ArgumentParser:
     for option, (_, help_text) in PARAM_OPTIONS.items():
         extra = " (start / fixed value)" if option in ("--Q", "--kappa", "--alpha") else ""
         p_tune.add_argument(option, type=_finite, metavar=option[2:].upper(), help=help_text + extra)
-    p_tune.add_argument("--objective", default="minimax", choices=["minimax", "mean", "harmonic", "h2"],
-                        help="what to minimise (default minimax)")
+    p_tune.add_argument("--objective", default="minimax", choices=["minimax", "mean", "harmonic", "h2", "rms"],
+                        help="what to minimise (default minimax; rms: σ of the roll in the sea state "
+                             "given by --spectrum)")
     p_tune.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
                         help="frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η")
     p_tune.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
@@ -262,11 +302,45 @@ def build_parser() -> argparse.ArgumentParser:
     p_tune.add_argument("--stroke-max", dest="stroke_max", type=_finite, metavar="X",
                         help="stroke limit: in units of l (parameters) or metres (vessel file)")
     p_tune.add_argument("--starts", type=_positive_int, default=4, metavar="N", help="multi-start count (default 4)")
+    _add_sea_options(p_tune, required=False)
     p_tune.add_argument("--robust", action="store_true", help="one absorber for every row of the vessel file")
     p_tune.add_argument("--name", help="tune only this vessel row")
     p_tune.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_tune.set_defaults(func=cmd_tune)
     return parser
+
+
+def _add_sea_options(parser, required: bool) -> None:
+    """A sea state: spectrum, Hs and one period."""
+    parser.add_argument("--spectrum", choices=["pm", "ittc", "jonswap"] + ([] if required else ["white"]),
+                        required=required, help="wave spectrum (white: unit white noise, no vessel needed)")
+    parser.add_argument("--hs", type=_finite, metavar="H", help="significant wave height [m]")
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--tp", type=_finite, metavar="T", help="peak period [s]")
+    group.add_argument("--t1", type=_finite, metavar="T", help="mean period T1 [s] (converted to Tp)")
+    group.add_argument("--tz", type=_finite, metavar="T", help="zero-crossing period Tz [s] (converted to Tp)")
+    parser.add_argument("--gamma", type=_finite, default=3.3, metavar="G", help="JONSWAP peak factor (default 3.3)")
+
+
+def _seaway_from(args, command):
+    """The Seaway of the options, or None for white noise; errors name the option."""
+    from .seaway import Seaway
+
+    if args.spectrum == "white":
+        return None
+    if args.hs is None:
+        raise UsageError(f"stabilizer {command}: error: option --hs is required with --spectrum {args.spectrum}")
+    kind, period = next(((k, getattr(args, k)) for k in ("tp", "t1", "tz") if getattr(args, k) is not None),
+                        (None, None))
+    if kind is None:
+        raise UsageError(f"stabilizer {command}: error: one of the options --tp, --t1, --tz is required")
+    for option, value in (("--hs", args.hs), (f"--{kind}", period)):
+        if not value > 0:
+            raise UsageError(f"stabilizer {command}: error: option {option}: invalid value {value:g}: must be > 0")
+    if args.spectrum == "jonswap" and not 1.0 <= args.gamma <= 10.0:
+        raise UsageError(f"stabilizer {command}: error: option --gamma: invalid value {args.gamma:g}: the JONSWAP "
+                         "peak factor must be in [1, 10]")
+    return Seaway.from_period(args.spectrum, args.hs, period, kind=kind, gamma=args.gamma)
 
 
 def _add_model_options(parser) -> None:
@@ -623,6 +697,86 @@ def _say(command, quiet):
     return say
 
 
+def cmd_seaway(args) -> int:
+    if args.linearity and args.hs is None:
+        args.hs = args.linearity[0]  # the Hs list replaces --hs
+    seaway = _seaway_from(args, "seaway")
+    from .seastate import assess, criterion_value
+    from .vessel import map_vessel
+
+    try:
+        criterion_value(args.criterion)
+    except ValueError as exc:
+        raise UsageError(f"stabilizer seaway: error: option --criterion: {exc}") from None
+    if not args.duration > 0:
+        raise UsageError(f"stabilizer seaway: error: option --duration: invalid value {args.duration:g}: "
+                         "must be > 0 hours")
+    vessels = _load_vessels(args.file)
+    if args.name is not None:
+        vessels = [v for v in vessels if v.name == args.name]
+        if not vessels:
+            raise UsageError(f"stabilizer seaway: error: option --name: no vessel {args.name!r} in {args.file}")
+    quiet = args.json and not sys.stderr.isatty()
+    say = _say("seaway", quiet)
+    if args.linearity:
+        from .seastate import linearity
+
+        rows = {}
+        for v in vessels:
+            try:
+                rows[v.name] = linearity(map_vessel(v), seaway.spectrum, seaway.tp, args.linearity,
+                                         gamma=seaway.gamma, realisations=max(args.monte_carlo, 32), seed=args.seed,
+                                         progress=say)
+            except ValueError as exc:
+                raise UsageError(f"stabilizer seaway: error: option --linearity: vessel {v.name!r}: {exc}") from None
+        if args.json:
+            _print_json(_clean({"spectrum": seaway.spectrum, "tp": seaway.tp, "linearity": rows}))
+            return 0
+        for name, table in rows.items():
+            print(f"{name}: linear σ against Monte Carlo of the full equations ({seaway.spectrum.upper()}, "
+                  f"Tp = {seaway.tp:.4g} s)")
+            print(f"  {'Hs [m]':>7} {'case':<6} {'σ lin [deg]':>12} {'σ MC [deg]':>11} {'95 % CI':>17} "
+                  f"{'diff':>8}  linear trustworthy (within 3 standard errors)")
+            for r in table:
+                print(f"  {r['hs']:>7g} {r['case']:<6} {r['sigma_linear_deg']:>12.4g} {r['sigma_mc_deg']:>11.4g} "
+                      f"{r['ci_low_deg']:>8.4g}–{r['ci_high_deg']:<8.4g} {r['difference_pct']:>+7.2f}%  "
+                      f"{'yes' if r['consistent'] else 'NO'}")
+        return 0
+    results = [assess(map_vessel(v), seaway, criterion=args.criterion, duration_s=args.duration * 3600.0,
+                      angle=args.angle, monte_carlo=args.monte_carlo, seed=args.seed, progress=say)
+               for v in vessels]
+    if args.json:
+        _print_json(_clean({"spectrum": seaway.spectrum, "hs": seaway.hs, "tp": seaway.tp,
+                            "gamma": seaway.gamma if seaway.spectrum == "jonswap" else None,
+                            "duration_h": args.duration, "vessels": [r.to_dict() for r in results]}))
+        return 0
+    lines = [f"{seaway.spectrum.upper()} sea state: Hs = {seaway.hs:g} m, Tp = {seaway.tp:.4g} s"
+             + (f", γ = {seaway.gamma:g}" if seaway.spectrum == "jonswap" else "")
+             + f"; exposure {args.duration:g} h"]
+    for r in results:
+        lines += ["", f"{r.name} (System {r.system}; {r.method}; criterion {r.criterion})",
+                  f"  {'case':<9}{'σ [deg]':>9}{'2σ [deg]':>10}{'MPM [deg]':>11}{'limit':>8}{'':>3}{'pass':<6}"
+                  f"{'Q':>9}{'κ':>9}  absorber"]
+        for case in ("bare", "tuned", "minimax"):
+            st, d = r.cases[case], r.designs[case]
+            verdict = "pass" if st.passed else "FAIL"
+            mc = st.extra.get("monte_carlo")
+            q = "–" if d["Q"] is None else f"{d['Q']:.4g}"
+            k = "–" if d["kappa"] is None else f"{d['kappa']:.4g}"
+            lines.append(f"  {case:<9}{st.sigma_roll_deg:>9.4g}{st.significant_roll_deg:>10.4g}"
+                         f"{st.mpm_roll_deg:>11.4g}{st.criterion_deg:>8.3g}   {verdict:<6}{q:>9}{k:>9}  {d['source']}")
+            if args.angle is not None:
+                lines.append(f"  {'':<9}P(a roll amplitude > {args.angle:g}°) = {st.extra['p_exceed_per_cycle']:.3g} "
+                             f"per cycle, {st.extra['p_exceed_duration']:.3g} in {args.duration:g} h")
+            if mc and r.system != "II":
+                lines.append(f"  {'':<9}Monte Carlo of the full equations: σ = {mc['sigma_roll_deg']:.4g}° "
+                             f"(95 % CI {mc['ci_low_deg']:.4g}–{mc['ci_high_deg']:.4g}°)")
+        for note in r.notes:
+            lines.append(f"  note: {note}")
+    print("\n".join(lines))
+    return 0
+
+
 def cmd_design(args) -> int:
     band = args.band
     if args.objective != "harmonic" and band[0] == band[1]:
@@ -633,6 +787,19 @@ def cmd_design(args) -> int:
                          f"e.g. --band {0.5 * (band[0] + band[1]):g}")
     name = os.path.splitext(os.path.basename(args.file))[0]
     stem = _output_stem(args.out, os.path.join("reports", name), "design")
+    seaway = None
+    if args.spectrum is not None:
+        if args.spectrum == "white":
+            raise UsageError("stabilizer design: error: option --spectrum: the report needs a wave spectrum "
+                             "(pm, ittc or jonswap)")
+        seaway = _seaway_from(args, "design")
+    if args.criterion is not None:
+        from .seastate import criterion_value
+
+        try:
+            criterion_value(args.criterion)
+        except ValueError as exc:
+            raise UsageError(f"stabilizer design: error: option --criterion: {exc}") from None
     _load_vessels(args.file)  # bad input: exit 2 before any work
     import matplotlib
 
@@ -644,7 +811,8 @@ def cmd_design(args) -> int:
     command = "stabilizer " + " ".join(sys.argv[1:]) if sys.argv and sys.argv[0].endswith("stabilizer") else \
         "stabilizer design " + args.file
     report = build_design(args.file, objective=args.objective, band=band, vary=args.vary, robust=args.robust,
-                          nonlinear=args.nonlinear, command=command, progress=say)
+                          nonlinear=args.nonlinear, command=command, progress=say, seaway=seaway,
+                          criterion=args.criterion)
     say("writing the report")
     files = write_report(report, stem, pdf=args.pdf)
     summary = {"files": files, "failures": report.failures,
@@ -745,10 +913,20 @@ def _tune_params(args, objective, band):
     except ParameterError as exc:
         option = next(o for o, (f, _) in PARAM_OPTIONS.items() if f == exc.name)
         raise UsageError(f"stabilizer tune: error: option {option}: {exc}") from None
+    excitations = None
+    if objective == "rms":
+        if args.spectrum is None:
+            raise UsageError("stabilizer tune: error: option --spectrum is required with --objective rms")
+        if args.spectrum != "white":
+            raise UsageError(f"stabilizer tune: error: option --spectrum: {args.spectrum} is a physical wave "
+                             "spectrum and needs a VESSEL_FILE for the scales; without one, use --spectrum white")
+        from .irregular import white_noise
+
+        excitations = [white_noise(1.0)]
     try:
         result = tune(system, params, objective=objective, band=band, vary=args.vary, bounds=bounds,
                       stroke_max=args.stroke_max, eta_star=band[0] if objective == "harmonic" else None,
-                      starts=args.starts)
+                      starts=args.starts, excitations=excitations)
     except ValueError as exc:
         raise UsageError(f"stabilizer tune: error: {exc}") from None
     out = result.to_dict()
@@ -774,11 +952,22 @@ def _tune_vessels(args, objective, band):
     kwargs = dict(objective=objective, band=band, vary=args.vary, Q_range=args.Q_range,
                   kappa_range=args.kappa_range, alpha_range=args.alpha_range,
                   eta_star=band[0] if objective == "harmonic" else None, starts=args.starts)
+    seaway = None
+    if objective == "rms":
+        if args.spectrum is None:
+            raise UsageError("stabilizer tune: error: option --spectrum is required with --objective rms")
+        if args.robust:
+            raise UsageError("stabilizer tune: error: option --robust is not available with --objective rms")
+        seaway = _seaway_from(args, "tune")
     cert_band = band  # (η*, η*) for the harmonic objective: a single frequency
     rows, results = [], []
     for i, m in enumerate(mappings):
         _progress(f"tuning {m.vessel.name!r} ({i + 1}/{len(mappings)})")
         try:
+            if seaway is not None or (objective == "rms" and args.spectrum == "white"):
+                from .irregular import vessel_excitation, white_noise
+
+                kwargs["excitations"] = [white_noise(1.0) if seaway is None else vessel_excitation(m, seaway)]
             r = tune_vessel(m, stroke_max_m=args.stroke_max, **kwargs)
         except ValueError as exc:
             raise UsageError(f"stabilizer tune: error: {args.file}: vessel {m.vessel.name!r}: {exc}") from None

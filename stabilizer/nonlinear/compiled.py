@@ -39,7 +39,7 @@ import numpy as np
 from ..params import derived_groups
 from ..systems import System, get_system
 
-__all__ = ["PeriodMap", "period_map", "DEFAULT_STEPS", "param_vector"]
+__all__ = ["PeriodMap", "period_map", "DEFAULT_STEPS", "param_vector", "ForcedIntegrator", "forced_integrator"]
 
 #: steps per forcing period
 DEFAULT_STEPS = 24
@@ -202,3 +202,121 @@ def period_map(system: System | str, steps: int = DEFAULT_STEPS) -> PeriodMap:
     """The (cached) compiled period map of a system."""
     name = system if isinstance(system, str) else system.name
     return _period_map(name, int(steps))
+
+
+class _WithForcing:
+    """The symbolic parameters with ε replaced by a forcing value (used with η = 0, where the
+    model's excitation ε cos(ητ + ψ) is ε itself)."""
+
+    def __init__(self, base, value):
+        self.__dict__.update(base.__dict__)
+        self.eps = value
+
+
+class ForcedIntegrator:
+    """Compiled fixed-step DOP853 for the full equations under a given excitation history.
+
+    The excitation (the dimensionless moment ε(τ)) is supplied at the 12 stage times of every
+    step; ``chunk`` steps are taken per call, for a batch of histories at once.
+    """
+
+    #: steps per compiled call
+    CHUNK = 512
+
+    def __init__(self, system: System):
+        import casadi as ca
+
+        self.system = system
+        mode = getattr(ca.GlobalOptions, "getNumpyMode", lambda: None)()
+        if hasattr(ca.GlobalOptions, "setNumpyMode"):
+            ca.GlobalOptions.setNumpyMode(-1)
+        try:
+            self._build(ca)
+        finally:
+            if mode is not None:
+                ca.GlobalOptions.setNumpyMode(mode)
+        self._maps: dict = {}
+
+    def _build(self, ca):
+        A, B, C = _dop853()
+        self.nodes = C.copy()
+        y = ca.SX.sym("y", 4)
+        pv = ca.SX.sym("p", 6)
+        h = ca.SX.sym("h")
+        F = ca.SX.sym("F", 12)
+        P = _SymbolicParams(pv)
+
+        def f(i, s):
+            a = self.system.accelerations(0.0, s[0], s[1], s[2], s[3], _WithForcing(P, F[i]), 0.0)
+            return ca.vertcat(s[2], s[3], a[0], a[1])
+
+        K = []
+        for i in range(12):
+            yi = y
+            for j in range(i):
+                if A[i, j] != 0.0:
+                    yi = yi + h * A[i, j] * K[j]
+            K.append(f(i, yi))
+        y_next = y
+        for i in range(12):
+            if B[i] != 0.0:
+                y_next = y_next + h * B[i] * K[i]
+        step = ca.Function("fstep", [y, pv, h, F], [y_next])
+        loop = step.mapaccum("floop", self.CHUNK, [0], [0])
+        y0 = ca.MX.sym("y0", 4)
+        pm = ca.MX.sym("p", 6)
+        hm = ca.MX.sym("h")
+        Fm = ca.MX.sym("F", 12, self.CHUNK)
+        Ys = loop(y0, pm, hm, Fm)
+        key = self._key()
+        self.chunk = _compile(ca.Function(f"forced_{key}", [y0, pm, hm, Fm], [Ys]), f"forced_{key}")
+
+    def _key(self) -> str:
+        import casadi as ca
+
+        source = inspect.getsource(type(self.system).accelerations)
+        digest = hashlib.sha1(f"{ca.__version__}|{self.system.name}|forced|{self.CHUNK}|{source}".encode()).hexdigest()
+        return f"sys{self.system.name}_c{self.CHUNK}_{digest[:12]}"
+
+    def run(self, y0, p, h, forcing):
+        """Integrate ``forcing.shape[2] // 12``·CHUNK... steps for a batch.
+
+        Parameters
+        ----------
+        y0 : (4, B) initial states
+        p : (6,) parameters (ε unused)
+        h : float, the step
+        forcing : (B, 12, S) excitation at the stage times of S steps (S a multiple of CHUNK)
+
+        Returns
+        -------
+        (4, B, S) states at the step ends.
+        """
+        y = np.asarray(y0, float).reshape(4, -1)
+        b = y.shape[1]
+        S = forcing.shape[2]
+        if S % self.CHUNK:
+            raise ValueError(f"the number of steps must be a multiple of {self.CHUNK}")
+        fn = self._maps.get(b)
+        if fn is None:
+            fn = self.chunk.map(b, "serial")
+            self._maps[b] = fn
+        P = np.broadcast_to(np.asarray(p, float).reshape(6, 1), (6, b))
+        out = np.empty((4, b, S))
+        for start in range(0, S, self.CHUNK):
+            F = forcing[:, :, start:start + self.CHUNK]  # (B, 12, CHUNK)
+            Fm = np.concatenate(list(F), axis=1) if b > 1 else F[0]
+            Ys = np.asarray(fn(y, P, np.full(b, h), Fm)).reshape(4, b, self.CHUNK)
+            out[:, :, start:start + self.CHUNK] = Ys
+            y = Ys[:, :, -1]
+        return out
+
+
+@functools.lru_cache(maxsize=4)
+def _forced(name: str) -> ForcedIntegrator:
+    return ForcedIntegrator(get_system(name))
+
+
+def forced_integrator(system: System | str) -> ForcedIntegrator:
+    """The (cached) compiled integrator under a given excitation history."""
+    return _forced(system if isinstance(system, str) else system.name)

@@ -46,6 +46,7 @@ class RowDesign:
     qk_map: dict | None = None
     nonlinear: object | None = None  # PeriodicResult of the full equations at the design
     nonlinear_note: str = ""
+    seastate: object | None = None  # Assessment in the irregular sea state, when one is given
     plot_eta: np.ndarray | None = None
 
     @property
@@ -82,6 +83,7 @@ class DesignReport:
     robust: object | None = None  # TuningResult
     robust_rows: list = field(default_factory=list)  # per-row physical designs of the robust absorber
     robust_error: str | None = None
+    seaway: object | None = None  # the irregular sea state of the report, if any
 
     @property
     def title(self) -> str:
@@ -115,6 +117,7 @@ class DesignReport:
                 "qk_map": r.qk_map,
                 "nonlinear": r.nonlinear.to_dict() if r.nonlinear is not None else None,
                 "nonlinear_note": r.nonlinear_note,
+                "seastate": r.seastate.to_dict() if r.seastate is not None else None,
             }
             rows.append(row)
         return {
@@ -124,6 +127,8 @@ class DesignReport:
             "robust": None if self.robust is None else {
                 **self.robust.to_dict(), "rows": self.robust_rows},
             "robust_error": self.robust_error, "failures": self.failures,
+            "seaway": None if self.seaway is None else {"spectrum": self.seaway.spectrum, "hs": self.seaway.hs,
+                                                        "tp": self.seaway.tp, "gamma": self.seaway.gamma},
         }
 
 
@@ -223,7 +228,7 @@ def _nonlinear_difference(row) -> str:
 
 
 def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), robust=None,
-                 nonlinear=True, command="", progress=None) -> DesignReport:
+                 nonlinear=True, command="", progress=None, seaway=None, criterion=None) -> DesignReport:
     """Map, tune and check every row of a vessel file; see the module docstring.
 
     Parameters
@@ -237,6 +242,10 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
         system).
     nonlinear : bool
         Overlay the exact periodic response of the full equations (shooting).
+    seaway : Seaway, optional
+        An irregular sea state: adds roll statistics bare, rms-tuned and minimax-tuned.
+    criterion : str or float, optional
+        RMS roll limit for the sea-state table (default merchant ship, 6°).
     progress : callable, optional
         Called with a message before each step.
     """
@@ -248,8 +257,18 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
     report = DesignReport(
         source=path, sha256=_sha256(path), command=command,
         created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
-        objective=objective, band=tuple(band), vary=tuple(vary), rows=rows,
+        objective=objective, band=tuple(band), vary=tuple(vary), rows=rows, seaway=seaway,
     )
+    if seaway is not None:
+        from ..seastate import assess
+
+        for row in rows:
+            say(f"irregular sea state for {row.name!r}")
+            try:
+                row.seastate = assess(row.mapping, seaway, criterion=criterion, band=band if band[0] < band[1]
+                                      else (0.8, 1.2))
+            except (ValueError, RuntimeError) as exc:
+                row.error = (row.error + "; " if row.error else "") + f"irregular seas: {exc}"
     systems = {m.system for m in mappings}
     if robust is None:
         robust = len(mappings) > 1 and len(systems) == 1

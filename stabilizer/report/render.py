@@ -79,6 +79,7 @@ def _row_view(row):
         physical=SimpleNamespace(**{**row.physical, "reference": SimpleNamespace(**row.physical["reference"])})
         if row.physical else None,
         detuning=[SimpleNamespace(**d) for d in row.detuning], nonlinear_note=row.nonlinear_note,
+        seastate=row.seastate,
         linear=row.mapping.system != "II", vessel_rows=vessel_rows,
         mu_bar=params.mu_bar if params else row.mapping.mu, q2=params.q2 if params else float("nan"),
         curves_svg=figure_to_svg(plot_design_curves(row)) if row.curves else "",

@@ -60,16 +60,19 @@ def vessel_bounds(mapping: VesselMapping, Q_range=None, kappa_range=None, alpha_
 
 def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
                 Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
-                eta_star=None, starts=4) -> TuningResult:
-    """Tune one vessel row (see the module docstring for the bounds)."""
+                eta_star=None, starts=4, excitations=None) -> TuningResult:
+    """Tune one vessel row (see the module docstring for the bounds); ``excitations`` for rms."""
     v = mapping.vessel
     start = reference_params(mapping)
     limit = stroke_max_m if stroke_max_m is not None else v.stroke_max
     bounds = vessel_bounds(mapping, Q_range, kappa_range, alpha_range)
     if "alpha" not in vary and not bounds.alpha[0] <= start.alpha <= bounds.alpha[1]:
         bounds = replace(bounds, alpha=(start.alpha, start.alpha))
+    if objective == "rms":
+        limit = None  # the rms objective takes no stroke limit
     return tune(mapping.system, start, objective=objective, band=band, vary=vary, bounds=bounds,
-                stroke_max=None if limit is None else limit / mapping.GM, eta_star=eta_star, starts=starts)
+                stroke_max=None if limit is None else limit / mapping.GM, eta_star=eta_star, starts=starts,
+                excitations=excitations)
 
 
 def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:

@@ -49,11 +49,11 @@ from ..systems.system_ii import cubic_coefficients
 
 __all__ = ["TuningNLP", "get_nlp", "Condition", "OBJECTIVES", "DESIGN"]
 
-OBJECTIVES = ("minimax", "mean", "harmonic", "h2")
+OBJECTIVES = ("minimax", "mean", "harmonic", "h2", "rms")
 DESIGN = ("Q", "kappa", "alpha")
 
 #: per-condition parameters, in order
-_COND = ("eps", "mu", "kappa0", "sQ", "sK", "aA", "bA", "stroke")
+_COND = ("eps", "mu", "kappa0", "sQ", "sK", "aA", "bA", "stroke", "weight")
 
 #: margin on the Hurwitz conditions of the h2 objective (relative)
 _HURWITZ_MARGIN = 1e-9
@@ -63,7 +63,8 @@ _HURWITZ_MARGIN = 1e-9
 class Condition:
     """One loading condition: its fixed parameters and the map from the shared design.
 
-    ``stroke`` is the stroke limit r_max in units of that condition's l (inf: none).
+    ``stroke`` is the stroke limit r_max in units of that condition's l (inf: none);
+    ``weight`` the probability of a sea state (the ``rms`` objective's scatter diagram).
     """
 
     eps: float
@@ -74,6 +75,7 @@ class Condition:
     aA: float = 0.0
     bA: float = 1.0
     stroke: float = float("inf")
+    weight: float = 1.0
 
     def design(self, Q, kappa, alpha):
         """(Q_i, κ_i, α_i) of this condition for the shared design (Q, κ, α)."""
@@ -96,8 +98,9 @@ class TuningNLP:
         if objective not in OBJECTIVES:
             raise ValueError(f"unknown objective {objective!r}: valid are {', '.join(OBJECTIVES)}")
         linear = isinstance(system, LinearSystem)
-        if objective == "h2" and not linear:
-            raise ValueError("objective 'h2' (white noise) needs a linear model: system I or tmd")
+        if objective in ("h2", "rms") and not linear:
+            raise ValueError(f"objective {objective!r} needs a linear model (system I or tmd); System II's "
+                             "irregular-sea response needs the Monte Carlo of the full equations")
         if n_peaks and objective != "minimax":
             raise ValueError("peak points belong to the minimax objective")
         self.system, self.objective = system, objective
@@ -148,8 +151,9 @@ class TuningNLP:
             add(3.0 * c3 * roots + c2 + slack, 0.0, ca.inf)  # P(x+s)/s > 0 for s > 0
             return roots, hp * hp * roots * roots / (16.0 * den), P  # eq. (18) squared
 
+        rms_terms = []
         for i in range(k):
-            eps, mu, k0, sQ, sK, aA, bA, rmax = (cond[j, i] for j in range(len(_COND)))
+            eps, mu, k0, sQ, sK, aA, bA, rmax, prob = (cond[j, i] for j in range(len(_COND)))
             design = (eps, mu, k0, sQ * z[0], sK * z[1], aA + bA * z[2])
             Q, kap, alp = design[3:]
             R2, stroke2, _ = amplitudes(design, eta[:, i], *(() if linear else (xr[:, i], ys[:, i])))
@@ -157,6 +161,8 @@ class TuningNLP:
                 add(R2 / (scale * scale) - t, -ca.inf, 0.0, epi=True)
             elif objective == "mean":
                 add(ca.dot(weight[:, i], ca.sqrt(R2)) / scale - t, -ca.inf, 0.0, epi=True)
+            elif objective == "rms":  # σ of this sea state: the weights hold quadrature × S_ε(η)
+                rms_terms.append(prob * ca.sqrt(ca.dot(weight[:, i], R2) / (eps * eps)))
             else:  # h2
                 _, mb, q2 = derived_groups(mu, alp)
                 k12, k21 = system.cross_stiffness_expr(mb, q2)
@@ -180,6 +186,9 @@ class TuningNLP:
                     slope = ca.diag(ca.jacobian(P, e)) / (eps * eps)  # ∂P/∂η = 0 ⇔ dx/dη = 0
                 add(slope, 0.0, 0.0)
                 add(R2p / (scale * scale) - t, -ca.inf, 0.0, epi=True)
+
+        if rms_terms:  # the probability-weighted mean σ over the sea states
+            add(sum(rms_terms) / scale - t, -ca.inf, 0.0, epi=True)
 
         self.g_expr = ca.vertcat(*g)
         self.lbg = np.concatenate(lbg)

@@ -13,7 +13,7 @@ the objective (and the stroke limit) to ``rtol``; otherwise it says what happene
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import OptimizeResult
@@ -104,6 +104,8 @@ def _jsonable(value):
 N_SLOTS = 16
 #: Gauss–Legendre nodes of the mean objective: first try, and the most before giving up
 MEAN_NODES = (96, 768)
+#: dense nodes of the rms objective's spectral quadrature (irregular.spectral_nodes)
+RMS_NODES = (240, 1920)
 
 
 def _condition_params(system, conditions, z):
@@ -114,8 +116,16 @@ def _condition_params(system, conditions, z):
     return out
 
 
-def _bare_scale(objective, conditions, band, eta_star):
+def _bare_scale(objective, conditions, band, eta_star, excitations=None):
     """Reference size of the objective: the bare pendulum's (largest over conditions)."""
+    if objective == "rms":
+        from ..irregular import linear_variance
+        from ..systems import SYSTEM_I
+
+        return max(sum(c.weight * math.sqrt(linear_variance(SYSTEM_I, Params(eps=1.0, mu=0.0, alpha=0.0,
+                                                                               kappa0=max(c.kappa0, 1e-3),
+                                                                               kappa=0.1, Q=1.0), ex))
+                       for c, ex in zip(conditions, excitations)), 1e-300)
     values = []
     for c in conditions:
         k0 = max(c.kappa0, 1e-3)
@@ -180,10 +190,13 @@ def _largest_R(system, p, eta):
     return np.nanmax(system.harmonic_balance(p, np.atleast_1d(eta)).R, axis=1)
 
 
-def _objective_value(system, objective, cps, eta, weight, eta_star):
+def _objective_value(system, objective, cps, eta, weight, eta_star, probabilities=None):
     """The (grid) objective at a design, evaluated with the numeric models."""
     from ..systems.system_i import linear_h2
 
+    if objective == "rms":
+        return float(sum(pr * math.sqrt(np.dot(weight[:, i], _largest_R(system, p.replace(eps=1.0), eta[:, i]) ** 2))
+                         for i, (p, pr) in enumerate(zip(cps, probabilities))))
     values = []
     for i, p in enumerate(cps):
         if objective in ("minimax",):
@@ -234,14 +247,15 @@ def _h2_lyapunov(system: LinearSystem, p: Params) -> float:
 class _Problem:
     """The pieces one tuning run shares: model, conditions, bounds, band points, NLPs."""
 
-    def __init__(self, model, objective, band, eta_star, conditions, lbz, ubz, n_nodes):
+    def __init__(self, model, objective, band, eta_star, conditions, lbz, ubz, n_nodes, excitations=None):
         self.model, self.objective, self.band, self.eta_star = model, objective, band, eta_star
         self.conditions, self.lbz, self.ubz = conditions, lbz, ubz
         self.k = len(conditions)
         self.has_stroke = any(math.isfinite(c.stroke) for c in conditions)
         # slots: the minimax's exchange points, and where stroke maxima may sit (the harmonic
         # objective's one frequency carries its own stroke constraint)
-        n_slots = N_SLOTS if (objective == "minimax" or (self.has_stroke and objective != "harmonic")) else 0
+        n_slots = N_SLOTS if (objective == "minimax" or (self.has_stroke and objective not in ("harmonic", "rms"))) \
+            else 0
         if objective == "harmonic":
             fixed, fixed_w = np.array([float(eta_star)]), np.array([1.0])
         elif objective == "mean":
@@ -250,6 +264,10 @@ class _Problem:
             fixed_w = w / 2.0
         elif objective == "h2" and not self.has_stroke:
             fixed, fixed_w = np.array([1.0]), np.array([0.0])  # a dummy point: h2 needs none
+        elif objective == "rms":
+            from ..irregular import spectral_nodes
+
+            fixed, fixed_w = spectral_nodes(n_nodes)
         else:
             fixed, fixed_w = np.array([]), np.array([])
         self.n_fixed, self.n_slots = fixed.size, n_slots
@@ -257,7 +275,11 @@ class _Problem:
         spread = np.linspace(band[0], band[1], n_slots) if n_slots else np.array([])
         self.eta = np.repeat(np.concatenate([fixed, spread])[:, None], self.k, axis=1)
         self.weight = np.repeat(np.concatenate([fixed_w, np.zeros(n_slots)])[:, None], self.k, axis=1)
-        self.scale = _bare_scale(objective, conditions, band, eta_star)
+        if objective == "rms":  # each condition is a sea state: weights × its spectrum S_ε(η)
+            for i, excitation in enumerate(excitations):
+                self.weight[: self.n_fixed, i] = fixed_w * excitation(fixed)
+        self.excitations = excitations
+        self.scale = _bare_scale(objective, conditions, band, eta_star, excitations)
 
     def nlp(self, n_peaks=0):
         return get_nlp(self.model, self.objective, self.eta.shape[0], self.k, self.has_stroke, n_peaks)
@@ -306,7 +328,8 @@ class _Problem:
 
     def value(self, z, peaks=None):
         """The NLP's objective at z from the numeric models (its points: fixed and peaks)."""
-        value = _objective_value(self.model, self.objective, self.cps(z), self.eta, self.weight, self.eta_star)
+        value = _objective_value(self.model, self.objective, self.cps(z), self.eta, self.weight, self.eta_star,
+                                 [c.weight for c in self.conditions])
         if peaks is not None:
             for i, p in enumerate(self.cps(z)):
                 value = max(value, float(np.max(_largest_R(self.model, p, peaks[:, i]))))
@@ -388,7 +411,7 @@ def _refine_in_order(problem: _Problem, runs, rtol, max_refine):
 def tune(system: System | str, params: Params, *, objective: str = "minimax", band=(0.8, 1.2),
          vary=("Q", "kappa"), bounds: Bounds | None = None, stroke_max: float | None = None,
          eta_star: float | None = None, conditions: list[Condition] | None = None, n_band: int = 400,
-         starts: int = 4, rtol: float = 1e-6, max_refine: int = 12) -> TuningResult:
+         starts: int = 4, rtol: float = 1e-6, max_refine: int = 12, excitations=None) -> TuningResult:
     """Tune the absorber: choose the varied subset of (Q, κ, α) to minimise the objective.
 
     Parameters
@@ -397,9 +420,10 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
         "I", "II" or "tmd".
     params : Params
         The reference condition; its Q, κ, α are the values of the variables not varied.
-    objective : {"minimax", "mean", "harmonic", "h2"}
+    objective : {"minimax", "mean", "harmonic", "h2", "rms"}
         Peak of R over the band; band average of R; R at ``eta_star``; ∫₀^∞ R² dη
-        (white-noise excitation; linear models).
+        (white-noise excitation; linear models); σ_φ in irregular seas (``excitations``;
+        linear models), the probability-weighted mean over a scatter diagram.
     band : (float, float)
         The frequency band [η1, η2].
     vary : sequence of {"Q", "kappa", "alpha"}
@@ -419,6 +443,8 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
         Multi-start count.
     rtol : float
         Relative agreement required between the certificate and the objective.
+    excitations : list of Excitation or of (Excitation, probability), optional
+        The sea state(s) of the ``rms`` objective (see :mod:`stabilizer.irregular`).
 
     Returns
     -------
@@ -430,8 +456,19 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
     unknown = [v for v in vary if v not in DESIGN]
     if unknown:
         raise ValueError(f"cannot vary {unknown[0]!r}: valid are Q, kappa, alpha")
-    if objective == "h2" and not isinstance(model, LinearSystem):
-        raise ValueError("objective 'h2' (white noise) needs a linear model: system I or tmd")
+    if objective in ("h2", "rms") and not isinstance(model, LinearSystem):
+        raise ValueError(f"objective {objective!r} needs a linear model (system I or tmd); System II's "
+                         "irregular-sea response needs the Monte Carlo of the full equations")
+    if objective == "rms":
+        if not excitations:
+            raise ValueError("the rms objective needs a sea state (an excitation spectrum)")
+        if conditions is not None or stroke_max is not None:
+            raise ValueError("the rms objective takes one loading condition and no stroke limit")
+        pairs = [e if isinstance(e, tuple) else (e, 1.0) for e in excitations]
+        excitations = [e for e, _ in pairs]
+        conditions = [Condition(eps=1.0, mu=params.mu, kappa0=params.kappa0, weight=float(w)) for _, w in pairs]
+        total = sum(c.weight for c in conditions)
+        conditions = [replace(c, weight=c.weight / total) for c in conditions]
     band = (float(band[0]), float(band[1]))
     if objective == "harmonic":
         if eta_star is None or not eta_star > 0:
@@ -452,9 +489,9 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
     lbz = np.where(free, lo, z_now)
     ubz = np.where(free, hi, z_now)
 
-    nodes = MEAN_NODES[0]
+    nodes = RMS_NODES[0] if objective == "rms" else MEAN_NODES[0]
     while True:
-        problem = _Problem(model, objective, band, eta_star, conditions, lbz, ubz, nodes)
+        problem = _Problem(model, objective, band, eta_star, conditions, lbz, ubz, nodes, excitations)
         runs = []
         iterations = 0
         for z0 in _starts(model, params, vary, lbz, ubz, starts):
@@ -471,12 +508,20 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
         z = best["z"]
         cps = problem.cps(z)
         certs = [certify(model, cp, band) for cp in cps]
-        certified_value = max(_certified_value(model, objective, cp, band, eta_star, c) for cp, c in zip(cps, certs))
+        if objective == "rms":
+            from ..irregular import linear_variance
+
+            certified_value = sum(c.weight * math.sqrt(linear_variance(model, cp.replace(eps=1.0), ex))
+                                  for c, cp, ex in zip(conditions, cps, excitations))
+        else:
+            certified_value = max(_certified_value(model, objective, cp, band, eta_star, c)
+                                  for cp, c in zip(cps, certs))
         value = best["value"]
         matched = abs(certified_value - value) <= rtol * max(abs(value), 1e-300)
-        if objective != "mean" or matched or nodes >= MEAN_NODES[1]:
+        limit = RMS_NODES[1] if objective == "rms" else MEAN_NODES[1]
+        if objective not in ("mean", "rms") or matched or nodes >= limit:
             break
-        nodes *= 2  # the band average needs more quadrature nodes: rebuild with twice as many
+        nodes *= 2  # the quadrature needs more nodes: rebuild with twice as many
 
     grid = np.linspace(band[0], band[1], n_band)
     grid_peaks = [(float(np.max(R)), float(grid[int(np.argmax(R))]))

@@ -18,7 +18,8 @@ def imported_after(code: str) -> set[str]:
 
 @pytest.mark.parametrize("module", ["stabilizer.params", "stabilizer.systems", "stabilizer.cubic",
                                     "stabilizer.response", "stabilizer.vessel", "stabilizer.tuning",
-                                    "stabilizer.nonlinear"])
+                                    "stabilizer.nonlinear", "stabilizer.seaway", "stabilizer.irregular",
+                                    "stabilizer.seastate"])
 def test_physics_imports_no_io_libraries(module):
     loaded = imported_after(f"import {module}")
     assert not loaded & {"pandas", "matplotlib", "pint"}, loaded & set(HEAVY)
@@ -47,6 +48,10 @@ def test_lower_layers_never_import_upper_ones():
         "tuning": {"io", "cli", "units", "nonlinear"},
         "nonlinear": {"io", "cli", "units", "tuning", "vessel", "report"},
         "report": {"cli"},
+        "seaway.py": {"systems", "response", "vessel", "io", "plotting", "units", "tuning", "nonlinear",
+                      "irregular", "seastate", "params"} | upper,
+        "irregular.py": {"vessel", "io", "plotting", "units", "nonlinear", "seastate"} | upper,
+        "seastate.py": {"io", "plotting", "units", "cli", "report"},
     }
     for name, banned in forbidden.items():
         files = [root / name] if name.endswith(".py") else sorted((root / name).glob("*.py"))

@@ -1,0 +1,160 @@
+"""A vessel in a sea state: roll statistics bare, with the tuned absorber, and pass/fail.
+
+For each vessel row :func:`assess` gives short-term statistics for
+
+* ``bare``: the absorber locked — in the paper's normalisation μ → 0 at the same ω0, κ0, ε;
+* ``tuned``: the absorber tuned for this sea state (``rms`` objective), or the vessel's own
+  Q and κ when the file gives both (absorber_period and absorber_damping_ratio);
+* ``minimax``: the absorber tuned for regular waves (minimax over the band), for the
+  comparison of the two tunings in the same sea.
+
+System I and the TMD use linear spectral statistics (:mod:`stabilizer.irregular`); System II
+is nonlinear, so its statistics come from Monte Carlo of the full equations (its tuned
+absorber is the minimax one). ``monte_carlo`` > 0 adds Monte Carlo of the full equations for
+every system, beside the linear answer.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from .irregular import linear_variance, vessel_excitation
+from .seaway import CRITERIA, RollStatistics, Seaway, rayleigh_exceedance, roll_statistics
+from .tuning import tune
+from .tuning.design import tune_vessel, vessel_bounds
+from .vessel import VesselMapping
+
+__all__ = ["assess", "Assessment", "criterion_value", "linearity"]
+
+
+def criterion_value(criterion) -> tuple[str, float]:
+    """(label, RMS limit in degrees) from a criterion name of :data:`CRITERIA` or a number."""
+    if criterion is None:
+        return "merchant ship", CRITERIA["merchant ship"]
+    if isinstance(criterion, (int, float)):
+        return f"{criterion:g}° (user)", float(criterion)
+    key = str(criterion).strip().lower()
+    if key in CRITERIA:
+        return key, CRITERIA[key]
+    try:
+        value = float(key)
+    except ValueError:
+        raise ValueError(f"unknown criterion {criterion!r}: give an RMS limit in degrees or one of "
+                         f"{', '.join(CRITERIA)}") from None
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"criterion {criterion!r} is invalid: an RMS roll limit must be > 0 degrees")
+    return f"{value:g}° (user)", value
+
+
+@dataclass
+class Assessment:
+    """Statistics of one vessel row in one sea state."""
+
+    name: str
+    system: str
+    seaway: Seaway
+    criterion: str
+    cases: dict = field(default_factory=dict)  # "bare" / "tuned" / "minimax" -> RollStatistics
+    designs: dict = field(default_factory=dict)  # the same -> {"Q", "kappa", "alpha", "source"}
+    method: str = "linear"
+    notes: list = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "system": self.system, "method": self.method, "criterion": self.criterion,
+                **{k: v.to_dict() for k, v in self.cases.items()}, "designs": self.designs, "notes": self.notes}
+
+
+def _stats(sigma, m2, mapping, duration_s, limit, angle, extra=None):
+    s = roll_statistics(sigma, m2_rad=m2, omega0=mapping.omega0, duration_s=duration_s, criterion_deg=limit)
+    more = dict(extra or {})
+    if angle is not None:
+        p1 = rayleigh_exceedance(s.sigma_roll_deg, angle)
+        more.update(angle_deg=angle, p_exceed_per_cycle=p1, p_exceed_duration=1 - (1 - p1) ** s.cycles)
+    return RollStatistics(s.sigma_roll_deg, s.significant_roll_deg, s.mpm_roll_deg, s.cycles,
+                          s.zero_crossing_period, s.criterion_deg, s.passed, more)
+
+
+def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s=3 * 3600.0, angle=None,
+           monte_carlo: int = 0, seed: int = 0, band=(0.8, 1.2), progress=None) -> Assessment:
+    """Roll statistics of a vessel row in a sea state (see the module docstring)."""
+    say = progress or (lambda message: None)
+    label, limit = criterion_value(criterion)
+    v = mapping.vessel
+    excitation = vessel_excitation(mapping, seaway)
+    out = Assessment(name=v.name, system=v.system, seaway=seaway, criterion=label)
+    base = mapping.params(kappa=mapping.kappa if mapping.kappa is not None else 0.1)
+    designs = {"bare": (base.replace(mu=0.0), "absorber locked: μ → 0 at the same ω0, κ0, ε")}
+    minimax = tune_vessel(mapping, band=band)
+    designs["minimax"] = (minimax.params, f"tuned for regular waves (minimax over η {band[0]:g}–{band[1]:g})")
+    linear = v.system != "II"
+    if mapping.Q is not None and mapping.kappa is not None:
+        designs["tuned"] = (base, "the vessel's own absorber (absorber_period, absorber_damping_ratio)")
+    elif linear:
+        say(f"rms tuning of {v.name!r}")
+        bounds = vessel_bounds(mapping)
+        if not bounds.alpha[0] <= base.alpha <= bounds.alpha[1]:
+            from dataclasses import replace
+
+            bounds = replace(bounds, alpha=(base.alpha, base.alpha))
+        r = tune(v.system, base, objective="rms", vary=("Q", "kappa"), bounds=bounds, excitations=[excitation])
+        designs["tuned"] = (r.params, f"tuned for this sea state (rms objective): {r.status}")
+        if r.status != "optimal":
+            out.notes.append(f"rms tuning: {r.status}: {r.message}")
+    else:
+        designs["tuned"] = (minimax.params, "System II: the minimax absorber (no linear rms tuning)")
+        out.notes.append("System II is nonlinear: statistics from Monte Carlo of the full equations")
+    use_mc = monte_carlo if linear else max(monte_carlo, 16)
+    out.method = "linear" if linear and not monte_carlo else ("linear and Monte Carlo" if linear else "Monte Carlo")
+    for case, (params, source) in designs.items():
+        extra = {}
+        if linear:
+            s2 = linear_variance(v.system, params, excitation)
+            m2 = linear_variance(v.system, params, excitation, moment=2)
+            sigma = math.sqrt(s2)
+        if use_mc:
+            from .nonlinear.random import monte_carlo as run_mc
+
+            say(f"Monte Carlo of the full equations: {v.name!r}, {case}")
+            mc = run_mc(v.system, params, excitation, realisations=use_mc, seed=seed)
+            extra = {"monte_carlo": {"sigma_roll_deg": math.degrees(mc.sigma_phi),
+                                     "ci_low_deg": math.degrees(mc.ci_low), "ci_high_deg": math.degrees(mc.ci_high),
+                                     "realisations": mc.realisations, "seed": mc.seed}}
+            if not linear:
+                sigma = mc.sigma_phi
+                # zero-crossing period from the simulated series: m2 = σ² (2π/Tz)²
+                m2 = sigma**2 * (2 * math.pi / mc.zero_crossing_period) ** 2
+        out.cases[case] = _stats(sigma, m2, mapping, duration_s, limit, angle, extra)
+        out.designs[case] = ({"Q": None, "kappa": None, "alpha": None, "source": source} if case == "bare" else
+                             {"Q": params.Q, "kappa": params.kappa, "alpha": params.alpha, "source": source})
+    return out
+
+
+def linearity(mapping: VesselMapping, spectrum: str, tp: float, heights, *, gamma=3.3, realisations=32, seed=0,
+              duration=8000.0, progress=None) -> list[dict]:
+    """Linear spectral σ against Monte Carlo of the full equations as Hs grows (System I/TMD).
+
+    For the bare vessel and for the minimax-tuned absorber: σ_lin, σ_MC with its 95 % interval
+    and standard error, their relative difference, and ``consistent``: the difference is within
+    three standard errors (the Monte Carlo cannot tell them apart). Every Hs uses its own seed.
+    """
+    from .nonlinear.random import monte_carlo as run_mc
+
+    say = progress or (lambda message: None)
+    if mapping.system == "II":
+        raise ValueError("the linearity check compares with linear statistics, which System II has not")
+    tuned = tune_vessel(mapping).params
+    rows = []
+    for hs in heights:
+        seaway = Seaway(spectrum, hs, tp, gamma)
+        excitation = vessel_excitation(mapping, seaway)
+        for case, params in (("bare", tuned.replace(mu=0.0)), ("tuned", tuned)):
+            say(f"Hs = {hs:g} m, {case}")
+            lin = math.degrees(math.sqrt(linear_variance(mapping.system, params, excitation)))
+            mc = run_mc(mapping.system, params, excitation, realisations=realisations, seed=seed + len(rows),
+                        duration=duration)
+            lo, hi, mid, se = (math.degrees(v) for v in (mc.ci_low, mc.ci_high, mc.sigma_phi, mc.standard_error))
+            rows.append({"hs": hs, "case": case, "sigma_linear_deg": lin, "sigma_mc_deg": mid, "ci_low_deg": lo,
+                         "ci_high_deg": hi, "standard_error_deg": se, "difference_pct": 100 * (mid / lin - 1),
+                         "consistent": abs(mid - lin) <= 3 * se, "max_roll_deg": math.degrees(mc.max_phi)})
+    return rows
