@@ -320,6 +320,8 @@ def _add_sea_options(parser, required: bool) -> None:
     group.add_argument("--t1", type=_finite, metavar="T", help="mean period T1 [s] (converted to Tp)")
     group.add_argument("--tz", type=_finite, metavar="T", help="zero-crossing period Tz [s] (converted to Tp)")
     parser.add_argument("--gamma", type=_finite, default=3.3, metavar="G", help="JONSWAP peak factor (default 3.3)")
+    parser.add_argument("--scatter", metavar="FILE", help="a scatter diagram (CSV: Hs rows × Tp columns of "
+                                                          "probabilities) instead of --hs and --tp")
 
 
 def _seaway_from(args, command):
@@ -327,6 +329,11 @@ def _seaway_from(args, command):
     from .seaway import Seaway
 
     if args.spectrum == "white":
+        return None
+    if getattr(args, "scatter", None) is not None:
+        if args.hs is not None or any(getattr(args, k) is not None for k in ("tp", "t1", "tz")):
+            raise UsageError(f"stabilizer {command}: error: option --scatter: the scatter diagram replaces --hs "
+                             "and --tp/--t1/--tz")
         return None
     if args.hs is None:
         raise UsageError(f"stabilizer {command}: error: option --hs is required with --spectrum {args.spectrum}")
@@ -697,7 +704,18 @@ def _say(command, quiet):
     return say
 
 
+def _scatter_from(args):
+    from .io.scatter import read_scatter
+    from .seaway import ScatterDiagram
+
+    hs, tp, P = read_scatter(args.scatter)
+    return ScatterDiagram.from_table(args.spectrum, hs, tp, P, gamma=args.gamma)
+
+
 def cmd_seaway(args) -> int:
+    if args.linearity and args.scatter is not None:
+        raise UsageError("stabilizer seaway: error: option --linearity: the linearity table is for one sea state "
+                         "(--tp), not a scatter diagram (--scatter)")
     if args.linearity and args.hs is None:
         args.hs = args.linearity[0]  # the Hs list replaces --hs
     seaway = _seaway_from(args, "seaway")
@@ -716,6 +734,8 @@ def cmd_seaway(args) -> int:
         vessels = [v for v in vessels if v.name == args.name]
         if not vessels:
             raise UsageError(f"stabilizer seaway: error: option --name: no vessel {args.name!r} in {args.file}")
+    if args.scatter is not None:
+        return _seaway_scatter(args, vessels)
     quiet = args.json and not sys.stderr.isatty()
     say = _say("seaway", quiet)
     if args.linearity:
@@ -774,6 +794,50 @@ def cmd_seaway(args) -> int:
         for note in r.notes:
             lines.append(f"  note: {note}")
     print("\n".join(lines))
+    return 0
+
+
+def _seaway_scatter(args, vessels) -> int:
+    from .seastate import assess_scatter
+    from .vessel import map_vessel
+
+    scatter = _scatter_from(args)
+    linear = [v for v in vessels if v.system != "II"]
+    if not linear:
+        raise UsageError(f"stabilizer seaway: error: option --scatter: {args.file} has only System II vessels; a "
+                         "scatter diagram needs linear statistics (System I or TMD); assess System II one sea "
+                         "state at a time with --hs and --tp")
+    say = _say("seaway", args.json and not sys.stderr.isatty())
+    skipped = [v.name for v in vessels if v.system == "II"]
+    for name in skipped:
+        print(f"stabilizer seaway: warning: vessel {name!r} skipped: System II has no linear statistics for a "
+              "scatter diagram (assess it with --hs and --tp)", file=sys.stderr)
+    results = []
+    for v in linear:
+        try:
+            results.append(assess_scatter(map_vessel(v), scatter, criterion=args.criterion,
+                                          duration_s=args.duration * 3600.0, progress=say))
+        except ValueError as exc:
+            raise UsageError(f"stabilizer seaway: error: option --scatter: vessel {v.name!r}: {exc}") from None
+    if args.json:
+        _print_json(_clean({"spectrum": args.spectrum, "scatter": args.scatter, "vessels": results,
+                            "skipped": [{"name": n, "reason": "System II: no linear statistics"} for n in skipped]}))
+        return 0
+    for r in results:
+        print(f"{r['name']} (System {r['system']}) over {len(r['sea_states'])} sea states of {args.scatter}; "
+              f"criterion {r['criterion']}")
+        print(f"  {'Hs [m]':>7}{'Tp [s]':>8}{'p':>8}   {'σ bare':>8} {'':4} {'σ tuned':>8} {'':4} {'σ minimax':>9}")
+        for st in r["sea_states"]:
+            cells = [f"{st[c]['sigma_roll_deg']:>8.3g} {'pass' if st[c]['pass'] else 'FAIL':<4}"
+                     for c in ("bare", "tuned", "minimax")]
+            print(f"  {st['hs']:>7g}{st['tp']:>8g}{st['probability']:>8.3g}   " + " ".join(cells))
+        for case in ("bare", "tuned", "minimax"):
+            sm = r["summary"][case]
+            print(f"  {case:<8} probability-weighted σ {sm['mean_sigma_deg']:.4g}°, passes with probability "
+                  f"{sm['p_pass']:.3g}")
+        d = r["designs"]
+        print(f"  tuned over the diagram: Q = {d['tuned']['Q']:.4g}, κ = {d['tuned']['kappa']:.4g} "
+              f"({d['tuned']['status']}); minimax: Q = {d['minimax']['Q']:.4g}, κ = {d['minimax']['kappa']:.4g}")
     return 0
 
 
@@ -959,15 +1023,28 @@ def _tune_vessels(args, objective, band):
         if args.robust:
             raise UsageError("stabilizer tune: error: option --robust is not available with --objective rms")
         seaway = _seaway_from(args, "tune")
+    scatter = None
+    if args.scatter is not None:
+        if objective != "rms":
+            raise UsageError(f"stabilizer tune: error: option --scatter: a scatter diagram is used by --objective rms "
+                             f"only, not --objective {objective}")
+        if args.spectrum == "white":
+            raise UsageError("stabilizer tune: error: option --scatter: a scatter diagram needs a wave spectrum "
+                             "(--spectrum pm, ittc or jonswap), not white")
+        scatter = _scatter_from(args)
     cert_band = band  # (η*, η*) for the harmonic objective: a single frequency
     rows, results = [], []
     for i, m in enumerate(mappings):
         _progress(f"tuning {m.vessel.name!r} ({i + 1}/{len(mappings)})")
         try:
-            if seaway is not None or (objective == "rms" and args.spectrum == "white"):
+            if objective == "rms":
                 from .irregular import vessel_excitation, white_noise
 
-                kwargs["excitations"] = [white_noise(1.0) if seaway is None else vessel_excitation(m, seaway)]
+                if scatter is not None:
+                    kwargs["excitations"] = [(vessel_excitation(m, s), p) for s, p in
+                                             zip(scatter.seaways, scatter.probabilities)]
+                else:
+                    kwargs["excitations"] = [white_noise(1.0) if seaway is None else vessel_excitation(m, seaway)]
             r = tune_vessel(m, stroke_max_m=args.stroke_max, **kwargs)
         except ValueError as exc:
             raise UsageError(f"stabilizer tune: error: {args.file}: vessel {m.vessel.name!r}: {exc}") from None

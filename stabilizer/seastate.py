@@ -25,7 +25,7 @@ from .tuning import tune
 from .tuning.design import tune_vessel, vessel_bounds
 from .vessel import VesselMapping
 
-__all__ = ["assess", "Assessment", "criterion_value", "linearity"]
+__all__ = ["assess", "assess_scatter", "Assessment", "criterion_value", "linearity"]
 
 
 def criterion_value(criterion) -> tuple[str, float]:
@@ -158,3 +158,45 @@ def linearity(mapping: VesselMapping, spectrum: str, tp: float, heights, *, gamm
                          "ci_high_deg": hi, "standard_error_deg": se, "difference_pct": 100 * (mid / lin - 1),
                          "consistent": abs(mid - lin) <= 3 * se, "max_roll_deg": math.degrees(mc.max_phi)})
     return rows
+
+
+def assess_scatter(mapping: VesselMapping, scatter, *, criterion=None, duration_s=3 * 3600.0, band=(0.8, 1.2),
+                   progress=None) -> dict:
+    """A vessel over a scatter diagram: one absorber tuned for the whole diagram (rms, the
+    probability-weighted mean σ), judged in every sea state against the criterion.
+
+    Linear models only. Returns a JSON-ready dict with one record per sea state and the
+    probability-weighted summary (mean σ and probability of passing) per case.
+    """
+    from dataclasses import replace
+
+    say = progress or (lambda message: None)
+    v = mapping.vessel
+    if v.system == "II":
+        raise ValueError("a scatter diagram needs linear statistics; System II has none (use one sea state)")
+    label, limit = criterion_value(criterion)
+    excitations = [vessel_excitation(mapping, s) for s in scatter.seaways]
+    base = mapping.params(kappa=mapping.kappa if mapping.kappa is not None else 0.1)
+    bounds = vessel_bounds(mapping)
+    if not bounds.alpha[0] <= base.alpha <= bounds.alpha[1]:
+        bounds = replace(bounds, alpha=(base.alpha, base.alpha))
+    say(f"rms tuning of {v.name!r} over {len(excitations)} sea states")
+    rms = tune(v.system, base, objective="rms", vary=("Q", "kappa"), bounds=bounds,
+               excitations=list(zip(excitations, scatter.probabilities)))
+    minimax = tune_vessel(mapping, band=band)
+    designs = {"bare": base.replace(mu=0.0), "tuned": rms.params, "minimax": minimax.params}
+    states = []
+    summary = {c: {"mean_sigma_deg": 0.0, "p_pass": 0.0} for c in designs}
+    for seaway, ex, prob in zip(scatter.seaways, excitations, scatter.probabilities):
+        rec = {"hs": seaway.hs, "tp": seaway.tp, "probability": prob}
+        for case, params in designs.items():
+            sigma = math.sqrt(linear_variance(v.system, params, ex))
+            m2 = linear_variance(v.system, params, ex, moment=2)
+            st = _stats(sigma, m2, mapping, duration_s, limit, None)
+            rec[case] = st.to_dict()
+            summary[case]["mean_sigma_deg"] += prob * st.sigma_roll_deg
+            summary[case]["p_pass"] += prob * (1.0 if st.passed else 0.0)
+        states.append(rec)
+    return {"name": v.name, "system": v.system, "criterion": label, "sea_states": states, "summary": summary,
+            "designs": {"tuned": {"Q": rms.params.Q, "kappa": rms.params.kappa, "status": rms.status},
+                        "minimax": {"Q": minimax.params.Q, "kappa": minimax.params.kappa}}}

@@ -170,6 +170,18 @@ class ScatterDiagram:
             raise ValueError("a scatter diagram needs one non-negative probability per sea state, not all zero")
         object.__setattr__(self, "probabilities", tuple((p / p.sum()).tolist()))
 
+    @classmethod
+    def from_table(cls, spectrum, hs, tp, probabilities, gamma=3.3) -> "ScatterDiagram":
+        """Sea states of an Hs × Tp table, keeping the cells with a probability above zero."""
+        P = np.asarray(probabilities, float)
+        states, probs = [], []
+        for i, h in enumerate(hs):
+            for j, t in enumerate(tp):
+                if P[i, j] > 0:
+                    states.append(Seaway(spectrum, float(h), float(t), gamma))
+                    probs.append(P[i, j])
+        return cls(tuple(states), tuple(probs))
+
 
 def excitation_spectrum(seaway: Seaway, eta, *, omega0: float, wave_moment: float, roll_inertia: float,
                         moment_table=None):

@@ -64,3 +64,66 @@ def test_bad_input_exit_2(capsys, argv, words):
     assert code == 2 and out == "" and "Traceback" not in err
     lines = err.strip().splitlines()
     assert len(lines) == 1 and words in lines[0], err
+
+
+SCATTER = str(ROOT / "examples" / "scatter_north_atlantic_sample.csv")
+BOTH = str(ROOT / "vessels" / "paper_vessels.csv")
+
+
+def test_seaway_scatter_json_contract(capsys):
+    code, out, err = run(capsys, "seaway", BOTH, "--spectrum", "jonswap", "--scatter", SCATTER, "--json")
+    assert code == 0
+    doc = json.loads(out)
+    assert doc["scatter"] == SCATTER and doc["spectrum"] == "jonswap"
+    assert [s["name"] for s in doc["skipped"]] == ["TLP with dampers (paper 3.2)"]  # System II: no linear statistics
+    assert "skipped" in err
+    (v,) = doc["vessels"]
+    assert len(v["sea_states"]) == 17
+    assert sum(s["probability"] for s in v["sea_states"]) == pytest.approx(1.0, abs=1e-12)
+    s = v["summary"]
+    assert s["bare"]["p_pass"] < s["minimax"]["p_pass"] <= s["tuned"]["p_pass"] <= 1.0
+    assert v["designs"]["tuned"]["status"] == "optimal"
+
+
+def test_seaway_scatter_text(capsys):
+    code, out, _ = run(capsys, "seaway", SHIP, "--spectrum", "jonswap", "--scatter", SCATTER)
+    assert code == 0
+    assert "over 17 sea states" in out and "passes with probability" in out and "tuned over the diagram" in out
+
+
+def test_tune_rms_over_a_scatter_diagram(capsys):
+    code, out, _ = run(capsys, "tune", SHIP, "--objective", "rms", "--spectrum", "jonswap", "--scatter", SCATTER,
+                       "--json")
+    assert code == 0
+    (row,) = json.loads(out)["vessels"]
+    assert row["objective"] == "rms" and row["status"] == "optimal"
+    code, seaway_out, _ = run(capsys, "seaway", SHIP, "--spectrum", "jonswap", "--scatter", SCATTER, "--json")
+    tuned = json.loads(seaway_out)["vessels"][0]["designs"]["tuned"]
+    assert row["Q"] == pytest.approx(tuned["Q"], rel=1e-6) and row["kappa"] == pytest.approx(tuned["kappa"], rel=1e-6)
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["seaway", SHIP, "--spectrum", "jonswap", "--scatter", SCATTER, "--hs", "2"],
+     "option --scatter: the scatter diagram replaces --hs"),
+    (["seaway", SHIP, "--spectrum", "jonswap", "--scatter", SCATTER, "--linearity", "2,4"],
+     "option --linearity: the linearity table is for one sea state"),
+    (["seaway", str(ROOT / "vessels" / "paper_tlp.csv"), "--spectrum", "jonswap", "--scatter", SCATTER],
+     "has only System II vessels"),
+    (["seaway", SHIP, "--spectrum", "jonswap", "--scatter", "missing.csv"], "missing.csv: file not found"),
+    (["tune", SHIP, "--scatter", SCATTER], "option --scatter: a scatter diagram is used by --objective rms only"),
+    (["tune", SHIP, "--objective", "rms", "--spectrum", "white", "--scatter", SCATTER],
+     "option --scatter: a scatter diagram needs a wave spectrum"),
+])
+def test_scatter_bad_input_exit_2(capsys, argv, words):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == "" and "Traceback" not in err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and words in lines[0], err
+
+
+def test_scatter_file_errors_are_located(capsys, tmp_path):
+    bad = tmp_path / "scatter.csv"
+    bad.write_text("Hs \\ Tp,8,10\n1,0.5,lots\n", encoding="utf-8")
+    code, out, err = run(capsys, "seaway", SHIP, "--spectrum", "jonswap", "--scatter", str(bad))
+    assert code == 2 and out == "" and "Traceback" not in err
+    assert f"{bad}, row 2, column 'column 3': value 'lots'" in err

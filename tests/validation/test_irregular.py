@@ -100,3 +100,35 @@ def test_rms_tuning_beats_minimax_tuning_in_its_sea():
     s1 = math.sqrt(linear_variance("I", both.params, ex))
     s2 = math.sqrt(linear_variance("I", both.params, ex2))
     assert both.value == pytest.approx(0.7 * s1 + 0.3 * s2, rel=1e-6)
+
+
+def test_scatter_assessment_two_routes():
+    """Over a scatter diagram the rms-tuned tank minimises the probability-weighted σ: the
+    summary recomputed from the per-state variances (quadrature) equals the weighted sums,
+    and perturbing the tuned Q or κ by ±2 % raises the weighted σ (a local optimum)."""
+    from stabilizer.io.scatter import read_scatter
+    from stabilizer.seastate import assess_scatter
+    from stabilizer.seaway import ScatterDiagram
+
+    hs, tp, P = read_scatter("examples/scatter_north_atlantic_sample.csv")
+    scatter = ScatterDiagram.from_table("jonswap", hs, tp, P)
+    out = assess_scatter(SHIP, scatter, criterion="merchant ship")
+    states, summary = out["sea_states"], out["summary"]
+    assert len(states) == 17
+    for case in ("bare", "tuned", "minimax"):
+        mean = sum(s["probability"] * s[case]["sigma_roll_deg"] for s in states)
+        p_pass = sum(s["probability"] for s in states if s[case]["pass"])
+        assert summary[case]["mean_sigma_deg"] == pytest.approx(mean, rel=1e-12)
+        assert summary[case]["p_pass"] == pytest.approx(p_pass, abs=1e-12)
+    assert summary["tuned"]["mean_sigma_deg"] < summary["minimax"]["mean_sigma_deg"] < summary["bare"]["mean_sigma_deg"]
+    d = out["designs"]["tuned"]
+    excitations = [vessel_excitation(SHIP, s) for s in scatter.seaways]
+
+    def weighted(Q, kappa):
+        p = SHIP.params(Q=Q, kappa=kappa)
+        return sum(w * math.sqrt(linear_variance("I", p, ex)) for ex, w in zip(excitations, scatter.probabilities))
+
+    best = weighted(d["Q"], d["kappa"])
+    assert math.degrees(best) == pytest.approx(summary["tuned"]["mean_sigma_deg"], rel=1e-9)
+    for dQ, dk in ((1.02, 1), (0.98, 1), (1, 1.02), (1, 0.98)):
+        assert weighted(d["Q"] * dQ, d["kappa"] * dk) > best
