@@ -11,7 +11,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 
 from .errors import InputError  # stdlib-only, cheap
 
@@ -143,9 +142,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p_map = sub.add_parser(
         "map", help="map vessel data to the dimensionless parameters (paper Section 3)",
-        description="Read a vessel CSV file and print μ, α, ε, κ0, GM, ω0 and data warnings for every row.",
+        description="Read a vessel file (CSV, XLSX, ODS, JSON, YAML) and print μ, α, ε, κ0, GM, ω0 and data warnings for every row.",
     )
-    p_map.add_argument("file", metavar="FILE", help="vessel CSV file (see vessels/ and docs/vessel-template.md)")
+    p_map.add_argument("file", metavar="FILE", help="vessel file (CSV, XLSX, ODS, JSON, YAML) (see vessels/ and docs/vessel-template.md)")
+    _add_input_options(p_map)
     p_map.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_map.set_defaults(func=cmd_map)
 
@@ -215,7 +215,7 @@ def build_parser() -> argparse.ArgumentParser:
             "uses Monte Carlo of the full equations."
         ),
     )
-    p_sea.add_argument("file", metavar="VESSEL_FILE", help="vessel CSV file")
+    p_sea.add_argument("file", metavar="VESSEL_FILE", help="vessel file (CSV, XLSX, ODS, JSON, YAML)")
     _add_sea_options(p_sea, required=True)
     p_sea.add_argument("--criterion", default="merchant ship", metavar="NAME|DEG",
                        help="RMS roll limit: a NORDFORSK class (merchant ship 6°, naval vessel 4°, cruise liner 2°, "
@@ -229,6 +229,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_sea.add_argument("--name", help="only this vessel row")
     p_sea.add_argument("--linearity", type=_float_list, metavar="H1,H2,...",
                        help="compare linear statistics with Monte Carlo of the full equations at these Hs [m]")
+    _add_input_options(p_sea)
     p_sea.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_sea.set_defaults(func=cmd_seaway)
 
@@ -241,7 +242,7 @@ def build_parser() -> argparse.ArgumentParser:
             "robust absorber for all of them. Exit status 1 when a step failed (the report shows it)."
         ),
     )
-    p_design.add_argument("file", metavar="VESSEL_FILE", help="vessel CSV file")
+    p_design.add_argument("file", metavar="VESSEL_FILE", help="vessel file (CSV, XLSX, ODS, JSON, YAML)")
     p_design.add_argument("--out", metavar="PATH", help="output path without extension (default reports/<file name>)")
     p_design.add_argument("--objective", default="minimax", choices=["minimax", "mean", "harmonic", "h2"],
                           help="what the tuning minimises (default minimax)")
@@ -257,6 +258,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_design.add_argument("--no-pdf", dest="pdf", action="store_false", help="write HTML and JSON only")
     _add_sea_options(p_design, required=False)
     p_design.add_argument("--criterion", metavar="NAME|DEG", help="RMS roll limit for the irregular-sea table")
+    _add_input_options(p_design)
     p_design.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p_design.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
     p_design.set_defaults(func=cmd_design)
@@ -272,6 +274,17 @@ def build_parser() -> argparse.ArgumentParser:
     p_paper.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
     p_paper.set_defaults(func=cmd_paper)
 
+    p_tpl = sub.add_parser(
+        "template", help="write an empty vessel template (CSV, XLSX, ODS, JSON or YAML)",
+        description="Write an empty vessel file with every column and its default unit. XLSX and ODS get a "
+                    "second sheet, 'columns', that explains each column with its unit and an example; YAML gets "
+                    "the same as comments. Refuses to overwrite an existing file unless --force.",
+    )
+    p_tpl.add_argument("file", metavar="FILE", help="output file: .csv, .xlsx, .ods, .json or .yaml")
+    p_tpl.add_argument("--force", action="store_true", help="overwrite an existing file")
+    p_tpl.add_argument("--json", action="store_true", help="print the column guide as JSON to stdout")
+    p_tpl.set_defaults(func=cmd_template)
+
     p_tune = sub.add_parser(
         "tune", help="tune the absorber (Q, κ, α) by CasADi/IPOPT, certified over the band",
         description=(
@@ -282,7 +295,7 @@ def build_parser() -> argparse.ArgumentParser:
             "rows. Exit status 1 when an optimisation is not certified optimal."
         ),
     )
-    p_tune.add_argument("file", nargs="?", metavar="VESSEL_FILE", help="vessel CSV file (optional)")
+    p_tune.add_argument("file", nargs="?", metavar="VESSEL_FILE", help="vessel file (CSV, XLSX, ODS, JSON, YAML) (optional)")
     p_tune.add_argument("--system", help="I, II or tmd (parameter mode)")
     for option, (_, help_text) in PARAM_OPTIONS.items():
         extra = " (start / fixed value)" if option in ("--Q", "--kappa", "--alpha") else ""
@@ -305,6 +318,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_sea_options(p_tune, required=False)
     p_tune.add_argument("--robust", action="store_true", help="one absorber for every row of the vessel file")
     p_tune.add_argument("--name", help="tune only this vessel row")
+    _add_input_options(p_tune)
     p_tune.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_tune.set_defaults(func=cmd_tune)
     return parser
@@ -359,21 +373,42 @@ def _add_model_options(parser) -> None:
                         help="frequency ratios η = ω/ω0: N points from START to STOP")
     parser.add_argument("--vessel", metavar="FILE", help="take ε, μ, α, κ0 (and Q, κ if given) from this vessel file")
     parser.add_argument("--name", help="vessel name in --vessel FILE (needed when it has several rows)")
+    parser.add_argument("--sheet", metavar="NAME", help="workbook sheet of --vessel FILE (XLSX/ODS)")
 
 
 # -- subcommands ---------------------------------------------------------------------------
-def _load_vessels(path: str):
-    from .io import read_vessels
+def _add_input_options(parser) -> None:
+    """--sheet and --skip-invalid for commands that read a vessel file."""
+    parser.add_argument("--sheet", metavar="NAME", help="workbook sheet to read (XLSX/ODS; default the first)")
+    parser.add_argument("--skip-invalid", dest="skip_invalid", action="store_true",
+                        help="process the valid rows and list the invalid ones (default: any invalid row is an "
+                             "error)")
 
-    return read_vessels(path)
+
+def _load_vessels(args, path: str):
+    """The valid vessels of ``path``; with --skip-invalid the rejected rows go to stderr and to
+    ``_invalid(args)`` for the JSON output."""
+    from .io import load_vessels
+
+    loaded = load_vessels(path, sheet=getattr(args, "sheet", None), skip_invalid=getattr(args, "skip_invalid", False))
+    args.loaded = loaded
+    for bad in loaded.rejected:
+        for problem in bad.problems:
+            print(f"stabilizer {args.command}: warning: row left out: {problem}", file=sys.stderr)
+    return list(loaded.vessels)
+
+
+def _invalid(args) -> list[dict]:
+    loaded = getattr(args, "loaded", None)
+    return loaded.rejected_dicts() if loaded is not None else []
 
 
 def cmd_map(args) -> int:
     from .vessel import map_vessel
 
-    mappings = [map_vessel(v) for v in _load_vessels(args.file)]
+    mappings = [map_vessel(v) for v in _load_vessels(args, args.file)]
     if args.json:
-        _print_json({"vessels": [m.to_dict() for m in mappings]})
+        _print_json({"vessels": [m.to_dict() for m in mappings], "invalid": _invalid(args)})
         return 0
     for i, m in enumerate(mappings):
         if i:
@@ -415,7 +450,7 @@ def _curve_inputs(args, command="curve"):
     mapping = None
     given = {field: getattr(args, option[2:]) for option, (field, _) in PARAM_OPTIONS.items()}
     if args.vessel is not None:
-        vessels = _load_vessels(args.vessel)
+        vessels = _load_vessels(args, args.vessel)
         if args.name is not None:
             chosen = [v for v in vessels if v.name == args.name]
             if not chosen:
@@ -660,19 +695,9 @@ def _write_comparison(comparison, out) -> list[str]:
 
 def _atomic(path, write) -> None:
     """Call write(temporary path), then rename it onto ``path``: no partial output."""
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".stabilizer-", dir=directory)
-    os.close(fd)
-    try:
-        write(tmp)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes the file private; outputs follow the umask
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from .io.atomic import atomic_write
+
+    atomic_write(path, write)
 
 
 def _output_stem(out, default, command) -> str:
@@ -729,7 +754,7 @@ def cmd_seaway(args) -> int:
     if not args.duration > 0:
         raise UsageError(f"stabilizer seaway: error: option --duration: invalid value {args.duration:g}: "
                          "must be > 0 hours")
-    vessels = _load_vessels(args.file)
+    vessels = _load_vessels(args, args.file)
     if args.name is not None:
         vessels = [v for v in vessels if v.name == args.name]
         if not vessels:
@@ -821,6 +846,7 @@ def _seaway_scatter(args, vessels) -> int:
             raise UsageError(f"stabilizer seaway: error: option --scatter: vessel {v.name!r}: {exc}") from None
     if args.json:
         _print_json(_clean({"spectrum": args.spectrum, "scatter": args.scatter, "vessels": results,
+                            "invalid": _invalid(args),
                             "skipped": [{"name": n, "reason": "System II: no linear statistics"} for n in skipped]}))
         return 0
     for r in results:
@@ -864,7 +890,7 @@ def cmd_design(args) -> int:
             criterion_value(args.criterion)
         except ValueError as exc:
             raise UsageError(f"stabilizer design: error: option --criterion: {exc}") from None
-    _load_vessels(args.file)  # bad input: exit 2 before any work
+    _load_vessels(args, args.file)  # bad input: exit 2 before any work
     import matplotlib
 
     matplotlib.use("Agg")
@@ -876,10 +902,10 @@ def cmd_design(args) -> int:
         "stabilizer design " + args.file
     report = build_design(args.file, objective=args.objective, band=band, vary=args.vary, robust=args.robust,
                           nonlinear=args.nonlinear, command=command, progress=say, seaway=seaway,
-                          criterion=args.criterion)
+                          criterion=args.criterion, sheet=args.sheet, skip_invalid=args.skip_invalid)
     say("writing the report")
     files = write_report(report, stem, pdf=args.pdf)
-    summary = {"files": files, "failures": report.failures,
+    summary = {"files": files, "failures": report.failures, "invalid": report.invalid,
                "vessels": [{"name": r.name, "status": r.result.status if r.result else "failed",
                             "roll_deg": r.physical["roll_deg"] if r.physical else None,
                             "reduction_bare": r.physical["reduction_bare"] if r.physical else None}
@@ -898,6 +924,20 @@ def cmd_design(args) -> int:
         print(f"stabilizer design: {failure}", file=sys.stderr)
     say("done")
     return 1 if report.failures else 0
+
+
+def cmd_template(args) -> int:
+    from .io.template import column_guide, write_template
+
+    if os.path.exists(args.file) and not args.force:
+        raise UsageError(f"stabilizer template: error: {args.file}: the file exists; choose another name or "
+                         "pass --force to overwrite it")
+    path = write_template(args.file)
+    if args.json:
+        _print_json({"file": path, "columns": column_guide()})
+    else:
+        print(f"wrote {path}: {len(column_guide())} columns (fill one row per vessel or loading condition)")
+    return 0
 
 
 def cmd_paper(args) -> int:
@@ -1007,7 +1047,7 @@ def _tune_vessels(args, objective, band):
     from .tuning.design import detuning, physical_design, tune_robust, tune_vessel
     from .vessel import map_vessel
 
-    vessels = _load_vessels(args.file)
+    vessels = _load_vessels(args, args.file)
     if args.name is not None:
         vessels = [v for v in vessels if v.name == args.name]
         if not vessels:
@@ -1064,7 +1104,8 @@ def _tune_vessels(args, objective, band):
                  physical=physical_design(m, p, cert_band).to_dict())
             for m, p in zip(mappings, r.condition_params)])
     if args.json:
-        _print_json(_clean({"objective": objective, "band": list(band), "vessels": rows, "robust": robust}))
+        _print_json(_clean({"objective": objective, "band": list(band), "vessels": rows, "robust": robust,
+                            "invalid": _invalid(args)}))
     else:
         blocks = []
         for (name, r), row in zip(results, rows):

@@ -25,6 +25,10 @@ class Problem:
         The offending value as read.
     option : str, optional
         A command-line option, for problems with options.
+    item : str, optional
+        For JSON/YAML records: which entry (``entry 3``).
+    cell : str, optional
+        For workbooks: the cell reference (``C5``).
     """
 
     message: str
@@ -34,6 +38,8 @@ class Problem:
     column: str | None = None
     value: object = dataclasses.field(default=None)
     option: str | None = None
+    item: str | None = None
+    cell: str | None = None
 
     def where(self) -> str:
         parts = []
@@ -41,10 +47,14 @@ class Problem:
             parts.append(str(self.file))
         if self.sheet is not None:
             parts.append(f"sheet {self.sheet!r}")
+        if self.item is not None:
+            parts.append(self.item)
         if self.row is not None:
             parts.append(f"row {self.row}")
         if self.column is not None:
             parts.append(f"column {self.column!r}")
+        if self.cell is not None:
+            parts.append(f"cell {self.cell}")
         if self.option is not None:
             parts.append(f"option {self.option}")
         return ", ".join(parts)

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 from .errors import InputError, Problem
 from .params import Params
 
-__all__ = ["Vessel", "VesselMapping", "Scales", "map_vessel", "G", "NOMINAL_Q", "FIELDS"]
+__all__ = ["Vessel", "VesselMapping", "Scales", "map_vessel", "G", "NOMINAL_Q", "FIELDS", "EXAMPLES", "BOUND_FIELDS"]
 
 #: standard gravity [m/s²]
 G = 9.80665
@@ -69,8 +69,35 @@ FIELDS = {
     "depth": ("length", False, "moulded depth, keel to deck: the highest an absorber can sit (default KM)"),
     "stroke_max": ("length", False, "largest absorber stroke amplitude the absorber allows (tuning limit)"),
     "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),
+    "Q_min": ("dimensionless", False, "tuning bound: smallest frequency ratio Q = T0/T_a the absorber can have"),
+    "Q_max": ("dimensionless", False, "tuning bound: largest frequency ratio Q"),
+    "kappa_min": ("dimensionless", False, "tuning bound: smallest absorber damping κ (e.g. the tank's own losses)"),
+    "kappa_max": ("dimensionless", False, "tuning bound: largest absorber damping κ"),
+    "alpha_min": ("dimensionless", False, "tuning bound: smallest position ratio α = (KG − KG_B)/GM (highest "
+                                          "absorber)"),
+    "alpha_max": ("dimensionless", False, "tuning bound: largest position ratio α (lowest absorber)"),
+    "spectrum": ("text", False, "sea state of this row: pm, ittc or jonswap (default jonswap when Hs is given)"),
+    "Hs": ("length", False, "sea state: significant wave height"),
+    "Tp": ("time", False, "sea state: spectral peak period"),
+    "gamma": ("dimensionless", False, "sea state: JONSWAP peak factor γ (default 3.3)"),
     "notes": ("text", False, "free text"),
 }
+
+#: an example value per field, for the template's explanation sheet (the paper's ship, Section 3.1)
+EXAMPLES = {
+    "name": "U-tank ship", "system": "I", "displacement": "936 t", "KG": "3.69 m", "KM": "4.42 m",
+    "roll_inertia": "12655 t*m^2", "roll_period": "8.63 s", "wave_moment": "163 kN*m", "wave_height": "1 m",
+    "absorber_mass": "28.8 t", "absorber_KG": "1.56 m", "roll_damping_ratio": "0.05", "absorber_damping_ratio":
+    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "gm_source": "period",
+    "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
+    "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "notes": "full load",
+}
+
+#: tuning-bound columns: field -> (lower/upper, the Bounds attribute)
+BOUND_FIELDS = {"Q_min": ("Q", 0), "Q_max": ("Q", 1), "kappa_min": ("kappa", 0), "kappa_max": ("kappa", 1),
+                "alpha_min": ("alpha", 0), "alpha_max": ("alpha", 1)}
+
+SPECTRA = ("pm", "ittc", "jonswap")
 
 GM_SOURCES = ("hydrostatic", "period")
 
@@ -107,6 +134,16 @@ class Vessel:
     depth: float | None = None
     stroke_max: float | None = None
     gm_source: str = "hydrostatic"
+    Q_min: float | None = None
+    Q_max: float | None = None
+    kappa_min: float | None = None
+    kappa_max: float | None = None
+    alpha_min: float | None = None
+    alpha_max: float | None = None
+    spectrum: str | None = None
+    Hs: float | None = None
+    Tp: float | None = None
+    gamma: float | None = None
     notes: str = ""
 
     def __post_init__(self) -> None:
@@ -173,6 +210,8 @@ class Vessel:
         if self.depth is not None and self.depth > 0 and self.absorber_KG > self.depth:
             bad("absorber_KG", f"the absorber is outside the hull: absorber_KG must not exceed the depth "
                                f"{self.depth:g} m")
+        self._check_bounds(bad, hull=not problems)
+        self._check_sea_state(bad)
         if problems:
             raise InputError(problems)
 
@@ -182,6 +221,59 @@ class Vessel:
             bad("absorber_KG", "the absorber is so high and heavy that the vessel with the absorber locked "
                                "has no positive restoring moment (1 + μ(1+α) ≤ 0)")
             raise InputError(problems)
+
+    def _check_bounds(self, bad, hull: bool) -> None:
+        for low, high, what in (("Q_min", "Q_max", "Q"), ("kappa_min", "kappa_max", "κ"),
+                                ("alpha_min", "alpha_max", "α")):
+            lo, hi = getattr(self, low), getattr(self, high)
+            if what == "Q":
+                for name in (low, high):
+                    if getattr(self, name) is not None and not getattr(self, name) > 0:
+                        bad(name, "a frequency ratio bound must be > 0")
+            if what == "κ":
+                for name in (low, high):
+                    if getattr(self, name) is not None and getattr(self, name) < 0:
+                        bad(name, "a damping bound must be ≥ 0")
+            if lo is not None and hi is not None and not lo < hi:
+                bad(high, f"{high} must exceed {low} = {lo:g}")
+        if hull and (self.alpha_min is not None or self.alpha_max is not None):
+            a, b = self.alpha_range()
+            if self.alpha_max is not None and self.alpha_max > b:
+                bad("alpha_max", f"α = {self.alpha_max:g} puts the absorber below the keel (outside the hull): "
+                                 f"α ≤ KG/GM = {b:.4g} here")
+            if self.alpha_min is not None and self.alpha_min < a:
+                top = "the depth" if self.depth is not None else "KM (no depth given)"
+                bad("alpha_min", f"α = {self.alpha_min:g} puts the absorber above {top} (outside the hull): "
+                                 f"α ≥ {a:.4g} here")
+
+    def _check_sea_state(self, bad) -> None:
+        spectrum = None if self.spectrum is None else str(self.spectrum).strip().lower() or None
+        object.__setattr__(self, "spectrum", spectrum)
+        given = [n for n in ("Hs", "Tp") if getattr(self, n) is not None]
+        if spectrum is not None and spectrum not in SPECTRA:
+            bad("spectrum", "valid spectra are pm, ittc and jonswap")
+        for name in given:
+            if not getattr(self, name) > 0:
+                bad(name, f"{name} must be > 0")
+        if len(given) == 1:
+            other = "Tp" if given == ["Hs"] else "Hs"
+            bad(given[0], f"a sea state needs both Hs and Tp: {other} is missing")
+        if not given and spectrum is not None:
+            bad("spectrum", "a spectrum needs a sea state: give Hs and Tp too")
+        if self.gamma is not None:
+            if not 1.0 <= self.gamma <= 10.0:
+                bad("gamma", "the JONSWAP peak factor γ must be in [1, 10]")
+            elif (spectrum or "jonswap") != "jonswap":
+                bad("gamma", f"γ is the JONSWAP peak factor; the {spectrum} spectrum has none")
+        if len(given) == 2 and spectrum is None:
+            object.__setattr__(self, "spectrum", "jonswap")
+
+    @property
+    def sea_state(self) -> tuple[str, float, float, float] | None:
+        """The row's sea state (spectrum, Hs [m], Tp [s], γ), or None."""
+        if self.Hs is None:
+            return None
+        return self.spectrum, self.Hs, self.Tp, 3.3 if self.gamma is None else self.gamma
 
     # -- derived quantities ----------------------------------------------------------
     @property

@@ -1,4 +1,4 @@
-"""Read vessel spreadsheets (CSV) into validated :class:`~stabilizer.vessel.Vessel` objects.
+"""Read vessel spreadsheets (CSV, XLSX, ODS, JSON, YAML) into validated :class:`~stabilizer.vessel.Vessel` objects.
 
 Headers are ``name [unit]``; units go through pint and each column's dimension is
 checked. Every problem in the file is collected and reported at once, each naming
@@ -8,21 +8,19 @@ written, the value, and what would be valid.
 
 from __future__ import annotations
 
-import csv
-import io
 import os
 import re
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import InputError, Problem
 from ..units import UnitProblem, to_si
 from ..vessel import FIELDS, Vessel
+from .tables import Table, _present, parse_number, read_table
 
-__all__ = ["read_vessels", "parse_header", "template_header"]
+__all__ = ["read_vessels", "load_vessels", "VesselFile", "Rejected", "parse_header", "template_header"]
 
 _HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[(.*)\])?\s*$")
-_NUMBER = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
-_EXCEL_ERRORS = {"#DIV/0!", "#N/A", "#NAME?", "#NULL!", "#NUM!", "#REF!", "#VALUE!", "#GETTING_DATA"}
 
 #: default unit written in the template, per kind
 _TEMPLATE_UNITS = {"mass": "t", "length": "m", "inertia": "t*m^2", "time": "s", "moment": "kN*m",
@@ -49,32 +47,57 @@ def parse_header(text: str):
 
 
 def _read_text(path: Path) -> str:
+    """The text of a CSV file (used by readers that take CSV only)."""
+    from .tables import _decode
+
+    path = Path(path)
     if not path.exists():
         raise InputError([Problem("file not found", file=str(path))])
     if path.is_dir():
-        raise InputError([Problem("is a directory, not a vessel file", file=str(path))])
-    if path.suffix.lower() not in (".csv", ".txt"):
-        raise InputError([Problem(f"unsupported file type {path.suffix!r}: vessel files are CSV (.csv)",
-                                  file=str(path))])
+        raise InputError([Problem("is a directory, not a file", file=str(path))])
     try:
         raw = path.read_bytes()
     except OSError as exc:
         raise InputError([Problem(f"cannot be read: {exc.strerror or exc}", file=str(path))]) from None
-    if b"\x00" in raw:
-        raise InputError([Problem("is a binary file, not a text CSV file", file=str(path))])
-    try:
-        return raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise InputError([Problem(f"is not UTF-8 text (byte {exc.start}): save the spreadsheet as "
-                                  "CSV UTF-8", file=str(path))]) from None
+    return _decode(raw, str(path), path.suffix.lower() or ".csv")
 
 
-def read_vessels(path: str | os.PathLike) -> list[Vessel]:
-    """Read and validate every vessel in a CSV file.
+@dataclass(frozen=True)
+class Rejected:
+    """A row left out by ``skip_invalid``: where it is, its name if readable, and why."""
+
+    row: int
+    name: str | None
+    problems: tuple
+    where: str = ""
+
+    def to_dict(self) -> dict:
+        return {"row": self.row, "where": self.where or f"row {self.row}", "name": self.name,
+                "problems": [str(p) for p in self.problems]}
+
+
+@dataclass(frozen=True)
+class VesselFile:
+    """The vessels of a file, the row each came from, and the rows rejected (``skip_invalid``)."""
+
+    file: str
+    sheet: str | None
+    vessels: tuple
+    rows: tuple
+    rejected: tuple = ()
+
+    def rejected_dicts(self) -> list[dict]:
+        return [r.to_dict() for r in self.rejected]
+
+
+def read_vessels(path: str | os.PathLike, sheet: str | None = None) -> list[Vessel]:
+    """Read and validate every vessel in a CSV, XLSX, ODS, JSON or YAML file.
 
     Parameters
     ----------
     path : str or PathLike
+    sheet : str, optional
+        The workbook sheet (default: the first).
 
     Returns
     -------
@@ -85,145 +108,225 @@ def read_vessels(path: str | os.PathLike) -> list[Vessel]:
     InputError
         With every problem found in the file.
     """
-    path = Path(path)
-    file = str(path)
-    text = _read_text(path)
-    rows = list(csv.reader(io.StringIO(text)))
-    # spreadsheet row numbers are 1-based; skip blank rows but keep their numbers
-    numbered = [(i + 1, row) for i, row in enumerate(rows) if any(cell.strip() for cell in row)]
-    if not numbered:
-        raise InputError([Problem("the file is empty: expected a header row and one row per vessel",
-                                  file=file)])
-    header_row, header = numbered[0]
-    columns, problems = _columns(header, file, header_row)
-    data = numbered[1:]
-    if not data and not problems:
-        problems.append(Problem("the file has a header but no vessel rows", file=file))
+    return list(load_vessels(path, sheet=sheet).vessels)
+
+
+def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid: bool = False) -> VesselFile:
+    """Read a vessel file; with ``skip_invalid`` keep the valid rows and list the others.
+
+    Problems with the file itself (unreadable, bad header) always raise; so does a file
+    in which no row is valid.
+
+    Raises
+    ------
+    InputError
+        With every problem found.
+    """
+    table = read_table(path, sheet)
+    columns, problems = _columns(table)
+    if not table.rows and not problems:
+        problems.append(Problem("the file has a header but no vessel rows", **table.where()))
     if problems:
         raise InputError(problems)
 
-    vessels: list[Vessel] = []
+    unnamed = [i for i, cell in enumerate(table.header) if not _present(cell)]
+    vessels, rows, rejected, all_problems = [], [], [], []
     seen: dict[str, int] = {}
-    for row_number, row in data:
-        if len(row) > len(header) and any(cell.strip() for cell in row[len(header):]):
-            problems.append(Problem(f"the row has {len(row)} cells but the header has {len(header)} "
-                                    "columns", file=file, row=row_number))
-            continue
-        values, row_problems = _row_values(row, columns, file, row_number)
+    for row_number, row in table.rows:
+        row_problems = []
+        if len(row) > len(table.header) and any(_present(c) for c in row[len(table.header):]):
+            row_problems.append(Problem(f"the row has {len(row)} cells but the header has {len(table.header)} "
+                                        "columns", **table.where(row_number)))
+        for i in unnamed:
+            if i < len(row) and _present(row[i]):
+                row_problems.append(Problem("a value in a column without a header: name the column or clear the "
+                                            "cell", value=_display(_raw_cell(row, i)),
+                                            **table.where(row_number, i, f"column {i + 1}")))
+        values, cell_problems = _row_values(row, columns, table, row_number)
+        row_problems.extend(cell_problems)
+        vessel = None
+        if not row_problems:
+            try:
+                vessel = Vessel(**values)
+            except InputError as exc:
+                row_problems.extend(_locate(p, columns, table, row, row_number) for p in exc.problems)
+        if vessel is not None and vessel.name in seen:
+            row_problems.append(Problem(f"duplicated vessel name (first used in {_label(table, seen[vessel.name])}); "
+                                        "names must be unique",
+                                        **table.where(row_number, columns["name"][1], columns["name"][0]),
+                                        value=vessel.name))
         if row_problems:
-            problems.extend(row_problems)
-            continue
-        try:
-            vessel = Vessel(**values)
-        except InputError as exc:
-            problems.extend(p.at(file=file, row=row_number, column=columns[p.column][0],
-                                 value=_raw_cell(row, columns[p.column][1]))
-                            for p in exc.problems)
-            continue
-        if vessel.name in seen:
-            problems.append(Problem(f"duplicated vessel name (first used in row {seen[vessel.name]}); "
-                                    "names must be unique", file=file, row=row_number,
-                                    column=columns["name"][0], value=vessel.name))
+            all_problems.extend(row_problems)
+            name = values.get("name") if isinstance(values.get("name"), str) and values.get("name") else None
+            rejected.append(Rejected(row_number, name, tuple(row_problems), _label(table, row_number)))
             continue
         seen[vessel.name] = row_number
         vessels.append(vessel)
-    if problems:
-        raise InputError(problems)
-    return vessels
+        rows.append(row_number)
+    if all_problems and (not skip_invalid or not vessels):
+        raise InputError(all_problems)
+    return VesselFile(table.file, table.sheet, tuple(vessels), tuple(rows), tuple(rejected))
+
+
+def _label(table: Table, row: int) -> str:
+    return f"entry {row}" if table.kind == "records" else f"row {row}"
+
+
+def _locate(problem: Problem, columns, table: Table, row, row_number) -> Problem:
+    header, index, _ = columns.get(problem.column, (problem.column, None, 1.0))
+    where = table.where(row_number, index, header)
+    return problem.at(value=_display(_raw_cell(row, index)) if index is not None else problem.value, **where)
+
+
+def _display(cell):
+    if isinstance(cell, float) and cell.is_integer():
+        return str(int(cell))
+    return cell if isinstance(cell, str) else str(cell)
 
 
 def _raw_cell(row, index):
-    return row[index].strip() if index is not None and index < len(row) else ""
+    if index is None or index >= len(row):
+        return ""
+    cell = row[index]
+    if cell is None:
+        return ""
+    return cell.strip() if isinstance(cell, str) else cell
 
 
-def _columns(header, file, row_number):
-    """Map field name -> (header text, column index, SI factor) and collect header problems."""
+def _text(cell) -> str:
+    """A text field from any cell: workbooks give numbers for a name like 1 or a system 2."""
+    if isinstance(cell, float) and cell.is_integer():
+        return str(int(cell))
+    return str(cell).strip()
+
+
+def _columns(table: Table):
+    """Map field name -> (header text, column index, SI factor or None) and collect header problems.
+
+    The factor is None for a records column without a unit: its values carry the unit
+    (``"3.69 m"``).
+    """
     problems = []
-    columns: dict[str, tuple[str, int | None, float]] = {}
+    columns: dict[str, tuple[str, int | None, float | None]] = {}
     valid_names = ", ".join(FIELDS)
     lower = {name.lower(): name for name in FIELDS}
-    for index, text in enumerate(header):
-        if not text.strip():
-            problems.append(Problem(f"empty column header in column {index + 1}; valid columns are "
-                                    f"{valid_names}", file=file, row=row_number))
-            continue
+    records = table.kind == "records"
+
+    def where(text=None):
+        return table.where(None if records else table.header_row, None, text)
+
+    for index, cell in enumerate(table.header):
+        text = _text(cell) if _present(cell) else ""
+        if not text:
+            continue  # a column without a header must be empty (checked per row)
         parsed = parse_header(text)
         if parsed is None:
-            problems.append(Problem("malformed header: write 'name [unit]', e.g. 'KG [m]'",
-                                    file=file, row=row_number, column=text.strip()))
+            problems.append(Problem("malformed header: write 'name [unit]', e.g. 'KG [m]'", **where(text)))
             continue
         key, unit = parsed
         field = lower.get(key.lower())
         if field is None:
-            problems.append(Problem(f"unknown column {key!r}; valid columns are {valid_names}",
-                                    file=file, row=row_number, column=text.strip()))
+            problems.append(Problem(f"unknown column {key!r}; valid columns are {valid_names}", **where(text)))
             continue
         if field in columns:
-            problems.append(Problem(f"duplicated column {field!r} (also column "
-                                    f"{columns[field][1] + 1})", file=file, row=row_number,
-                                    column=text.strip()))
+            problems.append(Problem(f"duplicated column {field!r} (also column {columns[field][1] + 1})",
+                                    **where(text)))
             continue
         kind = FIELDS[field][0]
-        factor = 1.0
+        factor: float | None = 1.0
+        if unit is None and records:
+            unit = table.units.get(key, table.units.get(field))
         if kind == "text":
             if unit is not None and unit.strip():
-                problems.append(Problem(f"column {field!r} is text and takes no unit",
-                                        file=file, row=row_number, column=text.strip()))
+                problems.append(Problem(f"column {field!r} is text and takes no unit", **where(text)))
                 continue
+        elif unit is None and records:
+            factor = None  # the values carry their unit (optional for ratios: 0.05 or "5 %")
         else:
             try:
                 factor = to_si(unit or "", kind)
             except UnitProblem as exc:
-                problems.append(Problem(str(exc), file=file, row=row_number, column=text.strip()))
+                problems.append(Problem(str(exc), **where(text)))
                 continue
-        columns[field] = (text.strip(), index, factor)
+        columns[field] = (text, index, factor)
+    unknown_units = [k for k in table.units if k.lower() not in lower]
+    for key in unknown_units:
+        problems.append(Problem(f"'units' names an unknown column {key!r}; valid columns are {valid_names}",
+                                file=table.file))
     for field, (kind, required, _) in FIELDS.items():
         if field not in columns:
             if required:
                 unit = "" if kind == "text" else f" [{_TEMPLATE_UNITS[kind]}]"
-                problems.append(Problem(f"missing column {field + unit!r} ({FIELDS[field][2]})",
-                                        file=file, row=row_number))
+                problems.append(Problem(f"missing column {field + unit!r} ({FIELDS[field][2]})", **where()))
             columns[field] = (field, None, 1.0)
     return columns, problems
 
 
-def _row_values(row, columns, file, row_number):
+_QUANTITY = re.compile(r"^\s*([+-]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
+
+
+def _row_values(row, columns, table: Table, row_number):
     values: dict[str, object] = {}
     problems = []
     for field, (header, index, factor) in columns.items():
         kind, required, _ = FIELDS[field]
         cell = _raw_cell(row, index)
+        where = table.where(row_number, index, header)
+        error = table.cell_error(row_number, index, cell) if index is not None else None
+        if error is not None:
+            problems.append(Problem(_cell_error_message(error), value=error, **where))
+            continue
         if kind == "text":
-            if cell or index is not None:
-                values[field] = cell
+            if _present(cell) or index is not None:
+                values[field] = _text(cell) if _present(cell) else ""
             continue
-        if not cell:
+        if not _present(cell):
             if required:
-                problems.append(Problem("empty cell: a number is required", file=file, row=row_number,
-                                        column=header))
+                problems.append(Problem("empty cell: a number is required", **where))
             continue
-        number = _parse_number(cell)
+        if factor is None:
+            number = _quantity(cell, kind, header)
+        else:
+            number = parse_number(cell, table.decimal_comma)
+            number = number * factor if not isinstance(number, str) else number
         if isinstance(number, str):
-            problems.append(Problem(number, file=file, row=row_number, column=header, value=cell))
+            problems.append(Problem(number, value=_display(cell), **where))
             continue
-        values[field] = number * factor
-    if not values.get("gm_source", "x"):
-        del values["gm_source"]  # an empty cell means the default
+        values[field] = number
+    for name in ("gm_source", "spectrum"):
+        if name in values and not values[name]:
+            del values[name]  # an empty cell means the default
     return values, problems
 
 
-def _parse_number(cell: str):
-    """A finite float, or a message saying why the cell is not one."""
-    if cell.upper() in _EXCEL_ERRORS:
-        return "a spreadsheet error value, not a number: fix the formula in the spreadsheet"
-    if not _NUMBER.match(cell):
-        if re.match(r"^[+-]?\d+,\d+$", cell):
-            return "a decimal comma: write the number with a decimal point, e.g. 3.69"
-        if cell.lower().lstrip("+-") in ("nan", "inf", "infinity"):
-            return "not a finite number"
-        return "not a number"
-    value = float(cell)
-    if value != value or value in (float("inf"), float("-inf")):
-        return "not a finite number (overflows)"
-    return value
+def _cell_error_message(error: str) -> str:
+    if error.startswith("formula "):
+        return ("a formula without a saved result (the file was written by a program that does not compute "
+                "formulas): open and save it in a spreadsheet program, or enter the value")
+    return "a spreadsheet error value, not a number: fix the formula in the spreadsheet"
 
+
+def _quantity(cell, kind, key):
+    """SI value of a records value that carries its unit, e.g. ``"3.69 m"``; or a message."""
+    if not isinstance(cell, str) or (kind == "dimensionless" and not isinstance(parse_number(cell), str)):
+        number = parse_number(cell)
+        if isinstance(number, str) or kind == "dimensionless":
+            return number
+        return (f"no unit: write the key as '{key} [unit]', give it in 'units', or write the value with its unit, "
+                f"e.g. '{number:g} {_TEMPLATE_UNITS[kind]}'")
+    match = _QUANTITY.match(cell)
+    if not match or not match.group(2):
+        return parse_number(cell) if not match else f"no unit: write the value with its unit, e.g. '{cell} " \
+                                                      f"{_TEMPLATE_UNITS[kind]}'"
+    number = parse_number(match.group(1), decimal_comma=True)
+    if isinstance(number, str):
+        return number
+    try:
+        return number * to_si(match.group(2), kind)
+    except UnitProblem as exc:
+        return str(exc)
+
+
+def _parse_number(cell: str):
+    """A finite float, or a message saying why the cell is not one (CSV text cells)."""
+    return parse_number(cell)

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import __version__
-from ..io import read_vessels
+from ..io import load_vessels
 from ..response import FrequencyResponse, frequency_response
 from ..systems import get_system
 from ..tuning.design import detuning, physical_design, reference_params, tune_robust, tune_vessel
@@ -84,6 +84,8 @@ class DesignReport:
     robust_rows: list = field(default_factory=list)  # per-row physical designs of the robust absorber
     robust_error: str | None = None
     seaway: object | None = None  # the irregular sea state of the report, if any
+    invalid: list = field(default_factory=list)  # rows left out by skip_invalid: Rejected.to_dict()
+    sheet: str | None = None
 
     @property
     def title(self) -> str:
@@ -126,7 +128,8 @@ class DesignReport:
             "band": list(self.band), "vary": list(self.vary), "rows": rows,
             "robust": None if self.robust is None else {
                 **self.robust.to_dict(), "rows": self.robust_rows},
-            "robust_error": self.robust_error, "failures": self.failures,
+            "robust_error": self.robust_error, "failures": self.failures, "sheet": self.sheet,
+            "invalid": self.invalid,
             "seaway": None if self.seaway is None else {"spectrum": self.seaway.spectrum, "hs": self.seaway.hs,
                                                         "tp": self.seaway.tp, "gamma": self.seaway.gamma},
         }
@@ -228,7 +231,8 @@ def _nonlinear_difference(row) -> str:
 
 
 def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), robust=None,
-                 nonlinear=True, command="", progress=None, seaway=None, criterion=None) -> DesignReport:
+                 nonlinear=True, command="", progress=None, seaway=None, criterion=None, sheet=None,
+                 skip_invalid=False) -> DesignReport:
     """Map, tune and check every row of a vessel file; see the module docstring.
 
     Parameters
@@ -248,16 +252,20 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
         RMS roll limit for the sea-state table (default merchant ship, 6°).
     progress : callable, optional
         Called with a message before each step.
+    sheet, skip_invalid :
+        As for :func:`stabilizer.io.load_vessels`; the rows left out are listed in the report.
     """
     path = Path(path)
     say = progress or (lambda message: None)
-    vessels = read_vessels(path)
+    loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid)
+    vessels = loaded.vessels
     mappings = [map_vessel(v) for v in vessels]
     rows = [_row(m, objective, tuple(band), tuple(vary), nonlinear, say) for m in mappings]
     report = DesignReport(
         source=path, sha256=_sha256(path), command=command,
         created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
         objective=objective, band=tuple(band), vary=tuple(vary), rows=rows, seaway=seaway,
+        invalid=loaded.rejected_dicts(), sheet=loaded.sheet,
     )
     if seaway is not None:
         from ..seastate import assess

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..params import Params
 from ..systems import get_system
-from ..vessel import NOMINAL_Q, VesselMapping
+from ..vessel import BOUND_FIELDS, NOMINAL_Q, VesselMapping
 from .certify import certify
 from .nlp import Condition
 from .optimise import Bounds, TuningResult, default_bounds, tune
@@ -48,14 +48,32 @@ def reference_params(mapping: VesselMapping, kappa: float | None = None) -> Para
 
 
 def vessel_bounds(mapping: VesselMapping, Q_range=None, kappa_range=None, alpha_range=None) -> Bounds:
-    """Design bounds for a vessel: defaults, with α limited to positions inside the hull."""
+    """Design bounds for a vessel: the system's defaults, narrowed by the row's bound
+    columns (``Q_min`` … ``alpha_max``) and by the given ranges, with α limited to positions
+    inside the hull.
+
+    Raises
+    ------
+    ValueError
+        If the row's bounds and the given ranges leave nothing to choose from.
+    """
+    v = mapping.vessel
     base = default_bounds(get_system(mapping.system))
-    lo, hi = mapping.vessel.alpha_range()
+    lo, hi = v.alpha_range()
     # keep the locked system's restoring moment positive: 1 + μ(1+α) > 0
     lo = max(lo, -1.0 - 0.99 / mapping.mu) if mapping.mu > 0 else lo
+    ranges = {"Q": list(Q_range or base.Q), "kappa": list(kappa_range or base.kappa), "alpha": [lo, hi]}
     if alpha_range is not None:
-        lo, hi = max(lo, alpha_range[0]), min(hi, alpha_range[1])
-    return Bounds(Q=tuple(Q_range or base.Q), kappa=tuple(kappa_range or base.kappa), alpha=(lo, hi))
+        ranges["alpha"] = [max(lo, alpha_range[0]), min(hi, alpha_range[1])]
+    for name, (var, side) in BOUND_FIELDS.items():
+        value = getattr(v, name)
+        if value is not None:
+            ranges[var][side] = max(ranges[var][side], value) if side == 0 else min(ranges[var][side], value)
+    for var, (a, b) in ranges.items():
+        if not a <= b:
+            raise ValueError(f"no {var} satisfies both the vessel's bound columns ({var}_min, {var}_max) and "
+                             f"the requested range: they leave [{a:g}, {b:g}]")
+    return Bounds(Q=tuple(ranges["Q"]), kappa=tuple(ranges["kappa"]), alpha=tuple(ranges["alpha"]))
 
 
 def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
@@ -66,8 +84,10 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     start = reference_params(mapping)
     limit = stroke_max_m if stroke_max_m is not None else v.stroke_max
     bounds = vessel_bounds(mapping, Q_range, kappa_range, alpha_range)
-    if "alpha" not in vary and not bounds.alpha[0] <= start.alpha <= bounds.alpha[1]:
-        bounds = replace(bounds, alpha=(start.alpha, start.alpha))
+    for name in ("Q", "kappa", "alpha"):  # a fixed value is the vessel's own, whatever the bounds
+        value = getattr(start, name)
+        if name not in vary and not getattr(bounds, name)[0] <= value <= getattr(bounds, name)[1]:
+            bounds = replace(bounds, **{name: (value, value)})
     if objective == "rms":
         limit = None  # the rms objective takes no stroke limit
     return tune(mapping.system, start, objective=objective, band=band, vary=vary, bounds=bounds,

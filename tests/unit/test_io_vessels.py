@@ -6,6 +6,7 @@ import pytest
 
 from stabilizer.errors import InputError
 from stabilizer.io import read_vessels, template_header
+from stabilizer.vessel import EXAMPLES, FIELDS
 
 VESSELS = Path(__file__).resolve().parents[2] / "vessels"
 
@@ -121,7 +122,8 @@ def test_binary_and_non_utf8_and_missing_files(tmp_path):
     assert "not UTF-8" in errors(write(tmp_path, "name,é".encode("latin-1")))[0].message
     assert "file not found" in errors(tmp_path / "nope.csv")[0].message
     assert "directory" in errors(tmp_path)[0].message
-    assert "unsupported file type" in errors(write(tmp_path, "x", name="v.xlsx"))[0].message
+    assert "unsupported file type" in errors(write(tmp_path, "x", name="v.docx"))[0].message
+    assert "is a text file, not a .xlsx workbook" in errors(write(tmp_path, "x", name="v.xlsx"))[0].message
 
 
 def test_unreadable_file(tmp_path, monkeypatch):
@@ -141,10 +143,14 @@ def test_too_many_cells(tmp_path):
 
 
 def test_template_header_reads_back(tmp_path):
+    """Every template column, filled with the documented example (whose units are the
+    template's), reads back."""
     header = ",".join(template_header())
-    row = "ship,I,936,3.69,4.42,12655,8.63,163,1,28.8,1.56,0.05,0.1,8.5,5.2,0.4,hydrostatic,a note"
+    row = ",".join(EXAMPLES[f].split()[0] if FIELDS[f][0] != "text" else EXAMPLES[f] for f in FIELDS)
     (v,) = read_vessels(write(tmp_path, header + "\n" + row))
-    assert v.absorber_period == 8.5 and v.notes == "a note" and v.depth == 5.2 and v.stroke_max == 0.4
+    assert v.absorber_period == 8.63 and v.notes == "full load" and v.depth == 5.2 and v.stroke_max == 0.5
+    assert (v.Q_min, v.Q_max, v.kappa_min, v.kappa_max, v.alpha_min, v.alpha_max) == (0.7, 1.3, 0.05, 1, 1, 4)
+    assert v.sea_state == ("jonswap", 2.0, 8.63, 3.3)
 
 
 @pytest.mark.parametrize("file", sorted(p.name for p in VESSELS.glob("*.csv")))

@@ -1,0 +1,419 @@
+"""Read a table of cells from CSV, XLSX, ODS, JSON or YAML, keeping where each cell came from.
+
+This is the first stage of every input file: bytes → a :class:`Table` of raw cells with
+their spreadsheet row numbers (header = row 1, blank rows skipped but counted). What the
+cells mean (columns, units, numbers) is decided by the readers built on it
+(:mod:`stabilizer.io.vessels`, :mod:`stabilizer.io.scatter`).
+
+Formats
+-------
+CSV (``.csv``, ``.txt``)
+    UTF-8 (a BOM is allowed) or UTF-16 with a BOM. The delimiter is detected from the header
+    row: comma, semicolon or tab. With semicolons or tabs a decimal comma (``3,69``) is read
+    as a number, as spreadsheet programs in most of Europe write it.
+XLSX, XLSM, XLS, ODS
+    Read with python-calamine. ``sheet`` picks the sheet; the default is the first sheet.
+    Excel error values (``#DIV/0!``, ``#N/A``) are reported as such.
+JSON, YAML (``.json``, ``.yaml``, ``.yml``)
+    A list of records, or a mapping with a ``vessels`` list and an optional ``units``
+    mapping of column → unit. Keys are column headers, e.g. ``KG [m]``, or plain names whose
+    unit is in ``units`` or in the value (``"3.69 m"``).
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime
+import io
+import math
+import os
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import InputError, Problem
+
+__all__ = ["Table", "read_table", "parse_number", "SPREADSHEETS", "FORMATS", "column_letter"]
+
+SPREADSHEETS = (".xlsx", ".xlsm", ".xls", ".ods")
+FORMATS = (".csv", ".txt") + SPREADSHEETS + (".json", ".yaml", ".yml")
+
+_NUMBER = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
+_DECIMAL_COMMA = re.compile(r"^[+-]?(\d+,\d*|,\d+)([eE][+-]?\d+)?$")
+_EXCEL_ERRORS = {"#DIV/0!", "#N/A", "#NAME?", "#NULL!", "#NUM!", "#REF!", "#VALUE!", "#GETTING_DATA", "#SPILL!",
+                 "#CALC!", "#FIELD!", "#BLOCKED!", "#CONNECT!", "#UNKNOWN!", "#BUSY!"}
+_LIBREOFFICE_ERROR = re.compile(r"^Err:\d{3}$")
+_ZIP_MAGIC = b"PK\x03\x04"
+_OLE_MAGIC = b"\xd0\xcf\x11\xe0\xa1\xb1\x1a\xe1"
+
+
+@dataclass
+class Table:
+    """Raw cells of one sheet, with where they came from.
+
+    Attributes
+    ----------
+    file : str
+    sheet : str or None
+        The sheet name for workbooks.
+    kind : str
+        ``csv``, ``spreadsheet`` or ``records`` (JSON/YAML).
+    header : list
+        The header cells.
+    rows : list of (int, list)
+        ``(row number, cells)`` of the non-blank data rows; for CSV and workbooks the row
+        number is the spreadsheet's (header = 1), for records it is the entry's position
+        (1-based).
+    header_row : int
+        The spreadsheet row of the header.
+    decimal_comma : bool
+        Whether ``3,69`` is a number here (semicolon- or tab-delimited CSV).
+    units : dict
+        For records: the ``units`` mapping (column → unit).
+    """
+
+    file: str
+    sheet: str | None
+    kind: str
+    header: list
+    rows: list
+    header_row: int = 1
+    decimal_comma: bool = False
+    units: dict = field(default_factory=dict)
+    _errors: object = None  # row, column index -> the error text of a workbook cell, read on demand
+
+    def where(self, row: int | None = None, col: int | None = None, column: str | None = None) -> dict:
+        """Location keywords for :class:`~stabilizer.errors.Problem` of a cell."""
+        out = {"file": self.file}
+        if self.sheet is not None:
+            out["sheet"] = self.sheet
+        if row is not None:
+            if self.kind == "records":
+                out["item"] = f"entry {row}"
+            else:
+                out["row"] = row
+        if column is not None:
+            out["column"] = column
+        if col is not None and row is not None and self.kind == "spreadsheet":
+            out["cell"] = f"{column_letter(col)}{row}"
+        return out
+
+    def cell_error(self, row: int, col: int, cell=None) -> str | None:
+        """A workbook cell's error value (``#DIV/0!``), or its formula if no result was saved.
+
+        XLSX error cells and unsaved formulas read as empty, so those are looked up only
+        for empty cells; ODS error cells read as 0, so those are looked up always.
+        """
+        if self.kind != "spreadsheet" or self._errors is None:
+            return None
+        if callable(self._errors):
+            self._errors = self._errors()
+        found = self._errors.get((row, col))
+        if found is None:
+            return None
+        always, text = found
+        return text if always or not _present(cell) else None
+
+
+def column_letter(index: int) -> str:
+    """Spreadsheet column letters of a 0-based column index: 0 → A, 26 → AA."""
+    letters = ""
+    index += 1
+    while index:
+        index, rest = divmod(index - 1, 26)
+        letters = chr(ord("A") + rest) + letters
+    return letters
+
+
+def parse_number(cell, decimal_comma: bool = False):
+    """A finite float from a cell, or a message saying why the cell is not one.
+
+    Whole numbers become floats here, at the boundary, so that integer cells never change
+    the arithmetic downstream.
+    """
+    if isinstance(cell, bool):
+        return "TRUE/FALSE, not a number"
+    if isinstance(cell, (int, float)):
+        value = float(cell)
+        return value if math.isfinite(value) else "not a finite number"
+    if isinstance(cell, (datetime.date, datetime.time, datetime.timedelta)):
+        return "a date or time, not a number: format the cell as a number"
+    if not isinstance(cell, str):
+        return f"a {type(cell).__name__}, not a number"
+    text = cell.strip()
+    if text.upper() in _EXCEL_ERRORS or _LIBREOFFICE_ERROR.match(text):
+        return "a spreadsheet error value, not a number: fix the formula in the spreadsheet"
+    if decimal_comma and _DECIMAL_COMMA.match(text):
+        text = text.replace(",", ".")
+    if not _NUMBER.match(text):
+        if _DECIMAL_COMMA.match(text):
+            return ("a decimal comma in a comma-separated file: write the number with a decimal point, e.g. "
+                    "3.69, or save the file with semicolons")
+        if text.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+            return "not a finite number"
+        return "not a number"
+    value = float(text)
+    if not math.isfinite(value):
+        return "not a finite number (overflows)"
+    return value
+
+
+def read_table(path: str | os.PathLike, sheet: str | None = None) -> Table:
+    """The raw cells of a CSV, workbook or JSON/YAML file.
+
+    Raises
+    ------
+    InputError
+        When the file cannot be read as a table at all (missing, unreadable, binary, wrong
+        format for its name, unknown sheet, empty).
+    """
+    path = Path(path)
+    file = str(path)
+    suffix = path.suffix.lower()
+    if not path.exists():
+        raise InputError([Problem("file not found", file=file)])
+    if path.is_dir():
+        raise InputError([Problem("is a directory, not a file", file=file)])
+    if suffix not in FORMATS:
+        raise InputError([Problem(f"unsupported file type {path.suffix or '(none)'!r}: valid are "
+                                  + ", ".join(FORMATS), file=file)])
+    if sheet is not None and suffix not in SPREADSHEETS:
+        raise InputError([Problem(f"option --sheet {sheet!r}: a {suffix} file has no sheets; --sheet is for "
+                                  + ", ".join(SPREADSHEETS) + " workbooks", file=file)])
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise InputError([Problem(f"cannot be read: {exc.strerror or exc} (is it open in another program, "
+                                  "or are its permissions too strict?)", file=file)]) from None
+    if suffix in SPREADSHEETS:
+        return _workbook(path, raw, sheet)
+    text = _decode(raw, file, suffix)
+    if suffix in (".json", ".yaml", ".yml"):
+        return _records(text, file, suffix)
+    return _csv(text, file)
+
+
+def _decode(raw: bytes, file: str, suffix: str) -> str:
+    if raw.startswith(_ZIP_MAGIC) or raw.startswith(_OLE_MAGIC):
+        raise InputError([Problem(f"is a spreadsheet workbook (binary), not a text {suffix} file: give it its "
+                                  "real extension (.xlsx, .ods, .xls) or export it as CSV", file=file)])
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        try:
+            return raw.decode("utf-16")
+        except UnicodeDecodeError as exc:
+            raise InputError([Problem(f"is not valid UTF-16 text (byte {exc.start})", file=file)]) from None
+    if b"\x00" in raw:
+        raise InputError([Problem(f"is a binary file, not a text {suffix} file", file=file)])
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError([Problem(f"is not UTF-8 text (byte {exc.start}): save it as 'CSV UTF-8' (or UTF-8 "
+                                  "text)", file=file)]) from None
+
+
+def _non_blank(rows):
+    return [(i + 1, list(r)) for i, r in enumerate(rows) if any(_present(c) for c in r)]
+
+
+def _present(cell) -> bool:
+    return cell is not None and not (isinstance(cell, str) and not cell.strip())
+
+
+def _csv(text: str, file: str) -> Table:
+    first = next((line for line in text.splitlines() if line.strip()), "")
+    delimiter = ","
+    if first:
+        counts = {d: len(next(csv.reader([first], delimiter=d))) for d in (",", ";", "\t")}
+        delimiter = max(counts, key=lambda d: (counts[d], d == ","))
+    try:
+        rows = _non_blank(csv.reader(io.StringIO(text, newline=""), delimiter=delimiter))
+    except csv.Error as exc:
+        raise InputError([Problem(f"is not a well-formed CSV file: {exc}", file=file)]) from None
+    return _table(file, None, "csv", rows, decimal_comma=delimiter != ",")
+
+
+def _table(file, sheet, kind, rows, **extra) -> Table:
+    where = {"file": file} if sheet is None else {"file": file, "sheet": sheet}
+    if not rows:
+        raise InputError([Problem("the file is empty: expected a header row and one row per entry", **where)])
+    (header_row, header), data = rows[0], rows[1:]
+    return Table(file, sheet, kind, header, data, header_row=header_row, **extra)
+
+
+def _workbook(path: Path, raw: bytes, sheet: str | None) -> Table:
+    file = str(path)
+    suffix = path.suffix.lower()
+    expected = _OLE_MAGIC if suffix == ".xls" else _ZIP_MAGIC
+    if not raw.startswith(expected):
+        what = "is a text file" if raw and b"\x00" not in raw[:4096] else "is not a workbook"
+        raise InputError([Problem(f"{what}, not a {suffix} workbook: check the file's extension (a CSV file "
+                                  "needs the name .csv)", file=file)])
+    from python_calamine import CalamineWorkbook
+
+    try:
+        book = CalamineWorkbook.from_filelike(io.BytesIO(raw))
+        names = list(book.sheet_names)
+    except Exception as exc:  # calamine raises its own error types for corrupt files
+        raise InputError([Problem(f"cannot be read as a {suffix} workbook ({type(exc).__name__}: "
+                                  f"{str(exc)[:200]})", file=file)]) from None
+    if not names:
+        raise InputError([Problem("the workbook has no sheets", file=file)])
+    if sheet is None:
+        sheet = names[0]
+    elif sheet not in names:
+        hint = ", ".join(repr(n) for n in names)
+        raise InputError([Problem(f"option --sheet: no sheet {sheet!r} in the workbook; its sheets are {hint}",
+                                  file=file)])
+    try:
+        cells = book.get_sheet_by_name(sheet).to_python(skip_empty_area=False)
+    except Exception as exc:
+        raise InputError([Problem(f"sheet {sheet!r} cannot be read ({type(exc).__name__}: {str(exc)[:200]})",
+                                  file=file)]) from None
+    rows = _non_blank(cells)
+    errors = None
+    if suffix in (".xlsx", ".xlsm"):
+        errors = lambda: _xlsx_errors(raw, sheet)  # noqa: E731
+    elif suffix == ".ods":
+        errors = lambda: _ods_errors(raw, sheet)  # noqa: E731
+    return _table(file, sheet, "spreadsheet", rows, _errors=errors)
+
+
+def _zip_member_has(raw: bytes, prefix: str, needles) -> bool:
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(io.BytesIO(raw)) as z:
+            return any(n in z.read(name) for name in z.namelist() if name.startswith(prefix) for n in needles)
+    except Exception:
+        return True  # let the slow path decide
+
+
+def _xlsx_errors(raw: bytes, sheet: str) -> dict:
+    """(row, column index) → (False, error value or formula): calamine reads these as empty."""
+    if not _zip_member_has(raw, "xl/worksheets/", (b't="e"', b"<f>", b"<f ")):
+        return {}  # no error cell and no formula anywhere: nothing to look up
+    try:
+        import openpyxl
+
+        book = openpyxl.load_workbook(io.BytesIO(raw), read_only=True, data_only=False)
+        out = {}
+        for row in book[sheet].iter_rows():
+            for cell in row:
+                if getattr(cell, "data_type", None) == "e":
+                    out[(cell.row, cell.column - 1)] = (False, str(cell.value))
+                elif getattr(cell, "data_type", None) == "f" or (isinstance(cell.value, str)
+                                                                  and cell.value.startswith("=")):
+                    out[(cell.row, cell.column - 1)] = (False, f"formula {cell.value}")
+        book.close()
+        return out
+    except Exception:  # the error lookup only refines messages; never fail because of it
+        return {}
+
+
+def _ods_errors(raw: bytes, sheet: str) -> dict:
+    """(row, column index) → (True, error text) of the ODS cells holding an error value.
+
+    LibreOffice saves an error result with a numeric type and value 0 (``calcext:value-type
+    ="error"``); calamine then reads 0, so these cells are found here from the XML.
+    """
+    if not _zip_member_has(raw, "content.xml", (b'value-type="error"',)):
+        return {}
+    import zipfile
+    import xml.etree.ElementTree as ET
+
+    T = "urn:oasis:names:tc:opendocument:xmlns:table:1.0"
+    C = "urn:org:documentfoundation:names:experimental:calc:xmlns:calcext:1.0"
+    out = {}
+    try:
+        with zipfile.ZipFile(io.BytesIO(raw)) as z:
+            root = ET.fromstring(z.read("content.xml"))
+        for table in root.iter(f"{{{T}}}table"):
+            if table.get(f"{{{T}}}name") != sheet:
+                continue
+            row = 0
+            for tr in table.iter(f"{{{T}}}table-row"):
+                rows = int(tr.get(f"{{{T}}}number-rows-repeated", "1"))
+                col = 0
+                for tc in tr:
+                    if tc.tag not in (f"{{{T}}}table-cell", f"{{{T}}}covered-table-cell"):
+                        continue
+                    cols = int(tc.get(f"{{{T}}}number-columns-repeated", "1"))
+                    if tc.get(f"{{{C}}}value-type") == "error":
+                        text = "".join(tc.itertext()).strip() or "error"
+                        for r in range(rows):
+                            for c in range(cols):
+                                out[(row + r + 1, col + c)] = (True, text)
+                    col += cols
+                row += rows
+    except Exception:  # the lookup only refines messages
+        return out
+    return out
+
+
+def _records(text: str, file: str, suffix: str) -> Table:
+    if suffix == ".json":
+        import json
+
+        try:
+            doc = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise InputError([Problem(f"is not valid JSON: {exc.msg} at line {exc.lineno}, column {exc.colno}",
+                                      file=file)]) from None
+    else:
+        import yaml
+
+        try:
+            doc = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None)
+            at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+            reason = getattr(exc, "problem", None) or type(exc).__name__
+            raise InputError([Problem(f"is not valid YAML: {reason}{at}", file=file)]) from None
+        except (ValueError, TypeError, OverflowError, RecursionError) as exc:  # odd scalars, deep nesting
+            raise InputError([Problem(f"is not valid YAML: {type(exc).__name__}", file=file)]) from None
+    shape = ("expected a list of records, or a mapping with a 'vessels' list (and optionally a 'units' "
+             "mapping of column to unit)")
+    units = {}
+    if isinstance(doc, dict):
+        unknown = [k for k in doc if k not in ("vessels", "units", "rows")]
+        if "vessels" not in doc and "rows" not in doc:
+            raise InputError([Problem(f"no 'vessels' list at the top level: {shape}", file=file)])
+        if unknown:
+            raise InputError([Problem(f"unknown top-level keys {', '.join(map(repr, map(str, unknown)))}: {shape}",
+                                      file=file)])
+        units = doc.get("units") or {}
+        if not isinstance(units, dict) or not all(isinstance(k, str) and isinstance(v, str)
+                                                  for k, v in units.items()):
+            raise InputError([Problem("'units' must map column names to unit strings, e.g. {KG: m}",
+                                      file=file)])
+        doc = doc.get("vessels", doc.get("rows"))
+    if doc is None:
+        raise InputError([Problem(f"the file is empty: {shape}", file=file)])
+    if not isinstance(doc, list):
+        raise InputError([Problem(f"found a {type(doc).__name__} where the list of records belongs: {shape}",
+                                  file=file)])
+    problems, header = [], []
+    for i, record in enumerate(doc, start=1):
+        if not isinstance(record, dict):
+            problems.append(Problem(f"a {type(record).__name__}, not a record (a mapping of column to value)",
+                                    file=file, item=f"entry {i}"))
+            continue
+        for key in record:
+            if str(key) not in header:
+                header.append(str(key))
+    if problems:
+        raise InputError(problems)
+    rows = [(i, [_record_value(record, key) for key in header]) for i, record in enumerate(doc, start=1)]
+    if not rows:
+        raise InputError([Problem("the list of vessels is empty: add one entry per vessel or loading condition", file=file)])
+    return Table(file, None, "records", header, rows, header_row=0, units=dict(units))
+
+
+_MISSING = None
+
+
+def _record_value(record: dict, key: str):
+    for k, v in record.items():
+        if str(k) == key:
+            return v
+    return _MISSING
