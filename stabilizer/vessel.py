@@ -101,6 +101,19 @@ SPECTRA = ("pm", "ittc", "jonswap")
 
 GM_SOURCES = ("hydrostatic", "period")
 
+#: damping ratios at or above these are data errors (a percentage without [%], usually): ζ0 ≥ 1 is a
+#: vessel that does not roll; an absorber at twice critical damping is locked
+PLAUSIBLE_DAMPING = {"roll_damping_ratio": 1.0, "absorber_damping_ratio": 2.0}
+
+#: upper limits beyond which a value is a unit mistake, not a vessel (SI units)
+PLAUSIBLE_LIMITS = {
+    "displacement": (1e10, "kg (10 million t)"),
+    "KG": (500.0, "m"), "KM": (500.0, "m"), "absorber_KG": (500.0, "m"), "depth": (500.0, "m"),
+    "wave_height": (40.0, "m wave height"), "Hs": (25.0, "m significant wave height"),
+    "roll_period": (600.0, "s roll period"), "absorber_period": (600.0, "s absorber period"),
+    "Tp": (40.0, "s peak period"), "stroke_max": (500.0, "m"),
+}
+
 
 @dataclass(frozen=True)
 class Vessel:
@@ -199,6 +212,18 @@ class Vessel:
             value = getattr(self, name)
             if value is not None and value < 0.0:
                 bad(name, "a damping ratio must be ≥ 0 (fraction of critical, e.g. 0.05 or 5 %)")
+            elif value is not None and value >= PLAUSIBLE_DAMPING[name]:
+                bad(name, f"a damping ratio of {value:g} times critical is not plausible (valid: below "
+                          f"{PLAUSIBLE_DAMPING[name]:g}); a percentage needs the unit [%], e.g. "
+                          f"'{name} [%]' with 5")
+        for name, (limit, what) in PLAUSIBLE_LIMITS.items():
+            value = getattr(self, name)
+            if value is not None and math.isfinite(value) and value > limit:
+                bad(name, f"{value:g} {what} is not plausible for a floating body (valid: up to {limit:g}); check "
+                          "the unit in the header (mm written as m, kg as t?)")
+        if self.absorber_mass >= self.displacement > 0:
+            bad("absorber_mass", f"the absorber ({self.absorber_mass / 1e3:g} t) is not lighter than the vessel "
+                                 f"({self.displacement / 1e3:g} t): the absorber mass must be below the displacement")
         if self.wave_moment < 0.0:
             bad("wave_moment", "the wave moment is an amplitude and must be ≥ 0")
         if self.KG < 0.0:
@@ -478,9 +503,6 @@ def _warnings(v: Vessel, m: dict[str, float]) -> list[str]:
             f"the bare vessel's resonant roll ε/κ0 = {math.degrees(m['eps'] / m['kappa0']):.1f}° exceeds 15°: "
             "the harmonic balance drops third-order terms and underpredicts such amplitudes (paper Section 4.3)"
         )
-    if v.roll_damping_ratio >= 1.0:
-        out.append(f"roll_damping_ratio = {v.roll_damping_ratio:g} ≥ 1: the roll would be overdamped; "
-                   "is it a percentage written without '[%]'?")
     if v.absorber_damping_ratio is not None and v.absorber_damping_ratio >= 1.0:
         out.append(f"absorber_damping_ratio = {v.absorber_damping_ratio:g} ≥ 1: an overdamped absorber; "
                    "is it a percentage written without '[%]'?")

@@ -77,8 +77,25 @@ def test_all_problems_reported_at_once():
 
 
 def test_heavy_high_absorber_without_restoring_moment():
-    found = problems(absorber_mass=2000e3, absorber_KG=40.0)
+    found = problems(absorber_mass=468e3, absorber_KG=40.0)
     assert "restoring moment" in found["absorber_KG"].message
+
+
+@pytest.mark.parametrize("changes, field, words", [
+    (dict(roll_damping_ratio=5.0), "roll_damping_ratio", "a percentage needs the unit [%]"),
+    (dict(absorber_damping_ratio=3.0), "absorber_damping_ratio", "not plausible"),
+    (dict(KG=3690.0, KM=4420.0), "KG", "mm written as m"),
+    (dict(roll_period=8630.0), "roll_period", "not plausible"),
+    (dict(absorber_mass=936e3), "absorber_mass", "must be below the displacement"),
+    (dict(Hs=2.0), "Hs", "Tp is missing"),
+    (dict(Q_min=1.2, Q_max=0.8), "Q_max", "must exceed Q_min"),
+    (dict(alpha_max=9.0), "alpha_max", "below the keel"),
+    (dict(spectrum="bretschneider", Hs=2.0, Tp=8.0), "spectrum", "valid spectra"),
+    (dict(gamma=3.0, spectrum="pm", Hs=2.0, Tp=8.0), "gamma", "has none"),
+])
+def test_absurd_and_inconsistent_values(changes, field, words):
+    found = problems(**changes)
+    assert field in found and words in found[field].message, {k: p.message for k, p in found.items()}
 
 
 def test_whole_numbers_are_cast_to_float():
@@ -94,7 +111,7 @@ def test_whole_numbers_are_cast_to_float():
     (dict(absorber_mass=100e3), "outside the usual"),
     (dict(roll_damping_ratio=0.0), "unbounded"),
     (dict(roll_damping_ratio=0.01), "exceeds 15°"),
-    (dict(roll_damping_ratio=5.0), "percentage"),
+    (dict(absorber_damping_ratio=1.5), "percentage"),
     (dict(system="II", absorber_mass=5e3, absorber_KG=3.9), "α = -0.29 < 0"),
 ])
 def test_warnings_name_the_values(changes, words):

@@ -1,0 +1,3 @@
+vessels:
+  - name: a
+   system: I

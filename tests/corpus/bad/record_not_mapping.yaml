@@ -1,0 +1,2 @@
+vessels:
+  - just a string
