@@ -118,6 +118,35 @@ def _float_list(text: str):
     return values
 
 
+def _objectives(text: str):
+    valid = ("minimax", "mean", "h2", "rms")
+    out = [t.strip().lower() for t in text.split(",") if t.strip()]
+    bad = [t for t in out if t not in valid]
+    if bad or not out:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: valid objectives are {', '.join(valid)} "
+                                         "(comma-separated)")
+    return tuple(dict.fromkeys(out))
+
+
+def _sea_state(text: str):
+    """``SPECTRUM:HS:TP[:GAMMA]`` → (spectrum, hs, tp, gamma)."""
+    valid = "expected SPECTRUM:HS:TP[:GAMMA] with SPECTRUM pm, ittc or jonswap, HS > 0 m, TP > 0 s, e.g. jonswap:2:8.63"
+    parts = text.split(":")
+    if len(parts) not in (3, 4) or parts[0].strip().lower() not in ("pm", "ittc", "jonswap"):
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: {valid}")
+    try:
+        hs, tp = float(parts[1]), float(parts[2])
+        gamma = float(parts[3]) if len(parts) == 4 else 3.3
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: {valid}") from None
+    spectrum = parts[0].strip().lower()
+    if not (math.isfinite(hs) and hs > 0 and math.isfinite(tp) and tp > 0):
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: {valid}")
+    if not 1.0 <= gamma <= 10.0 or (len(parts) == 4 and spectrum != "jonswap"):
+        raise argparse.ArgumentTypeError(f"invalid value {text!r}: γ is the JONSWAP peak factor, in [1, 10]")
+    return spectrum, hs, tp, gamma
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
@@ -273,6 +302,42 @@ def build_parser() -> argparse.ArgumentParser:
     p_paper.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p_paper.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
     p_paper.set_defaults(func=cmd_paper)
+
+    p_study = sub.add_parser(
+        "study", help="fleet study: tune every row and variant in parallel, resumably; tidy table and summary",
+        description=(
+            "Tune every vessel row for every variant (mass ratios, objectives, sea states) and write one tidy "
+            "results table (DIR/results.csv and DIR/results.xlsx) and a summary report (DIR/summary.html: roll "
+            "reduction against mass ratio per vessel). Cases run in parallel (a process pool, or a dask "
+            "cluster with --scheduler) and are checkpointed one by one in DIR/cases: an interrupted study, "
+            "rerun with the same command, resumes where it stopped. Exit status 1 when a case did not end "
+            "optimal, 130 when interrupted."
+        ),
+    )
+    p_study.add_argument("file", metavar="VESSEL_FILE", help="vessel file (CSV, XLSX, ODS, JSON, YAML)")
+    p_study.add_argument("--out", metavar="DIR", help="study directory (default reports/<file name>-study)")
+    p_study.add_argument("--workers", type=_positive_int, metavar="N",
+                         help="worker processes (default: the number of CPUs; 1 computes in this process)")
+    p_study.add_argument("--scheduler", metavar="ADDRESS",
+                         help="run on a dask.distributed cluster, e.g. tcp://10.0.0.5:8786 (the cluster extra)")
+    p_study.add_argument("--mass-ratios", dest="mass_ratios", type=_float_list, metavar="MU1,MU2,...",
+                         help="mass ratio variants μ = absorber mass/displacement (default: each row's own)")
+    p_study.add_argument("--objective", type=_objectives, default=("minimax",), metavar="NAME[,NAME...]",
+                         help="tuning objectives, each a variant: minimax, mean, h2, rms (default minimax)")
+    p_study.add_argument("--sea-state", dest="sea_states", action="append", type=_sea_state, default=[],
+                         metavar="SPECTRUM:HS:TP[:GAMMA]",
+                         help="a sea state for every row (repeatable), e.g. jonswap:2:8.63; rows may also have "
+                              "their own (Hs, Tp columns)")
+    p_study.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
+                         help="frequency band η1:η2 of minimax and mean (default 0.8:1.2)")
+    p_study.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
+                         help="the variables to tune (default Q,kappa)")
+    p_study.add_argument("--criterion", default="merchant ship", metavar="NAME|DEG",
+                         help="RMS roll limit for the sea-state columns (default merchant ship, 6°)")
+    _add_input_options(p_study)
+    p_study.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
+    p_study.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
+    p_study.set_defaults(func=cmd_study)
 
     p_tpl = sub.add_parser(
         "template", help="write an empty vessel template (CSV, XLSX, ODS, JSON or YAML)",
@@ -924,6 +989,78 @@ def cmd_design(args) -> int:
         print(f"stabilizer design: {failure}", file=sys.stderr)
     say("done")
     return 1 if report.failures else 0
+
+
+def cmd_study(args) -> int:
+    from .progress import ProgressBar
+    from .seastate import criterion_value
+
+    try:
+        criterion_value(args.criterion)
+    except ValueError as exc:
+        raise UsageError(f"stabilizer study: error: option --criterion: {exc}") from None
+    if args.band[0] == args.band[1]:
+        raise UsageError(f"stabilizer study: error: option --band: invalid value '{args.band[0]:g}': a study "
+                         "needs a band A:B with A < B")
+    if args.mass_ratios and not all(m < 1.0 for m in args.mass_ratios):
+        raise UsageError(f"stabilizer study: error: option --mass-ratios: invalid value "
+                         f"{','.join(f'{m:g}' for m in args.mass_ratios)}: each μ must be in (0, 1)")
+    if args.workers is not None and args.scheduler is not None:
+        raise UsageError("stabilizer study: error: option --workers: the dask cluster's workers do the work with "
+                         "--scheduler; give one of the two")
+    from .study import StudySettings, plan_study, run_study
+    from .study.runner import StudyInterrupted
+
+    settings = StudySettings(objectives=args.objective, mass_ratios=tuple(args.mass_ratios) if args.mass_ratios
+                             else None, sea_states=tuple(args.sea_states), band=tuple(args.band),
+                             vary=tuple(args.vary), criterion=args.criterion)
+    loaded, cases = plan_study(args.file, settings, sheet=args.sheet, skip_invalid=args.skip_invalid)
+    args.loaded = loaded
+    for bad in loaded.rejected:
+        for problem in bad.problems:
+            print(f"stabilizer study: warning: row left out: {problem}", file=sys.stderr)
+    if "rms" in args.objective and not settings.sea_states and not any(v.sea_state for v in loaded.vessels):
+        raise UsageError("stabilizer study: error: option --objective rms: no sea state: give --sea-state "
+                         "SPECTRUM:HS:TP or Hs and Tp columns in the file")
+    name = os.path.splitext(os.path.basename(args.file))[0]
+    directory = args.out or os.path.join("reports", f"{name}-study")
+    if os.path.exists(directory) and not os.path.isdir(directory):
+        raise UsageError(f"stabilizer study: error: option --out: {directory} exists and is not a directory")
+    bar = ProgressBar("stabilizer study:", quiet=args.quiet)
+    try:
+        result = run_study(args.file, directory, settings, sheet=args.sheet, skip_invalid=args.skip_invalid,
+                           workers=args.workers, scheduler=args.scheduler, progress=bar,
+                           planned=(loaded, cases))
+    except StudyInterrupted as exc:
+        bar.close()
+        print(f"stabilizer study: interrupted: {exc.done} of {exc.total} cases are checkpointed in "
+              f"{os.path.join(directory, 'cases')}; rerun the same command to resume", file=sys.stderr)
+        return 130
+    except RuntimeError as exc:  # the dask scheduler
+        raise UsageError(f"stabilizer study: error: option --scheduler: {exc}") from None
+    from .io.results import write_table
+    from .report.study import write_study_summary
+
+    frame = result.to_frame()
+    files = [write_table(frame, os.path.join(directory, "results.csv")),
+             write_table(frame, os.path.join(directory, "results.xlsx"))]
+    command = "stabilizer " + " ".join(sys.argv[1:]) if sys.argv and sys.argv[0].endswith("stabilizer") else ""
+    files += write_study_summary(result, os.path.join(directory, "summary"), command=command)
+    out = {"directory": directory, "files": files, **result.to_dict()}
+    if args.json:
+        _print_json(_clean(out))
+    else:
+        run = result.run
+        counts = ", ".join(f"{k} {v}" for k, v in result.counts.items())
+        print(f"{run['total']} cases ({run['reused']} resumed from checkpoints, {run['computed']} computed on "
+              f"{run['executor']} in {run['seconds']:.1f} s): {counts}")
+        print("wrote " + ", ".join(files))
+    for failure in result.failures[:20]:
+        print(f"stabilizer study: {failure}", file=sys.stderr)
+    if len(result.failures) > 20:
+        print(f"stabilizer study: ... and {len(result.failures) - 20} more cases not optimal (see results.csv)",
+              file=sys.stderr)
+    return 1 if result.failures else 0
 
 
 def cmd_template(args) -> int:

@@ -328,3 +328,55 @@ def plot_paper_figure(figure):
     axes[0].set_title(f"Figure {figure.number} (recomputed), System {figure.system}", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def plot_study(frame, ax=None, max_lines: int = 12):
+    """Roll reduction [%] against mass ratio μ per vessel, one panel per objective.
+
+    ``frame`` is a study's tidy table (:meth:`stabilizer.study.StudyResult.to_frame`); the
+    reduction is the certified peak roll against the bare vessel's. Without mass-ratio
+    variants each vessel is one point at its own μ. Up to ``max_lines`` vessels get a line
+    each; a larger fleet shows every vessel as a thin grey line with the median and the
+    10–90 % range over the fleet.
+    """
+    import matplotlib.pyplot as plt
+
+    data = frame[frame["status"] == "optimal"].drop_duplicates(["row", "mass_ratio", "objective"])
+    objectives = list(dict.fromkeys(data["objective"])) or ["minimax"]
+    if ax is None:
+        fig, axes = plt.subplots(1, len(objectives), figsize=(6.2 * len(objectives), 3.6), squeeze=False)
+        axes = list(axes[0])
+    else:
+        axes = [ax] if not isinstance(ax, (list, tuple, np.ndarray)) else list(ax)
+    for axis, objective in zip(axes, objectives):
+        part = data[data["objective"] == objective]
+        names = list(dict.fromkeys(part["vessel"]))
+        one_each = part.empty or part.groupby("row").size().max() <= 1
+        if one_each:  # no mass-ratio variants: each vessel is one point at its own μ
+            axis.scatter(part["mass_ratio"], part["reduction_pct"], s=8 if len(part) > max_lines else 20,
+                         alpha=0.6 if len(part) > max_lines else 1.0, label=f"{len(part)} vessels, each its own μ")
+            axis.legend(fontsize=7, loc="lower right")
+        elif len(names) <= max_lines:
+            table = part.pivot_table(index="mass_ratio", columns="vessel", values="reduction_pct")
+            for name in names:
+                series = table[name].dropna()
+                axis.plot(series.index, series.values, marker="o", ms=3, label=name)
+            if names:
+                axis.legend(fontsize=7, loc="lower right")
+        else:
+            from matplotlib.collections import LineCollection
+
+            table = part.pivot_table(index="mass_ratio", columns="vessel", values="reduction_pct")
+            lines = [np.column_stack([table[name].dropna().index, table[name].dropna().values]) for name in names]
+            axis.add_collection(LineCollection(lines, colors="0.75", linewidths=0.5, zorder=1))
+            q = table.quantile([0.1, 0.5, 0.9], axis=1).T
+            axis.fill_between(q.index, q[0.1], q[0.9], color="C0", alpha=0.25, zorder=2,
+                              label="10–90 % of the fleet")
+            axis.plot(q.index, q[0.5], color="C0", lw=2, marker="o", ms=3, zorder=3,
+                      label=f"median of {len(names)} vessels")
+            axis.legend(fontsize=7, loc="lower right")
+        axis.set_xlabel("mass ratio μ = m/M [-]")
+        axis.set_ylabel("peak roll reduction vs bare [%]")
+        axis.set_title(f"{objective} tuning", fontsize=10)
+        axis.grid(True, alpha=0.3)
+    return axes

@@ -523,6 +523,11 @@ def tune(system: System | str, params: Params, *, objective: str = "minimax", ba
             break
         nodes *= 2  # the quadrature needs more nodes: rebuild with twice as many
 
+    if objective == "rms":
+        # the sea state's spectrum carries the excitation's size, so the NLP ran at ε = 1;
+        # the design is reported (and certified over the band) at the vessel's own ε
+        cps = [cp.replace(eps=params.eps) for cp in cps]
+        certs = [certify(model, cp, band) for cp in cps]
     grid = np.linspace(band[0], band[1], n_band)
     grid_peaks = [(float(np.max(R)), float(grid[int(np.argmax(R))]))
                   for R in (_largest_R(model, cp, grid) for cp in cps)]

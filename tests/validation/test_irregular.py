@@ -132,3 +132,18 @@ def test_scatter_assessment_two_routes():
     assert math.degrees(best) == pytest.approx(summary["tuned"]["mean_sigma_deg"], rel=1e-9)
     for dQ, dk in ((1.02, 1), (0.98, 1), (1, 1.02), (1, 0.98)):
         assert weighted(d["Q"] * dQ, d["kappa"] * dk) > best
+
+
+def test_rms_design_keeps_the_vessels_excitation():
+    """Regression: the rms NLP runs at ε = 1 (the spectrum carries the size), but the tuned
+    design must carry the vessel's ε, so that its regular-wave figures (bare roll, peak
+    roll) are the vessel's and equal those of any other tuning of the same vessel."""
+    from stabilizer.tuning.design import physical_design, tune_vessel
+
+    ex = vessel_excitation(SHIP, Seaway("jonswap", 2.0, 8.63))
+    rms = tune_vessel(SHIP, objective="rms", excitations=[ex])
+    minimax = tune_vessel(SHIP)
+    assert rms.params.eps == SHIP.eps == minimax.params.eps
+    a, b = physical_design(SHIP, rms.params, (0.8, 1.2)), physical_design(SHIP, minimax.params, (0.8, 1.2))
+    assert a.bare_roll_deg == pytest.approx(b.bare_roll_deg, rel=1e-12)
+    assert b.roll_deg < a.roll_deg < a.bare_roll_deg  # minimax is best at its own objective
