@@ -275,10 +275,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_design.add_argument("--out", metavar="PATH", help="output path without extension (default reports/<file name>)")
     p_design.add_argument("--objective", default="minimax", choices=["minimax", "mean", "harmonic", "h2"],
                           help="what the tuning minimises (default minimax)")
-    p_design.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
-                          help="frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η")
-    p_design.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
-                          help="the variables to tune (default Q,kappa)")
+    _add_band_vary(p_design)
     p_design.add_argument("--robust", dest="robust", action="store_true", default=None,
                           help="also one absorber for all rows (default when all rows share a system)")
     p_design.add_argument("--no-robust", dest="robust", action="store_false", help="no robust design")
@@ -328,10 +325,7 @@ def build_parser() -> argparse.ArgumentParser:
                          metavar="SPECTRUM:HS:TP[:GAMMA]",
                          help="a sea state for every row (repeatable), e.g. jonswap:2:8.63; rows may also have "
                               "their own (Hs, Tp columns)")
-    p_study.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
-                         help="frequency band η1:η2 of minimax and mean (default 0.8:1.2)")
-    p_study.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
-                         help="the variables to tune (default Q,kappa)")
+    _add_band_vary(p_study)
     p_study.add_argument("--criterion", default="merchant ship", metavar="NAME|DEG",
                          help="RMS roll limit for the sea-state columns (default merchant ship, 6°)")
     _add_input_options(p_study)
@@ -368,10 +362,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_tune.add_argument("--objective", default="minimax", choices=["minimax", "mean", "harmonic", "h2", "rms"],
                         help="what to minimise (default minimax; rms: σ of the roll in the sea state "
                              "given by --spectrum)")
-    p_tune.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
-                        help="frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η")
-    p_tune.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
-                        help="the variables to tune (default Q,kappa)")
+    _add_band_vary(p_tune)
     p_tune.add_argument("--Q-range", dest="Q_range", type=_range, metavar="A:B", help="bounds on Q")
     p_tune.add_argument("--kappa-range", dest="kappa_range", type=_range, metavar="A:B",
                         help="bounds on κ (the lower one is κ_min)")
@@ -387,6 +378,14 @@ def build_parser() -> argparse.ArgumentParser:
     p_tune.add_argument("--json", action="store_true", help="print JSON to stdout")
     p_tune.set_defaults(func=cmd_tune)
     return parser
+
+
+def _add_band_vary(parser) -> None:
+    """--band and --vary, shared by the tuning commands."""
+    parser.add_argument("--band", type=_band, default=(0.8, 1.2), metavar="A:B",
+                        help="frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η")
+    parser.add_argument("--vary", type=_vary, default=("Q", "kappa"), metavar="Q,kappa,alpha",
+                        help="the variables to tune (default Q,kappa)")
 
 
 def _add_sea_options(parser, required: bool) -> None:

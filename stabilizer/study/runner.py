@@ -92,7 +92,35 @@ def make_executor(workers: int | None = None, scheduler: str | None = None):
     from concurrent.futures import ProcessPoolExecutor
 
     n = workers or os.cpu_count() or 1
-    return ProcessPoolExecutor(max_workers=n), n, f"process pool ({n} workers)"
+    return ProcessPoolExecutor(max_workers=n, initializer=_worker_setup, initargs=(os.getpid(),)), n, \
+        f"process pool ({n} workers)"
+
+
+def _worker_setup(parent: int) -> None:
+    """Workers leave Ctrl-C to the parent, which cancels the study cleanly (no worker
+    tracebacks; every finished case is already checkpointed by the parent), and end when
+    the parent dies (``kill -9``), instead of lingering as orphans."""
+    import signal
+    import threading
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:  # Linux: the kernel kills this worker when its parent dies
+        import ctypes
+
+        PR_SET_PDEATHSIG = 1
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):
+        pass
+
+    def watch():  # elsewhere (and as a second line of defence): poll the parent
+        while True:
+            time.sleep(1.0)
+            if os.getppid() != parent:
+                os._exit(1)
+
+    if os.getppid() != parent:  # the parent died before the death signal was set
+        os._exit(1)
+    threading.Thread(target=watch, name="stabilizer-parent-watch", daemon=True).start()
 
 
 def _shutdown(executor, cancel: bool) -> None:
@@ -140,6 +168,8 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
     """
     directory = Path(directory)
     (directory / "cases").mkdir(parents=True, exist_ok=True)
+    for stale in (directory / "cases").glob(".*.part-*"):  # a write cut short by kill -9: never renamed
+        stale.unlink(missing_ok=True)
     stats = RunStats(total=len(cases), workers=workers, executor=executor_name or "this process")
     results: dict[str, list[dict]] = {}
     todo = deque()

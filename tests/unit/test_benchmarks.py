@@ -42,3 +42,9 @@ def test_design_benchmark_runs(capsys):
     figures = load("bench_design").main()
     assert figures["failures"] == []
     assert "goal ≤ 30 s" in capsys.readouterr().out
+
+
+def test_study_benchmark_runs(capsys):
+    figures = load("bench_study").main(rows=12)
+    assert figures["same"] and figures["counts"] == {"optimal": 12}
+    assert "speed-up 1 → 2 workers" in capsys.readouterr().out

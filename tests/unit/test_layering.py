@@ -52,6 +52,8 @@ def test_lower_layers_never_import_upper_ones():
                       "irregular", "seastate", "params"} | upper,
         "irregular.py": {"vessel", "io", "plotting", "units", "nonlinear", "seastate"} | upper,
         "seastate.py": {"io", "plotting", "units", "cli", "report"},
+        "study": {"cli", "report", "units"},  # plot() imports plotting lazily, as TuningResult does
+        "progress.py": {"study", "tuning", "io"} | upper,
     }
     for name, banned in forbidden.items():
         files = [root / name] if name.endswith(".py") else sorted((root / name).glob("*.py"))

@@ -1,0 +1,139 @@
+"""Fleet studies: the plan, the results against direct tuning, the executors agree, resume."""
+
+import dataclasses
+import json
+import math
+
+import pytest
+
+from stabilizer.io import read_vessels
+from stabilizer.study import StudySettings, plan_study, run_case, run_study
+from stabilizer.study.cases import plan_cases
+from stabilizer.study.fleet import fleet_csv, synthetic_fleet
+from stabilizer.study.runner import checkpoint_path
+from stabilizer.tuning.design import physical_design, tune_vessel
+from stabilizer.vessel import map_vessel
+
+BOTH = "vessels/paper_vessels.csv"
+
+
+@pytest.fixture(scope="module")
+def fleet(tmp_path_factory):
+    path = tmp_path_factory.mktemp("fleet") / "fleet.csv"
+    path.write_text(fleet_csv(12, seed=3))
+    return path
+
+
+def test_plan_order_and_keys():
+    vessels = read_vessels(BOTH)
+    settings = StudySettings(objectives=("minimax", "rms"), mass_ratios=(0.005, 0.01),
+                             sea_states=(("jonswap", 2.0, 8.63, 3.3), ("pm", 3.0, 10.0, 3.3)))
+    cases = plan_cases(vessels, [2, 3], settings, "test")
+    # per row and μ: one minimax case (judged in both sea states) and one rms case per sea state
+    assert len(cases) == 2 * 2 * (1 + 2)
+    assert [c.index for c in cases] == list(range(len(cases)))
+    assert [(c.row, c.mass_ratio, c.objective, len(c.sea_states)) for c in cases[:3]] == [
+        (2, 0.005, "minimax", 2), (2, 0.005, "rms", 1), (2, 0.005, "rms", 1)]
+    assert cases[0].vessel.absorber_mass == pytest.approx(0.005 * vessels[0].displacement, rel=1e-15)
+    keys = [c.key for c in cases]
+    assert len(set(keys)) == len(keys)
+    assert keys == [c.key for c in plan_cases(vessels, [2, 3], settings, "test")]  # stable
+    changed = plan_cases([dataclasses.replace(vessels[0], roll_damping_ratio=0.06), vessels[1]], [2, 3], settings,
+                         "test")
+    assert [c.key for c in changed][:6] != keys[:6] and [c.key for c in changed][6:] == keys[6:]
+    assert [c.key for c in plan_cases(vessels, [2, 3], settings, "other version")][0] != keys[0]
+
+
+def test_a_case_equals_direct_tuning():
+    """The study's record against calling the tuning and physical design directly."""
+    (v,) = [x for x in read_vessels(BOTH) if x.system == "I"]
+    (case,) = plan_cases([v], [2], StudySettings(), "test")
+    (rec,) = run_case(case)
+    m = map_vessel(v)
+    r = tune_vessel(m)
+    d = physical_design(m, r.params, (0.8, 1.2))
+    assert rec["status"] == "optimal" == r.status
+    assert (rec["Q"], rec["kappa"], rec["alpha"]) == (r.params.Q, r.params.kappa, r.params.alpha)
+    assert rec["reduction_pct"] == d.reduction_bare and rec["T_a_s"] == d.T_a and rec["KG_B_m"] == d.KG_B
+    assert rec["mass_ratio"] == pytest.approx(m.mu, rel=1e-15)
+
+
+def test_sea_state_columns_two_routes():
+    """σ in a sea state from the study against seastate.assess (bare and the same absorber)."""
+    from stabilizer.seastate import assess
+    from stabilizer.seaway import Seaway
+
+    (v,) = [x for x in read_vessels(BOTH) if x.system == "I"]
+    (case,) = plan_cases([v], [2], StudySettings(sea_states=(("jonswap", 2.0, 8.63, 3.3),)), "test")
+    (rec,) = run_case(case)
+    a = assess(map_vessel(v), Seaway("jonswap", 2.0, 8.63))
+    assert rec["sigma_bare_deg"] == pytest.approx(a.cases["bare"].sigma_roll_deg, rel=1e-9)
+    assert rec["sigma_tuned_deg"] == pytest.approx(a.cases["minimax"].sigma_roll_deg, rel=1e-4)
+    assert rec["pass_bare"] is False and rec["pass_tuned"] is True and rec["criterion_deg"] == 6.0
+
+
+def test_skipped_cases_say_why():
+    vessels = read_vessels(BOTH)
+    cases = plan_cases(vessels, [2, 3], StudySettings(objectives=("rms", "h2")), "test")
+    records = [rec for c in cases for rec in run_case(c)]
+    by = {(r["vessel"][:3], r["objective"]): r for r in records}
+    assert by[("U-t", "rms")]["status"] == "skipped" and "needs a sea state" in by[("U-t", "rms")]["message"]
+    assert by[("TLP", "h2")]["status"] == "skipped" and "linear model" in by[("TLP", "h2")]["message"]
+    assert by[("U-t", "h2")]["status"] == "optimal"
+
+
+def test_in_process_and_process_pool_agree(fleet, tmp_path):
+    settings = StudySettings(mass_ratios=(0.01, 0.03))
+    one = run_study(fleet, tmp_path / "one", settings, workers=1)
+    two = run_study(fleet, tmp_path / "two", settings, workers=2)
+    assert one.to_frame().equals(two.to_frame())
+    assert two.run["workers"] == 2 and two.run["computed"] == 24 and two.counts == {"optimal": 24}
+    assert len(list((tmp_path / "two" / "cases").glob("*.json"))) == 24
+
+
+def test_resume_reuses_checkpoints_and_recomputes_missing(fleet, tmp_path):
+    settings = StudySettings(mass_ratios=(0.02,))
+    first = run_study(fleet, tmp_path / "s", settings, workers=1)
+    loaded, cases = plan_study(fleet, settings)
+    checkpoint_path(tmp_path / "s", cases[3].key).unlink()  # as if the study had stopped before this case
+    checkpoint_path(tmp_path / "s", cases[7].key).write_text("{truncated")  # never happens (atomic), but safe
+    again = run_study(fleet, tmp_path / "s", settings, workers=1)
+    assert again.run["reused"] == 10 and again.run["computed"] == 2
+    assert again.to_frame().equals(first.to_frame())
+    manifest = json.loads((tmp_path / "s" / "study.json").read_text())
+    assert manifest["keys"] == [c.key for c in cases] and manifest["sha256"] == first.sha256
+
+
+def test_dask_cluster_agrees(fleet, tmp_path):
+    """The same study on a dask.distributed LocalCluster (127.0.0.1, no dashboard)."""
+    distributed = pytest.importorskip("distributed", reason="dask.distributed is the optional 'cluster' extra")
+    settings = StudySettings(mass_ratios=(0.015,))
+    local = run_study(fleet, tmp_path / "local", settings, workers=1)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        remote = run_study(fleet, tmp_path / "dask", settings, scheduler=cluster.scheduler_address)
+    assert remote.run["executor"].startswith("dask scheduler tcp://127.0.0.1:")
+    assert remote.to_frame().equals(local.to_frame())
+
+
+def test_invalid_rows_are_listed_in_the_table(tmp_path):
+    text = fleet_csv(3, seed=1).splitlines()
+    text[2] = text[2].replace(",I,", ",IV,")
+    path = tmp_path / "f.csv"
+    path.write_text("\n".join(text) + "\n")
+    result = run_study(path, tmp_path / "s", StudySettings(), workers=1, skip_invalid=True)
+    frame = result.to_frame()
+    assert list(frame["status"]) == ["optimal", "optimal", "invalid"]
+    bad = frame.iloc[2]
+    assert bad["row"] == 3 and bad["vessel"] == "ship 0002" and "valid systems are I, II and tmd" in bad["message"]
+
+
+def test_synthetic_fleet_is_plausible():
+    """The benchmark fleet: Froude-scaled ships whose stated period and GM agree."""
+    rows = synthetic_fleet(50, seed=7)
+    for r in rows:
+        gm = r["KM"] - r["KG"]
+        implied = r["roll_inertia"] * (2 * math.pi / r["roll_period"]) ** 2 / (r["displacement"] * 9.80665)
+        assert implied == pytest.approx(gm, rel=1e-12)
+        assert 0.01 <= r["absorber_mass"] / r["displacement"] <= 0.04
+    assert len({r["name"] for r in rows}) == 50
