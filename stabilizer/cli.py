@@ -398,8 +398,8 @@ def _add_sea_options(parser, required: bool) -> None:
     group.add_argument("--t1", type=_finite, metavar="T", help="mean period T1 [s] (converted to Tp)")
     group.add_argument("--tz", type=_finite, metavar="T", help="zero-crossing period Tz [s] (converted to Tp)")
     parser.add_argument("--gamma", type=_finite, default=3.3, metavar="G", help="JONSWAP peak factor (default 3.3)")
-    parser.add_argument("--scatter", metavar="FILE", help="a scatter diagram (CSV: Hs rows × Tp columns of "
-                                                          "probabilities) instead of --hs and --tp")
+    parser.add_argument("--scatter", metavar="FILE", help="a scatter diagram (CSV or workbook: Hs rows × Tp "
+                                                          "columns of probabilities) instead of --hs and --tp")
 
 
 def _seaway_from(args, command):

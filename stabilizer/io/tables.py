@@ -405,7 +405,8 @@ def _records(text: str, file: str, suffix: str) -> Table:
         raise InputError(problems)
     rows = [(i, [_record_value(record, key) for key in header]) for i, record in enumerate(doc, start=1)]
     if not rows:
-        raise InputError([Problem("the list of vessels is empty: add one entry per vessel or loading condition", file=file)])
+        raise InputError([Problem("the list of vessels is empty: add one entry per vessel or loading condition",
+                                  file=file)])
     return Table(file, None, "records", header, rows, header_row=0, units=dict(units))
 
 

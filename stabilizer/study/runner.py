@@ -29,6 +29,8 @@ __all__ = ["run_cases", "make_executor", "load_checkpoint", "StudyInterrupted", 
 
 #: batch cases into tasks of at least this many seconds (the issue's 0.1 s, with margin)
 MIN_TASK_SECONDS = 0.15
+#: no task is planned smaller than this (the issue's 0.1 s), even near the end of a study
+FLOOR_TASK_SECONDS = 0.1
 #: the first guess of a case's cost before any is measured [s], per system
 FIRST_GUESS = {"I": 0.04, "tmd": 0.04, "II": 0.5}
 #: tasks kept in flight per worker (enough to hide the parent's checkpoint writes)
@@ -183,16 +185,19 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
     started = time.perf_counter()
     say = progress or (lambda done, total, reused: None)
     say(len(results), len(cases), stats.reused)
-    cost = {}  # system/objective -> measured mean seconds per case
+    cost = {}  # system/objective -> measured median seconds per case
 
     def take_batch():
         first = todo[0]
         group = (first.vessel.system, first.objective)
         per_case = cost.get(group, FIRST_GUESS.get(first.vessel.system, 0.1) * (3 if first.objective == "rms"
                                                                                  else 1))
-        size = max(1, math.ceil(MIN_TASK_SECONDS / max(per_case, 1e-6)))
-        # keep enough tasks for every worker near the end of the study
-        size = min(size, max(1, math.ceil(len(todo) / (2 * workers))))
+        per_case = max(per_case, 1e-6)
+        size = max(1, math.ceil(MIN_TASK_SECONDS / per_case))
+        # near the end of the study, smaller tasks keep every worker busy, but never below
+        # the floor of 0.1 s of work per task (only the study's last cases can be fewer)
+        floor = max(1, math.ceil(FLOOR_TASK_SECONDS / per_case))
+        size = max(floor, min(size, math.ceil(len(todo) / (2 * workers))))
         batch = []
         while todo and len(batch) < size and (todo[0].vessel.system, todo[0].objective) == group:
             batch.append(todo.popleft())
@@ -209,10 +214,14 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
             stats.case_seconds += seconds
         say(len(results), len(cases), stats.reused)
 
+    seen = {}  # group -> the last case times measured
+
     def learn(batch, batch_out):
+        # the median is robust to a worker's first case, which also builds the NLPs (~0.4 s)
         group = (batch[0].vessel.system, batch[0].objective)
-        mean = sum(s for _, _, s in batch_out) / len(batch_out)
-        cost[group] = mean if group not in cost else 0.5 * (cost[group] + mean)
+        times = (seen.get(group, []) + [t for _, _, t in batch_out])[-64:]
+        seen[group] = times
+        cost[group] = sorted(times)[len(times) // 2]
 
     if callable(executor) and not hasattr(executor, "submit"):
         executor, workers, executor_name = executor() if todo else (None, workers, executor_name)

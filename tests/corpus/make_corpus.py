@@ -87,7 +87,6 @@ def ods(rows, title="vessels", error_cells=()):
 
 def bad_cases():
     """(file name, bytes, sheet, [fragments every one of which must appear in the error output])."""
-    other = edit(0, "second ship")
     yield "missing_column.csv", csv_text([c for c in COLUMNS if c != "KM [m]"],
                                          [[v for c, v in zip(COLUMNS, SHIP) if c != "KM [m]"]]), None, \
         ["row 1", "missing column 'KM [m]'"]

@@ -137,3 +137,16 @@ def test_synthetic_fleet_is_plausible():
         assert implied == pytest.approx(gm, rel=1e-12)
         assert 0.01 <= r["absorber_mass"] / r["displacement"] <= 0.04
     assert len({r["name"] for r in rows}) == 50
+
+
+def test_tasks_hold_at_least_a_tenth_of_a_second(fleet, tmp_path):
+    """Batching: every task but the study's last holds ≥ 0.1 s of work by the measured cost
+    (System I cases take ~30 ms, so tasks hold several cases)."""
+    from stabilizer.study.runner import FLOOR_TASK_SECONDS, run_cases
+
+    loaded, cases = plan_study(fleet, StudySettings(mass_ratios=(0.01, 0.02, 0.03, 0.04)))
+    results, stats = run_cases(cases, tmp_path / "s", executor=None, workers=2)
+    assert sum(stats.batch_sizes) == len(cases) == 48 and len(results) == 48
+    per_case = stats.case_seconds / stats.computed
+    assert all(n * per_case >= 0.5 * FLOOR_TASK_SECONDS for n in stats.batch_sizes[:-1]), stats.batch_sizes
+    assert stats.tasks < len(cases) / 2
