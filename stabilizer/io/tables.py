@@ -410,11 +410,9 @@ def _records(text: str, file: str, suffix: str) -> Table:
     return Table(file, None, "records", header, rows, header_row=0, units=dict(units))
 
 
-_MISSING = None
-
-
 def _record_value(record: dict, key: str):
+    """The value of ``key`` in a record (keys compared as text: YAML may give numbers), or None."""
     for k, v in record.items():
         if str(k) == key:
             return v
-    return _MISSING
+    return None

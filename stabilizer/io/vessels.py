@@ -11,7 +11,6 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass
-from pathlib import Path
 
 from ..errors import InputError, Problem
 from ..units import UnitProblem, to_si
@@ -44,22 +43,6 @@ def parse_header(text: str):
     if not match:
         return None
     return match.group(1), match.group(2)
-
-
-def _read_text(path: Path) -> str:
-    """The text of a CSV file (used by readers that take CSV only)."""
-    from .tables import _decode
-
-    path = Path(path)
-    if not path.exists():
-        raise InputError([Problem("file not found", file=str(path))])
-    if path.is_dir():
-        raise InputError([Problem("is a directory, not a file", file=str(path))])
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise InputError([Problem(f"cannot be read: {exc.strerror or exc}", file=str(path))]) from None
-    return _decode(raw, str(path), path.suffix.lower() or ".csv")
 
 
 @dataclass(frozen=True)
@@ -307,17 +290,17 @@ def _cell_error_message(error: str) -> str:
 
 
 def _quantity(cell, kind, key):
-    """SI value of a records value that carries its unit, e.g. ``"3.69 m"``; or a message."""
-    if not isinstance(cell, str) or (kind == "dimensionless" and not isinstance(parse_number(cell), str)):
+    """SI value of a records value that carries its unit, e.g. ``"3.69 m"``; or a message.
+
+    A bare number is valid only for a ratio (``0.05``); ratios may also carry ``%``.
+    """
+    match = _QUANTITY.match(cell) if isinstance(cell, str) else None
+    if match is None or not match.group(2):  # no unit in the value
         number = parse_number(cell)
         if isinstance(number, str) or kind == "dimensionless":
             return number
         return (f"no unit: write the key as '{key} [unit]', give it in 'units', or write the value with its unit, "
                 f"e.g. '{number:g} {_TEMPLATE_UNITS[kind]}'")
-    match = _QUANTITY.match(cell)
-    if not match or not match.group(2):
-        return parse_number(cell) if not match else f"no unit: write the value with its unit, e.g. '{cell} " \
-                                                      f"{_TEMPLATE_UNITS[kind]}'"
     number = parse_number(match.group(1), decimal_comma=True)
     if isinstance(number, str):
         return number
@@ -325,8 +308,3 @@ def _quantity(cell, kind, key):
         return number * to_si(match.group(2), kind)
     except UnitProblem as exc:
         return str(exc)
-
-
-def _parse_number(cell: str):
-    """A finite float, or a message saying why the cell is not one (CSV text cells)."""
-    return parse_number(cell)
