@@ -864,6 +864,7 @@ def cmd_seaway(args) -> int:
              + f"; exposure {args.duration:g} h"]
     for r in results:
         lines += ["", f"{r.name} (System {r.system}; {r.method}; criterion {r.criterion})",
+                  f"  roll moment: {r.roll_moment}",
                   f"  {'case':<9}{'σ [deg]':>9}{'2σ [deg]':>10}{'MPM [deg]':>11}{'limit':>8}{'':>3}{'pass':<6}"
                   f"{'Q':>9}{'κ':>9}  absorber"]
         for case in ("bare", "tuned", "minimax"):
@@ -916,6 +917,7 @@ def _seaway_scatter(args, vessels) -> int:
     for r in results:
         print(f"{r['name']} (System {r['system']}) over {len(r['sea_states'])} sea states of {args.scatter}; "
               f"criterion {r['criterion']}")
+        print(f"  roll moment: {r['roll_moment']}")
         print(f"  {'Hs [m]':>7}{'Tp [s]':>8}{'p':>8}   {'σ bare':>8} {'':4} {'σ tuned':>8} {'':4} {'σ minimax':>9}")
         for st in r["sea_states"]:
             cells = [f"{st[c]['sigma_roll_deg']:>8.3g} {'pass' if st[c]['pass'] else 'FAIL':<4}"

@@ -34,6 +34,8 @@ class Excitation:
     white: float | None = None
     peak: float | None = None
     label: str = ""
+    #: η where the spectrum has kinks (a tabulated moment's points), to split quadratures at
+    breaks: tuple = ()
 
     def __call__(self, eta):
         eta = np.asarray(eta, dtype=float)
@@ -48,11 +50,21 @@ def white_noise(level: float = 1.0) -> Excitation:
 
 
 def vessel_excitation(mapping, seaway: Seaway, moment_table=None) -> Excitation:
-    """The excitation spectrum S_ε(η) of a vessel (a :class:`~stabilizer.vessel.VesselMapping`) in a sea state."""
+    """The excitation spectrum S_ε(η) of a vessel (a :class:`~stabilizer.vessel.VesselMapping`) in a sea state.
+
+    The roll moment is ``moment_table`` if given, else the vessel's tabulated ``moment_curve``,
+    else scaled from its synchronous ``wave_moment`` by wave slope.
+    """
     v = mapping.vessel
+    if moment_table is None:
+        moment_table = v.moment_curve
     fn = lambda eta: excitation_spectrum(seaway, eta, omega0=mapping.omega0, wave_moment=v.wave_moment,  # noqa: E731
                                          roll_inertia=v.roll_inertia, moment_table=moment_table)
-    return Excitation(function=fn, peak=seaway.omega_p / mapping.omega0,
+    breaks = ()
+    if moment_table is not None:  # split quadratures at the table's kinks (at most ~200 of them)
+        nodes = moment_table[0][:: max(1, len(moment_table[0]) // 200)]
+        breaks = tuple(float(w) / mapping.omega0 for w in nodes)
+    return Excitation(function=fn, peak=seaway.omega_p / mapping.omega0, breaks=breaks,
                       label=f"{seaway.spectrum.upper()} Hs = {seaway.hs:g} m, Tp = {seaway.tp:g} s")
 
 
@@ -101,7 +113,7 @@ def _breakpoints(model, params, excitation):
     for p in sorted(pts):
         out += [0.9 * p, p, 1.1 * p]
     out.append(4.0)
-    return out
+    return out + list(excitation.breaks)
 
 
 def spectral_nodes(n_dense: int = 240, dense=(0.4, 2.5)):

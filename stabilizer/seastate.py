@@ -59,9 +59,11 @@ class Assessment:
     designs: dict = field(default_factory=dict)  # the same -> {"Q", "kappa", "alpha", "source"}
     method: str = "linear"
     notes: list = field(default_factory=list)
+    roll_moment: str = ""
 
     def to_dict(self) -> dict:
         return {"name": self.name, "system": self.system, "method": self.method, "criterion": self.criterion,
+                "roll_moment": self.roll_moment,
                 **{k: v.to_dict() for k, v in self.cases.items()}, "designs": self.designs, "notes": self.notes}
 
 
@@ -82,7 +84,7 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
     label, limit = criterion_value(criterion)
     v = mapping.vessel
     excitation = vessel_excitation(mapping, seaway)
-    out = Assessment(name=v.name, system=v.system, seaway=seaway, criterion=label)
+    out = Assessment(name=v.name, system=v.system, seaway=seaway, criterion=label, roll_moment=v.moment_source)
     base = mapping.params(kappa=mapping.kappa if mapping.kappa is not None else 0.1)
     designs = {"bare": (base.replace(mu=0.0), "absorber locked: μ → 0 at the same ω0, κ0, ε")}
     minimax = tune_vessel(mapping, band=band)
@@ -197,6 +199,7 @@ def assess_scatter(mapping: VesselMapping, scatter, *, criterion=None, duration_
             summary[case]["mean_sigma_deg"] += prob * st.sigma_roll_deg
             summary[case]["p_pass"] += prob * (1.0 if st.passed else 0.0)
         states.append(rec)
-    return {"name": v.name, "system": v.system, "criterion": label, "sea_states": states, "summary": summary,
+    return {"name": v.name, "system": v.system, "criterion": label, "roll_moment": v.moment_source,
+            "sea_states": states, "summary": summary,
             "designs": {"tuned": {"Q": rms.params.Q, "kappa": rms.params.kappa, "status": rms.status},
                         "minimax": {"Q": minimax.params.Q, "kappa": minimax.params.kappa}}}

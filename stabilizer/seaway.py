@@ -19,7 +19,9 @@ with the spectrum's own moments (for PM and ITTC, T1 = 0.772 Tp and Tz = 0.710 T
 Roll excitation. The roll moment per unit wave amplitude is M(ω); by default (the paper's
 Section 3 data) it is scaled from the synchronous wave moment by wave slope:
 ``wave_moment`` is per metre of wave *height* at ω0, so per metre of amplitude
-M(ω) = 2·wave_moment·(ω/ω0)². The moment spectrum is S_M(ω) = |M(ω)|² S_ζ(ω). In the
+M(ω) = 2·wave_moment·(ω/ω0)². A tabulated M(ω) (the vessel's ``moment_table``) replaces this:
+linear interpolation between its points, the wave-slope law M ∝ ω² from the first point below
+the table (M → 0 for long waves), and zero above it. The moment spectrum is S_M(ω) = |M(ω)|² S_ζ(ω). In the
 paper's normalisation (ε = moment/(I ω0²), η = ω/ω0) the excitation spectrum is
 
     S_ε(η) = S_M(η ω0) · ω0 / (I ω0²)²,
@@ -37,7 +39,7 @@ import numpy as np
 from scipy.integrate import quad
 
 __all__ = ["Seaway", "SPECTRA", "pierson_moskowitz", "ittc", "jonswap", "CRITERIA", "RollStatistics",
-           "roll_statistics", "excitation_spectrum", "ScatterDiagram", "rayleigh_exceedance", "most_probable_maximum"]
+           "roll_statistics", "excitation_spectrum", "tabulated_moment", "ScatterDiagram", "rayleigh_exceedance", "most_probable_maximum"]
 
 SPECTRA = ("pm", "ittc", "jonswap")
 
@@ -183,6 +185,15 @@ class ScatterDiagram:
         return cls(tuple(states), tuple(probs))
 
 
+def tabulated_moment(omega, table_omega, table_moment):
+    """M(ω) from a table: linear inside, ∝ ω² (wave slope) below the first point, zero above the last."""
+    omega = np.asarray(omega, dtype=float)
+    w_tab, m_tab = np.asarray(table_omega, float), np.asarray(table_moment, float)
+    inside = np.interp(omega, w_tab, m_tab, left=0.0, right=0.0)
+    below = m_tab[0] * (omega / w_tab[0]) ** 2
+    return np.where(omega < w_tab[0], below, np.where(omega > w_tab[-1], 0.0, inside))
+
+
 def excitation_spectrum(seaway: Seaway, eta, *, omega0: float, wave_moment: float, roll_inertia: float,
                         moment_table=None):
     """Dimensionless roll excitation spectrum S_ε(η) (see the module docstring).
@@ -198,15 +209,15 @@ def excitation_spectrum(seaway: Seaway, eta, *, omega0: float, wave_moment: floa
     roll_inertia : float
         I including added inertia [kg·m²].
     moment_table : (omega, M) arrays, optional
-        M(ω) per metre of wave *amplitude* [N·m/m] tabulated; replaces the wave-slope scaling.
+        M(ω) per metre of wave *amplitude* [N·m/m] tabulated (:func:`tabulated_moment`); replaces
+        the wave-slope scaling.
     """
     eta = np.asarray(eta, dtype=float)
     omega = eta * omega0
     if moment_table is None:
         M = 2.0 * wave_moment * eta**2
     else:
-        w_tab, m_tab = (np.asarray(v, float) for v in moment_table)
-        M = np.interp(omega, w_tab, m_tab, left=0.0, right=0.0)
+        M = tabulated_moment(omega, *moment_table)
     S_M = M**2 * seaway.density(omega)
     return S_M * omega0 / (roll_inertia * omega0**2) ** 2
 

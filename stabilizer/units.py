@@ -18,6 +18,8 @@ DIMENSIONS = {
     "time": ("s", "s", "a time"),
     "moment": ("N * m", "kN*m, kNm, MN*m", "a moment"),
     "dimensionless": ("", "-, %", "a dimensionless ratio"),
+    "rate": ("1 / s", "rad/s, 1/s, Hz", "a frequency"),
+    "force": ("N", "kN*m/m, kNm/m, MN*m/m", "a moment per metre"),
 }
 
 # Aliases pint lacks or reads wrongly. Plain pint parses "kNm" silently as something

@@ -80,6 +80,9 @@ FIELDS = {
     "Hs": ("length", False, "sea state: significant wave height"),
     "Tp": ("time", False, "sea state: spectral peak period"),
     "gamma": ("dimensionless", False, "sea state: JONSWAP peak factor γ (default 3.3)"),
+    "moment_table": ("text", False, "tabulated roll moment M(ω) per metre of wave amplitude for irregular seas: a "
+                                    "file next to this one (rao.csv), a sheet of another workbook (rao.xlsx#RAO) "
+                                    "or of this workbook (#RAO); default: scaled from wave_moment by wave slope"),
     "notes": ("text", False, "free text"),
 }
 
@@ -90,7 +93,8 @@ EXAMPLES = {
     "absorber_mass": "28.8 t", "absorber_KG": "1.56 m", "roll_damping_ratio": "0.05", "absorber_damping_ratio":
     "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "gm_source": "period",
     "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
-    "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "notes": "full load",
+    "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "moment_table": "#RAO",
+    "notes": "full load",
 }
 
 #: tuning-bound columns: field -> (lower/upper, the Bounds attribute)
@@ -157,7 +161,11 @@ class Vessel:
     Hs: float | None = None
     Tp: float | None = None
     gamma: float | None = None
+    moment_table: str = ""
     notes: str = ""
+    #: the tabulated roll moment (ω [rad/s] increasing, M [N·m per metre of wave amplitude]) that
+    #: ``moment_table`` refers to, read by the I/O layer; None: scaled from wave_moment
+    moment_curve: tuple | None = None
 
     def __post_init__(self) -> None:
         problems: list[Problem] = []
@@ -237,6 +245,7 @@ class Vessel:
                                f"{self.depth:g} m")
         self._check_bounds(bad, hull=not problems)
         self._check_sea_state(bad)
+        self._check_moment_curve(bad)
         if problems:
             raise InputError(problems)
 
@@ -292,6 +301,39 @@ class Vessel:
                 bad("gamma", f"γ is the JONSWAP peak factor; the {spectrum} spectrum has none")
         if len(given) == 2 and spectrum is None:
             object.__setattr__(self, "spectrum", "jonswap")
+
+    def _check_moment_curve(self, bad) -> None:
+        curve = self.moment_curve
+        if curve is None:
+            if str(self.moment_table or "").strip():
+                bad("moment_table", "the table this refers to was not read (read vessel files with "
+                                    "stabilizer.io.read_vessels, or pass moment_curve)")
+            return
+        try:
+            omega, moment = (tuple(float(x) for x in part) for part in curve)
+        except (TypeError, ValueError):
+            bad("moment_table", "moment_curve must be two sequences of numbers: (ω [rad/s], M [N·m/m])")
+            return
+        object.__setattr__(self, "moment_curve", (omega, moment))
+        if len(omega) != len(moment) or len(omega) < 2:
+            bad("moment_table", f"a moment table needs ≥ 2 (ω, M) pairs of equal length; got {len(omega)} "
+                                f"frequencies and {len(moment)} moments")
+        elif not all(math.isfinite(x) for x in omega + moment):
+            bad("moment_table", "the moment table has values that are not finite numbers")
+        elif not (omega[0] > 0 and all(b > a for a, b in zip(omega[:-1], omega[1:]))):
+            bad("moment_table", "the table's frequencies must be > 0 and strictly increasing")
+        elif min(moment) < 0:
+            bad("moment_table", "the table's moments are amplitudes and must be ≥ 0")
+
+    @property
+    def moment_source(self) -> str:
+        """Where the irregular-sea roll moment M(ω) comes from, in words."""
+        if self.moment_curve is None:
+            return "scaled from wave_moment by wave slope, M(ω) = 2·wave_moment·(ω/ω0)² per metre of wave amplitude"
+        omega = self.moment_curve[0]
+        name = str(self.moment_table).strip() or "moment_curve"
+        return (f"tabulated M(ω) from {name} ({len(omega)} points, ω = {omega[0]:.3g}–{omega[-1]:.3g} rad/s), "
+                "per metre of wave amplitude")
 
     @property
     def sea_state(self) -> tuple[str, float, float, float] | None:
@@ -439,6 +481,8 @@ class VesselMapping:
             "Q_source": self.Q_source,
             "alpha_range": list(v.alpha_range()),
             "stroke_max": None if v.stroke_max is None else v.stroke_max / self.GM,
+            "moment_table": v.moment_table or None,
+            "roll_moment": v.moment_source,
             "warnings": list(self.warnings),
         }
 
@@ -503,7 +547,37 @@ def _warnings(v: Vessel, m: dict[str, float]) -> list[str]:
             f"the bare vessel's resonant roll ε/κ0 = {math.degrees(m['eps'] / m['kappa0']):.1f}° exceeds 15°: "
             "the harmonic balance drops third-order terms and underpredicts such amplitudes (paper Section 4.3)"
         )
+    if v.moment_curve is not None:
+        out.extend(_moment_curve_warnings(v))
     if v.absorber_damping_ratio is not None and v.absorber_damping_ratio >= 1.0:
         out.append(f"absorber_damping_ratio = {v.absorber_damping_ratio:g} ≥ 1: an overdamped absorber; "
                    "is it a percentage written without '[%]'?")
+    return out
+
+
+#: the band the tabulated moment should cover, as η = ω/ω0 (the roll resonance and its flanks)
+MOMENT_TABLE_BAND = (0.5, 2.0)
+
+#: relative disagreement of the table's M(ω0) and 2·wave_moment that triggers a warning
+MOMENT_TOLERANCE = 0.10
+
+
+def _moment_curve_warnings(v: Vessel) -> list[str]:
+    """The tabulated M(ω) against the band it should cover and against ``wave_moment``."""
+    from .seaway import tabulated_moment
+
+    out = []
+    omega, moment = v.moment_curve
+    lo, hi = (e * v.omega0 for e in MOMENT_TABLE_BAND)
+    if omega[0] > lo or omega[-1] < hi:
+        out.append(f"the moment table covers ω = {omega[0]:.3g}–{omega[-1]:.3g} rad/s (η = "
+                   f"{omega[0] / v.omega0:.2f}–{omega[-1] / v.omega0:.2f}) but irregular-sea statistics need at least "
+                   f"η = {MOMENT_TABLE_BAND[0]:g}–{MOMENT_TABLE_BAND[1]:g} ({lo:.3g}–{hi:.3g} rad/s): below the table M "
+                   "is scaled by wave slope from its first point, above it M is taken as zero")
+    m0 = float(tabulated_moment(v.omega0, omega, moment))
+    scaled = 2.0 * v.wave_moment
+    if abs(m0 - scaled) > MOMENT_TOLERANCE * max(m0, scaled):
+        out.append(f"the moment table gives M(ω0) = {m0 / 1e3:.4g} kN·m per metre of wave amplitude, but "
+                   f"2·wave_moment = {scaled / 1e3:.4g} kN·m/m (differ by more than {MOMENT_TOLERANCE:.0%}): harmonic "
+                   "results (ε) use wave_moment, irregular-sea results use the table")
     return out

@@ -158,8 +158,10 @@ def parse_number(cell, decimal_comma: bool = False):
     return value
 
 
-def read_table(path: str | os.PathLike, sheet: str | None = None) -> Table:
+def read_table(path: str | os.PathLike, sheet: str | None = None, sheet_from: str = "option --sheet") -> Table:
     """The raw cells of a CSV, workbook or JSON/YAML file.
+
+    ``sheet_from`` names where ``sheet`` came from, for the error when there is no such sheet.
 
     Raises
     ------
@@ -178,7 +180,7 @@ def read_table(path: str | os.PathLike, sheet: str | None = None) -> Table:
         raise InputError([Problem(f"unsupported file type {path.suffix or '(none)'!r}: valid are "
                                   + ", ".join(FORMATS), file=file)])
     if sheet is not None and suffix not in SPREADSHEETS:
-        raise InputError([Problem(f"option --sheet {sheet!r}: a {suffix} file has no sheets; --sheet is for "
+        raise InputError([Problem(f"{sheet_from} {sheet!r}: a {suffix} file has no sheets; sheets are for "
                                   + ", ".join(SPREADSHEETS) + " workbooks", file=file)])
     try:
         raw = path.read_bytes()
@@ -186,7 +188,7 @@ def read_table(path: str | os.PathLike, sheet: str | None = None) -> Table:
         raise InputError([Problem(f"cannot be read: {exc.strerror or exc} (is it open in another program, "
                                   "or are its permissions too strict?)", file=file)]) from None
     if suffix in SPREADSHEETS:
-        return _workbook(path, raw, sheet)
+        return _workbook(path, raw, sheet, sheet_from)
     text = _decode(raw, file, suffix)
     if suffix in (".json", ".yaml", ".yml"):
         return _records(text, file, suffix)
@@ -240,7 +242,7 @@ def _table(file, sheet, kind, rows, **extra) -> Table:
     return Table(file, sheet, kind, header, data, header_row=header_row, **extra)
 
 
-def _workbook(path: Path, raw: bytes, sheet: str | None) -> Table:
+def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "option --sheet") -> Table:
     file = str(path)
     suffix = path.suffix.lower()
     expected = _OLE_MAGIC if suffix == ".xls" else _ZIP_MAGIC
@@ -262,7 +264,7 @@ def _workbook(path: Path, raw: bytes, sheet: str | None) -> Table:
         sheet = names[0]
     elif sheet not in names:
         hint = ", ".join(repr(n) for n in names)
-        raise InputError([Problem(f"option --sheet: no sheet {sheet!r} in the workbook; its sheets are {hint}",
+        raise InputError([Problem(f"{sheet_from}: no sheet {sheet!r} in the workbook; its sheets are {hint}",
                                   file=file)])
     try:
         cells = book.get_sheet_by_name(sheet).to_python(skip_empty_area=False)

@@ -2,7 +2,9 @@
 
 The workbook formats get a second sheet, ``columns``, that explains every column: its
 header as written, whether it is required, its unit and the units accepted, what it means,
-and an example (the paper's ship, Section 3.1). YAML gets the same as comments.
+and an example (the paper's ship, Section 3.1); and a third, ``RAO``, with the headers of a
+tabulated roll moment M(ω) that a row can use by writing ``#RAO`` in ``moment_table``
+(:mod:`stabilizer.io.moments`). YAML gets the same as comments.
 """
 
 from __future__ import annotations
@@ -20,7 +22,14 @@ __all__ = ["write_template", "column_guide", "TEMPLATE_FORMATS"]
 
 TEMPLATE_FORMATS = (".csv", ".xlsx", ".ods", ".json", ".yaml", ".yml")
 
-_TEXT_VALUES = {"system": "I, II or tmd", "gm_source": "hydrostatic or period", "spectrum": "pm, ittc or jonswap"}
+_TEXT_VALUES = {"system": "I, II or tmd", "gm_source": "hydrostatic or period", "spectrum": "pm, ittc or jonswap",
+                "moment_table": "a file name (rao.csv), file.xlsx#Sheet, or #Sheet of this workbook (the RAO sheet); "
+                                "columns omega [rad/s] (or frequency [Hz], period [s]) and moment [kN*m/m], "
+                                "optionally name"}
+
+#: the tabulated roll moment sheet of the workbook templates
+RAO_SHEET = "RAO"
+RAO_HEADER = ["omega [rad/s]", "moment [kN*m/m]"]
 
 
 def column_guide() -> list[dict]:
@@ -93,6 +102,11 @@ def _xlsx(tmp, header, guide) -> None:
         info.append([row[k] for k in keys])
     for i, key in enumerate(keys):
         info.column_dimensions[_letter(i)].width = min(70, max(len(str(r[key])) for r in guide) + 2)
+    rao = book.create_sheet(RAO_SHEET)
+    rao.append(RAO_HEADER)
+    for i, cell in enumerate(rao[1]):
+        cell.font = Font(bold=True)
+        rao.column_dimensions[_letter(i)].width = 18
     book.save(tmp)
 
 
@@ -108,6 +122,7 @@ def _ods(tmp, header, guide) -> None:
     with pd.ExcelWriter(tmp, engine="odf") as writer:
         pd.DataFrame([header]).to_excel(writer, sheet_name="vessels", header=False, index=False)
         pd.DataFrame(guide).to_excel(writer, sheet_name="columns", index=False)
+        pd.DataFrame([RAO_HEADER]).to_excel(writer, sheet_name=RAO_SHEET, header=False, index=False)
 
 
 def _yaml(guide) -> str:

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from ..errors import InputError, Problem
 from ..units import UnitProblem, to_si
 from ..vessel import FIELDS, Vessel
+from .moments import read_moment_table, resolve_reference
 from .tables import Table, _present, parse_number, read_table
 
 __all__ = ["read_vessels", "load_vessels", "VesselFile", "Rejected", "parse_header", "template_header"]
@@ -115,6 +116,7 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
     unnamed = [i for i, cell in enumerate(table.header) if not _present(cell)]
     vessels, rows, rejected, all_problems = [], [], [], []
     seen: dict[str, int] = {}
+    moment_tables: dict = {}  # (path, sheet, vessel name) -> curve or problems: each table read once
     for row_number, row in table.rows:
         row_problems = []
         if len(row) > len(table.header) and any(_present(c) for c in row[len(table.header):]):
@@ -127,6 +129,12 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
                                             **table.where(row_number, i, f"column {i + 1}")))
         values, cell_problems = _row_values(row, columns, table, row_number)
         row_problems.extend(cell_problems)
+        if values.get("moment_table") and not cell_problems:
+            curve = _moment_curve(values, columns, table, row_number, moment_tables)
+            if isinstance(curve, list):
+                row_problems.extend(curve)
+            else:
+                values["moment_curve"] = curve
         vessel = None
         if not row_problems:
             try:
@@ -149,6 +157,25 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
     if all_problems and (not skip_invalid or not vessels):
         raise InputError(all_problems)
     return VesselFile(table.file, table.sheet, tuple(vessels), tuple(rows), tuple(rejected))
+
+
+def _moment_curve(values, columns, table: Table, row_number, cache):
+    """The (ω, M) curve a row's ``moment_table`` refers to, or the problems, located at the row's cell."""
+    reference = values["moment_table"]
+    header, index, _ = columns["moment_table"]
+    where = table.where(row_number, index, header)
+    resolved = resolve_reference(reference, table.file, table.sheet)
+    if isinstance(resolved, str):
+        return [Problem(resolved, value=reference, **where)]
+    path, sheet = resolved
+    name = values.get("name") if isinstance(values.get("name"), str) else None
+    key = (str(path), sheet, name)
+    if key not in cache:
+        try:
+            cache[key] = read_moment_table(path, sheet, vessel=name)
+        except InputError as exc:
+            cache[key] = [Problem(f"the moment table it names: {p}", value=reference, **where) for p in exc.problems]
+    return cache[key]
 
 
 def _label(table: Table, row: int) -> str:

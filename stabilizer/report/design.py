@@ -109,7 +109,9 @@ class DesignReport:
             row = {
                 "name": r.name,
                 "vessel": {k: getattr(v, k) for k in FIELDS},
-                "vessel_units": VESSEL_UNITS,
+                "moment_curve": None if v.moment_curve is None else {
+                    "omega_rad_s": list(v.moment_curve[0]), "moment_N_m_per_m": list(v.moment_curve[1])},
+                "vessel_units": VESSEL_SI_UNITS,
                 "mapping": r.mapping.to_dict(),
                 "tuning": r.result.to_dict() if r.result is not None else None,
                 "failure": r.failure,
@@ -140,6 +142,9 @@ VESSEL_UNITS = {"displacement": "t", "KG": "m", "KM": "m", "roll_inertia": "t·m
                 "wave_moment": "kN·m", "wave_height": "m", "absorber_mass": "t", "absorber_KG": "m",
                 "roll_damping_ratio": "-", "absorber_damping_ratio": "-", "absorber_period": "s",
                 "depth": "m", "stroke_max": "m"}
+#: the units of the JSON's vessel values (SI, as the package computes)
+VESSEL_SI_UNITS = {**VESSEL_UNITS, "displacement": "kg", "roll_inertia": "kg·m²", "wave_moment": "N·m",
+                   "absorber_mass": "kg"}
 #: SI → report unit factors
 VESSEL_FACTORS = {"displacement": 1e-3, "roll_inertia": 1e-3, "wave_moment": 1e-3, "absorber_mass": 1e-3}
 

@@ -36,9 +36,10 @@ def col(name):
     return next(i for i, c in enumerate(COLUMNS) if c.split(" [")[0] == name)
 
 
-def xlsx(rows, title="vessels", errors=(), formulas=()):
+def xlsx(rows, title="vessels", errors=(), formulas=(), sheets=()):
     """A workbook via openpyxl; ``errors``/``formulas``: (cell, text) written as error values or
-    as formulas without a saved result (as programs that do not compute formulas write them)."""
+    as formulas without a saved result (as programs that do not compute formulas write them);
+    ``sheets``: further (title, rows) sheets."""
     from openpyxl import Workbook
 
     book = Workbook()
@@ -46,6 +47,10 @@ def xlsx(rows, title="vessels", errors=(), formulas=()):
     sheet.title = title
     for r in rows:
         sheet.append(list(r))
+    for more_title, more_rows in sheets:
+        more = book.create_sheet(more_title)
+        for r in more_rows:
+            more.append(list(r))
     for ref, text in errors:
         sheet[ref] = text  # openpyxl stores '#DIV/0!' and the like as error cells (t="e")
     for ref, text in formulas:
@@ -180,6 +185,29 @@ def bad_cases():
         for c, v in zip(COLUMNS, SHIP)) + "\n").replace("displacement: 936", "displacement: 936 t").encode(), \
         None, ["entry 1, column 'KG'", "no unit"]
     yield "directory.csv", None, None, ["is a directory"]
+    # a tabulated roll moment M(ω) (column moment_table): in a sheet of the same workbook, or a file
+    rao = [(0.4, 113.1), (0.7, 305.9), (1.0, 515.6), (1.5, 725.7)]
+    with_rao = (COLUMNS + ["moment_table"], SHIP_NUMBERS + ["#RAO"])
+    yield "moment_table_missing_sheet.xlsx", xlsx(with_rao, sheets=[("Moments", [["omega [rad/s]",
+                                                                                   "moment [kN*m/m]"], *rao])]), \
+        None, ["row 2, column 'moment_table', cell L2: value '#RAO'", "no sheet 'RAO' in the workbook; its sheets "
+               "are 'vessels', 'Moments'"]
+    yield "moment_table_hz_as_omega.xlsx", xlsx(with_rao, sheets=[("RAO", [["omega [Hz]", "moment [kN*m/m]"],
+                                                                            *rao])]), None, \
+        ["cell L2: value '#RAO'", "sheet 'RAO'", "Hz is a cyclic frequency: name the column 'frequency [Hz]'"]
+    yield "moment_table_per_wave_height.xlsx", xlsx(with_rao, sheets=[("RAO", [["omega [rad/s]", "moment [kN*m]"],
+                                                                                *rao])]), None, \
+        ["sheet 'RAO'", "value 'moment [kN*m]'", "per metre of wave amplitude, e.g. 'moment [kN*m/m]'"]
+    yield "moment_table_bad_values.xlsx", xlsx(with_rao, sheets=[("RAO", [["omega [rad/s]", "moment [kN*m/m]"],
+                                                                           (0.4, 113.1), (0.7, -3.0), (0.7, "big"),
+                                                                           (-1.0, 515.6)])]), None, \
+        ["sheet 'RAO', row 3, column 'moment [kN*m/m]', cell B3: value '-3': the moment is an amplitude",
+         "sheet 'RAO', row 4, column 'moment [kN*m/m]', cell B4: value 'big': not a number",
+         "sheet 'RAO', row 5, column 'omega [rad/s]', cell A5: value '-1': the angular frequency ω must be > 0"]
+    yield "moment_table_sheet_in_csv.csv", csv_text(COLUMNS + ["moment_table"], [SHIP + ["#RAO"]]), None, \
+        ["row 2, column 'moment_table': value '#RAO'", "the vessel file is not a workbook"]
+    yield "moment_table_missing_file.csv", csv_text(COLUMNS + ["moment_table"], [SHIP + ["no_such_rao.csv"]]), \
+        None, ["row 2, column 'moment_table': value 'no_such_rao.csv'", "no_such_rao.csv: file not found"]
 
 
 def good_files():

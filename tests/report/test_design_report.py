@@ -44,6 +44,10 @@ def test_three_files_and_json_holds_every_number(ship_report):
     assert {"T_a", "damping", "KG_B", "stroke", "roll_deg", "reduction_bare"} <= set(row["physical"])
     assert len(row["detuning"]) == 7 and row["qk_map"]["grid_points"] == 601
     assert row["mapping"]["warnings"]  # the ship's GM warning is carried
+    # the vessel's values are SI and the units say so (936 t → 936000 kg)
+    assert row["vessel"]["displacement"] == 936e3 and row["vessel_units"]["displacement"] == "kg"
+    assert row["vessel"]["wave_moment"] == 163e3 and row["vessel_units"]["wave_moment"] == "N·m"
+    assert row["moment_curve"] is None and "wave slope" in row["mapping"]["roll_moment"]
 
 
 @pytest.mark.skipif(shutil.which("pdftotext") is None, reason="poppler-utils (pdftotext, pdftoppm) not installed")
@@ -166,3 +170,17 @@ def test_paper_figures(tmp_path, capsys):
     assert html.count("<svg") == 10 and html.count("What matches the paper") == 10
     notes = {f["number"]: f["note"] for f in summary["figures"]}
     assert "practically does not influence" in notes[3] and "underpredicted" in notes[11]
+
+
+def test_report_states_a_tabulated_roll_moment(tmp_path):
+    """With a moment_table and a sea state, the irregular-sea section names the table and the
+    JSON holds its values (SI)."""
+    out = tmp_path / "rao"
+    assert main(["design", str(ROOT / "examples" / "ship_with_moment_table.csv"), "--out", str(out), "--quiet",
+                 "--no-nonlinear", "--spectrum", "jonswap", "--hs", "2", "--tp", "8.63"]) == 0
+    doc = json.loads(out.with_suffix(".json").read_text())
+    row = doc["rows"][0]
+    assert row["moment_curve"]["omega_rad_s"][0] == 0.2 and row["moment_curve"]["moment_N_m_per_m"][0] == 29.6e3
+    assert "ship_roll_moment.csv" in row["seastate"]["roll_moment"]
+    html = words(out.with_suffix(".html").read_text())
+    assert "roll moment tabulated M(ω) from ship_roll_moment.csv (24 points, ω = 0.2–2.5 rad/s)" in html

@@ -1,5 +1,6 @@
 """Unit tests of the CSV vessel reader: units, located errors, edge cases."""
 
+import math
 from pathlib import Path
 
 import pytest
@@ -146,11 +147,16 @@ def test_template_header_reads_back(tmp_path):
     """Every template column, filled with the documented example (whose units are the
     template's), reads back."""
     header = ",".join(template_header())
-    row = ",".join(EXAMPLES[f].split()[0] if FIELDS[f][0] != "text" else EXAMPLES[f] for f in FIELDS)
+    examples = {**EXAMPLES, "moment_table": "rao.csv"}  # a CSV vessel file names a file, not a sheet
+    (tmp_path / "rao.csv").write_text("period [s],moment [MN*m/m]\n20,0.05\n8.63,0.326\n4,0.7\n")
+    row = ",".join(examples[f].split()[0] if FIELDS[f][0] != "text" else examples[f] for f in FIELDS)
     (v,) = read_vessels(write(tmp_path, header + "\n" + row))
     assert v.absorber_period == 8.63 and v.notes == "full load" and v.depth == 5.2 and v.stroke_max == 0.5
     assert (v.Q_min, v.Q_max, v.kappa_min, v.kappa_max, v.alpha_min, v.alpha_max) == (0.7, 1.3, 0.05, 1, 1, 4)
     assert v.sea_state == ("jonswap", 2.0, 8.63, 3.3)
+    omega, moment = v.moment_curve  # periods become increasing ω; MN·m/m becomes N·m/m
+    assert omega == pytest.approx((2 * math.pi / 20, 2 * math.pi / 8.63, 2 * math.pi / 4), rel=1e-12)
+    assert moment == pytest.approx((0.05e6, 0.326e6, 0.7e6), rel=1e-12)
 
 
 @pytest.mark.parametrize("file", sorted(p.name for p in VESSELS.glob("*.csv")))

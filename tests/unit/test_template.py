@@ -42,9 +42,13 @@ def test_a_filled_template_reads(tmp_path):
     path = write_template(tmp_path / "t.xlsx")
     book = load_workbook(path)
     book["vessels"].append([EXAMPLES[f].split()[0] if FIELDS[f][0] != "text" else EXAMPLES[f] for f in FIELDS])
+    assert EXAMPLES["moment_table"] == "#RAO" and book["RAO"]["A1"].value == "omega [rad/s]"
+    for row in ((0.5, 170.8), (0.7, 305.9), (1.0, 515.6), (1.5, 725.7)):
+        book["RAO"].append(row)  # the template's own moment sheet
     book.save(path)
     (v,) = read_vessels(path)
     assert v.name == "U-tank ship" and v.displacement == 936e3 and v.sea_state == ("jonswap", 2.0, 8.63, 3.3)
+    assert v.moment_curve == ((0.5, 0.7, 1.0, 1.5), (170.8e3, 305.9e3, 515.6e3, 725.7e3))
     assert {g["example"] for g in column_guide()} >= {"936 t", "jonswap"}
 
 
