@@ -118,7 +118,8 @@ def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8
     """One absorber for every loading condition: minimise the worst condition.
 
     The design variables are those of the first row; ``result.condition_params`` holds
-    each row's parameters.
+    each row's parameters. Every row's bound columns (``Q_min`` … ``alpha_max``) and hull
+    hold for that row's own Q, κ and α.
     """
     systems = {m.system for m in mappings}
     if len(systems) > 1:
@@ -134,11 +135,41 @@ def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8
         raise ValueError("no absorber height fits inside the hull of every loading condition")
     start = reference_params(mappings[0])
     bounds = replace(bounds, alpha=(lo, hi))
+    bounds = _shared_bounds(bounds, mappings, conditions)
     if "alpha" not in vary and not lo <= start.alpha <= hi:
-        raise ValueError(f"the absorber height of row {mappings[0].vessel.name!r} is outside the hull of "
-                         "another loading condition; vary alpha or move the absorber")
+        raise ValueError(f"the absorber height of row {mappings[0].vessel.name!r} is outside the hull or the "
+                         "alpha bounds of another loading condition; vary alpha or move the absorber")
     return tune(mappings[0].system, start, objective=objective, band=band, vary=vary, bounds=bounds,
                 conditions=conditions, eta_star=eta_star, starts=starts)
+
+
+def _shared_bounds(bounds: Bounds, mappings, conditions) -> Bounds:
+    """Narrow the first row's bounds by every other row's bound columns (``Q_min`` …), each
+    mapped to the shared absorber through its condition: Q_i = sQ_i·Q, κ_i = sκ_i·κ,
+    α_i = aα_i + bα_i·α (all scale factors positive).
+
+    Raises
+    ------
+    ValueError
+        Naming the rows whose bounds leave nothing to choose from.
+    """
+    ranges = {"Q": list(bounds.Q), "kappa": list(bounds.kappa), "alpha": list(bounds.alpha)}
+    binding = {"Q": ["the first row"], "kappa": ["the first row"], "alpha": ["the first row"]}
+    for m, c in list(zip(mappings, conditions))[1:]:
+        to_shared = {"Q": lambda x: x / c.sQ, "kappa": lambda x: x / c.sK, "alpha": lambda x: (x - c.aA) / c.bA}
+        for name, (var, side) in BOUND_FIELDS.items():
+            value = getattr(m.vessel, name)
+            if value is None:
+                continue
+            shared = to_shared[var](value)
+            if (side == 0 and shared > ranges[var][0]) or (side == 1 and shared < ranges[var][1]):
+                ranges[var][side] = shared
+                binding[var].append(f"{m.vessel.name!r} ({name} = {value:g})")
+    for var, (a, b) in ranges.items():
+        if not a <= b:
+            raise ValueError(f"no shared {var} satisfies every loading condition's bounds (of "
+                             f"{', '.join(binding[var])}): they leave [{a:.4g}, {b:.4g}] in the first row's terms")
+    return Bounds(Q=tuple(ranges["Q"]), kappa=tuple(ranges["kappa"]), alpha=tuple(ranges["alpha"]))
 
 
 @dataclass(frozen=True)

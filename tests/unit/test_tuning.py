@@ -126,6 +126,26 @@ def conditions_of_ship():
     return [map_vessel(replace(r, gm_source="period")) for r in rows]
 
 
+def test_robust_tuning_holds_every_rows_bound_columns():
+    """Each row's Q_max / kappa_min hold for that row's own Q and κ, not only the first row's
+    (the 'deep' row has the longest period, so its Q = T0/T_a is the largest)."""
+    mappings = conditions_of_ship()
+    free = tune_robust(mappings)
+    deep_Q = free.condition_params[2].Q
+    limit = round(0.97 * deep_Q, 4)
+    bounded = [*mappings[:2], map_vessel(replace(mappings[2].vessel, Q_max=limit, kappa_min=0.5))]
+    r = tune_robust(bounded)
+    assert r.status == "optimal", r.message
+    assert r.condition_params[2].Q <= limit * (1 + 1e-9)
+    assert r.condition_params[2].Q == pytest.approx(limit, rel=1e-6)  # the bound is active
+    assert r.condition_params[2].kappa >= 0.5 * (1 - 1e-9)
+    assert r.certified_peak_R >= free.certified_peak_R * (1 - 1e-9)  # a narrower choice is no better
+    clash = [map_vessel(replace(mappings[0].vessel, Q_min=1.2)), *bounded[1:]]
+    with pytest.raises(ValueError, match=r"no shared Q satisfies every loading condition's bounds \(of the first "
+                                         r"row, 'deep' \(Q_max = "):
+        tune_robust([clash[0], clash[1], map_vessel(replace(mappings[2].vessel, Q_max=1.0))])
+
+
 def test_robust_tuning_minimises_the_worst_condition():
     mappings = conditions_of_ship()
     robust = tune_robust(mappings)
