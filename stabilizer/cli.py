@@ -241,11 +241,12 @@ def build_parser() -> argparse.ArgumentParser:
             "maximum in the duration, and pass/fail against an RMS criterion, for the vessel with the absorber "
             "locked (bare), with the absorber tuned for the sea state (rms) unless the file gives Q and κ, and "
             "with the absorber tuned for regular waves (minimax). System II, and any system with --monte-carlo, "
-            "uses Monte Carlo of the full equations."
+            "uses Monte Carlo of the full equations. The sea state of --spectrum/--hs/--tp (or --scatter) applies "
+            "to every row; without them each row's own (its spectrum, Hs, Tp, gamma columns) is used."
         ),
     )
     p_sea.add_argument("file", metavar="VESSEL_FILE", help="vessel file (CSV, XLSX, ODS, JSON, YAML)")
-    _add_sea_options(p_sea, required=True)
+    _add_sea_options(p_sea, required=False, white=False)
     p_sea.add_argument("--criterion", default="merchant ship", metavar="NAME|DEG",
                        help="RMS roll limit: a NORDFORSK class (merchant ship 6°, naval vessel 4°, cruise liner 2°, "
                             "...) or degrees (default merchant ship)")
@@ -388,9 +389,10 @@ def _add_band_vary(parser) -> None:
                         help="the variables to tune (default Q,kappa)")
 
 
-def _add_sea_options(parser, required: bool) -> None:
+def _add_sea_options(parser, required: bool, white: bool = True) -> None:
     """A sea state: spectrum, Hs and one period."""
-    parser.add_argument("--spectrum", choices=["pm", "ittc", "jonswap"] + ([] if required else ["white"]),
+    extra = ["white"] if white and not required else []
+    parser.add_argument("--spectrum", choices=["pm", "ittc", "jonswap"] + extra,
                         required=required, help="wave spectrum (white: unit white noise, no vessel needed)")
     parser.add_argument("--hs", type=_finite, metavar="H", help="significant wave height [m]")
     group = parser.add_mutually_exclusive_group()
@@ -807,7 +809,15 @@ def cmd_seaway(args) -> int:
                          "(--tp), not a scatter diagram (--scatter)")
     if args.linearity and args.hs is None:
         args.hs = args.linearity[0]  # the Hs list replaces --hs
-    seaway = _seaway_from(args, "seaway")
+    given = [o for o, v in (("--hs", args.hs), ("--tp", args.tp), ("--t1", args.t1), ("--tz", args.tz),
+                            ("--scatter", args.scatter)) if v is not None]
+    if given and args.spectrum is None:
+        raise UsageError(f"stabilizer seaway: error: option --spectrum is required with {given[0]} (pm, ittc or "
+                         "jonswap)")
+    if not given and args.spectrum is not None:
+        raise UsageError(f"stabilizer seaway: error: option --spectrum {args.spectrum}: give --hs and --tp (or "
+                         "--scatter) with it; without sea-state options each row's own sea state is used")
+    seaway = _seaway_from(args, "seaway") if given else None
     from .seastate import assess, criterion_value
     from .vessel import map_vessel
 
@@ -851,20 +861,24 @@ def cmd_seaway(args) -> int:
                       f"{r['ci_low_deg']:>8.4g}–{r['ci_high_deg']:<8.4g} {r['difference_pct']:>+7.2f}%  "
                       f"{'yes' if r['consistent'] else 'NO'}")
         return 0
-    results = [assess(map_vessel(v), seaway, criterion=args.criterion, duration_s=args.duration * 3600.0,
+    seaways = _own_sea_states(args, vessels) if seaway is None else [seaway] * len(vessels)
+    results = [assess(map_vessel(v), s, criterion=args.criterion, duration_s=args.duration * 3600.0,
                       angle=args.angle, monte_carlo=args.monte_carlo, seed=args.seed, progress=say)
-               for v in vessels]
+               for v, s in zip(vessels, seaways)]
     if args.json:
-        _print_json(_clean({"spectrum": seaway.spectrum, "hs": seaway.hs, "tp": seaway.tp,
-                            "gamma": seaway.gamma if seaway.spectrum == "jonswap" else None,
-                            "duration_h": args.duration, "vessels": [r.to_dict() for r in results]}))
+        top = ({"spectrum": None, "hs": None, "tp": None, "gamma": None, "sea_states": "each row's own"}
+               if seaway is None else _sea_dict(seaway))
+        _print_json(_clean({**top, "duration_h": args.duration,
+                            "vessels": [{**r.to_dict(), "sea_state": _sea_dict(s)} for r, s in zip(results, seaways)],
+                            "invalid": _invalid(args)}))
         return 0
-    lines = [f"{seaway.spectrum.upper()} sea state: Hs = {seaway.hs:g} m, Tp = {seaway.tp:.4g} s"
-             + (f", γ = {seaway.gamma:g}" if seaway.spectrum == "jonswap" else "")
-             + f"; exposure {args.duration:g} h"]
-    for r in results:
-        lines += ["", f"{r.name} (System {r.system}; {r.method}; criterion {r.criterion})",
-                  f"  roll moment: {r.roll_moment}",
+    heading = _sea_text(seaway) if seaway is not None else "each row's own sea state"
+    lines = [f"{heading}; exposure {args.duration:g} h"]
+    for r, s in zip(results, seaways):
+        lines += ["", f"{r.name} (System {r.system}; {r.method}; criterion {r.criterion})"]
+        if seaway is None:
+            lines.append(f"  {_sea_text(s)} (the row's own)")
+        lines += [f"  roll moment: {r.roll_moment}",
                   f"  {'case':<9}{'σ [deg]':>9}{'2σ [deg]':>10}{'MPM [deg]':>11}{'limit':>8}{'':>3}{'pass':<6}"
                   f"{'Q':>9}{'κ':>9}  absorber"]
         for case in ("bare", "tuned", "minimax"):
@@ -885,6 +899,29 @@ def cmd_seaway(args) -> int:
             lines.append(f"  note: {note}")
     print("\n".join(lines))
     return 0
+
+
+def _own_sea_states(args, vessels):
+    """Each row's own sea state (its spectrum/Hs/Tp/gamma columns); rows without one are an error."""
+    from .seaway import Seaway
+
+    row_of = dict(zip((v.name for v in args.loaded.vessels), args.loaded.rows))
+    missing = [f"row {row_of[v.name]} ({v.name!r})" for v in vessels if v.sea_state is None]
+    if missing:
+        names = ", ".join(missing[:5]) + (" …" if len(missing) > 5 else "")
+        raise UsageError(f"stabilizer seaway: error: {args.file}: no sea state for {names}: give --spectrum, --hs "
+                         "and --tp for every row, or fill the rows' Hs and Tp columns (and spectrum, gamma)")
+    return [Seaway(*v.sea_state) for v in vessels]
+
+
+def _sea_dict(seaway) -> dict:
+    return {"spectrum": seaway.spectrum, "hs": seaway.hs, "tp": seaway.tp,
+            "gamma": seaway.gamma if seaway.spectrum == "jonswap" else None}
+
+
+def _sea_text(seaway) -> str:
+    return (f"{seaway.spectrum.upper()} sea state: Hs = {seaway.hs:g} m, Tp = {seaway.tp:.4g} s"
+            + (f", γ = {seaway.gamma:g}" if seaway.spectrum == "jonswap" else ""))
 
 
 def _seaway_scatter(args, vessels) -> int:

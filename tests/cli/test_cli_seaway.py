@@ -54,6 +54,9 @@ def test_tune_rms_with_a_vessel(capsys):
     (["seaway", SHIP, "--spectrum", "sine", "--hs", "2", "--tp", "8"], "argument --spectrum: invalid choice"),
     (["seaway", SHIP, "--spectrum", "pm", "--hs", "2", "--tp", "8", "--criterion", "pirate"], "unknown criterion"),
     (["seaway", SHIP, "--spectrum", "pm", "--hs", "2", "--tp", "8", "--tz", "7"], "not allowed with argument"),
+    (["seaway", SHIP], "no sea state for row 2 ('U-tank ship (paper 3.1)'): give --spectrum, --hs and --tp"),
+    (["seaway", SHIP, "--spectrum", "pm"], "option --spectrum pm: give --hs and --tp (or --scatter) with it"),
+    (["seaway", SHIP, "--hs", "2", "--tp", "8"], "option --spectrum is required with --hs"),
     (["tune", "--system", "I", "--eps", "0.02", "--mu", "0.01", "--alpha", "1", "--kappa0", "0.05", "--objective",
       "rms"], "option --spectrum is required"),
     (["tune", "--system", "I", "--eps", "0.02", "--mu", "0.01", "--alpha", "1", "--kappa0", "0.05", "--objective",
@@ -64,6 +67,28 @@ def test_bad_input_exit_2(capsys, argv, words):
     assert code == 2 and out == "" and "Traceback" not in err
     lines = err.strip().splitlines()
     assert len(lines) == 1 and words in lines[0], err
+
+
+def test_seaway_uses_each_rows_own_sea_state(capsys, tmp_path):
+    """Without sea-state options every row is assessed in its own sea state (its spectrum, Hs,
+    Tp columns): the same numbers as giving that sea state on the command line."""
+    header, row = Path(SHIP).read_text().splitlines()[:2]
+    sister = "Sister" + row[row.index(","):]
+    path = tmp_path / "own.csv"
+    path.write_text(f"{header},spectrum,Hs [m],Tp [s]\n{row},jonswap,2,8.63\n{sister},pm,3,10\n")
+    code, out, _ = run(capsys, "seaway", str(path), "--json")
+    assert code == 0
+    doc = json.loads(out)
+    assert doc["spectrum"] is None and doc["sea_states"] == "each row's own"
+    own = (["jonswap", "--hs", "2", "--tp", "8.63"], ["pm", "--hs", "3", "--tp", "10"])
+    for v, options in zip(doc["vessels"], own):
+        assert v["sea_state"]["spectrum"] == options[0]
+        code, one, _ = run(capsys, "seaway", str(path), "--name", v["name"], "--spectrum", *options, "--json")
+        (expected,) = json.loads(one)["vessels"]
+        for case in ("bare", "tuned", "minimax"):
+            assert v[case]["sigma_roll_deg"] == pytest.approx(expected[case]["sigma_roll_deg"], rel=1e-12)
+    code, text, _ = run(capsys, "seaway", str(path))
+    assert "PM sea state: Hs = 3 m, Tp = 10 s (the row's own)" in text
 
 
 SCATTER = str(ROOT / "examples" / "scatter_north_atlantic_sample.csv")
