@@ -256,6 +256,9 @@ def build_parser() -> argparse.ArgumentParser:
     p_sea.add_argument("--monte-carlo", dest="monte_carlo", type=_positive_int, default=0, metavar="N",
                        help="also N Monte Carlo realisations of the full equations (System II always uses 16)")
     p_sea.add_argument("--seed", type=int, default=0, help="seed of the Monte Carlo phases (default 0)")
+    p_sea.add_argument("--equivalent", action="store_true",
+                       help="also the equivalent (statistical) linearisation of System I: the full equations' "
+                            "softening at large roll, in milliseconds")
     p_sea.add_argument("--name", help="only this vessel row")
     p_sea.add_argument("--linearity", type=_float_list, metavar="H1,H2,...",
                        help="compare linear statistics with Monte Carlo of the full equations at these Hs [m]")
@@ -855,15 +858,22 @@ def cmd_seaway(args) -> int:
             print(f"{name}: linear σ against Monte Carlo of the full equations ({seaway.spectrum.upper()}, "
                   f"Tp = {seaway.tp:.4g} s)")
             print(f"  {'Hs [m]':>7} {'case':<6} {'σ lin [deg]':>12} {'σ MC [deg]':>11} {'95 % CI':>17} "
-                  f"{'diff':>8}  linear trustworthy (within 3 standard errors)")
+                  f"{'diff':>8}  {'linear ok':<9} {'σ eq. lin [deg]':>15} {'diff':>8}  eq. lin ok")
             for r in table:
+                eq = r["sigma_equivalent_deg"]
+                eq_text = (f"{'no fixed point':>15} {'':>8}  -" if eq is None else
+                           f"{eq:>15.4g} {r['equivalent_difference_pct']:>+7.2f}%  "
+                           f"{'yes' if r['equivalent_consistent'] else 'NO'}")
                 print(f"  {r['hs']:>7g} {r['case']:<6} {r['sigma_linear_deg']:>12.4g} {r['sigma_mc_deg']:>11.4g} "
                       f"{r['ci_low_deg']:>8.4g}–{r['ci_high_deg']:<8.4g} {r['difference_pct']:>+7.2f}%  "
-                      f"{'yes' if r['consistent'] else 'NO'}")
+                      f"{'yes' if r['consistent'] else 'NO':<9} {eq_text}")
+            print("  ok: within 3 standard errors of the Monte Carlo; eq. lin: equivalent (statistical) "
+                  "linearisation")
         return 0
     seaways = _own_sea_states(args, vessels) if seaway is None else [seaway] * len(vessels)
     results = [assess(map_vessel(v), s, criterion=args.criterion, duration_s=args.duration * 3600.0,
-                      angle=args.angle, monte_carlo=args.monte_carlo, seed=args.seed, progress=say)
+                      angle=args.angle, monte_carlo=args.monte_carlo, seed=args.seed, progress=say,
+                      equivalent=args.equivalent)
                for v, s in zip(vessels, seaways)]
     if args.json:
         top = ({"spectrum": None, "hs": None, "tp": None, "gamma": None, "sea_states": "each row's own"}
@@ -892,6 +902,13 @@ def cmd_seaway(args) -> int:
             if args.angle is not None:
                 lines.append(f"  {'':<9}P(a roll amplitude > {args.angle:g}°) = {st.extra['p_exceed_per_cycle']:.3g} "
                              f"per cycle, {st.extra['p_exceed_duration']:.3g} in {args.duration:g} h")
+            el = st.extra.get("equivalent_linearisation")
+            if el is not None:
+                lines.append(f"  {'':<9}" + ("equivalent linearisation: no stable fixed point" if el["sigma_roll_deg"]
+                                             is None else
+                                             f"equivalent linearisation: σ = {el['sigma_roll_deg']:.4g}°, 2σ = "
+                                             f"{el['significant_roll_deg']:.4g}°, MPM {el['mpm_roll_deg']:.4g}° "
+                                             f"({'pass' if el['pass'] else 'FAIL'})"))
             if mc and r.system != "II":
                 lines.append(f"  {'':<9}Monte Carlo of the full equations: σ = {mc['sigma_roll_deg']:.4g}° "
                              f"(95 % CI {mc['ci_low_deg']:.4g}–{mc['ci_high_deg']:.4g}°)")

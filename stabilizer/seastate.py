@@ -11,7 +11,9 @@ For each vessel row :func:`assess` gives short-term statistics for
 System I and the TMD use linear spectral statistics (:mod:`stabilizer.irregular`); System II
 is nonlinear, so its statistics come from Monte Carlo of the full equations (its tuned
 absorber is the minimax one). ``monte_carlo`` > 0 adds Monte Carlo of the full equations for
-every system, beside the linear answer.
+every system, beside the linear answer; ``equivalent`` adds the equivalent (statistical)
+linearisation of System I (:mod:`stabilizer.nonlinear.equivalent`), the fast approximation
+of the full equations' statistics at large roll.
 """
 
 from __future__ import annotations
@@ -67,6 +69,21 @@ class Assessment:
                 **{k: v.to_dict() for k, v in self.cases.items()}, "designs": self.designs, "notes": self.notes}
 
 
+def _equivalent(params, excitation, mapping, duration_s, limit) -> dict:
+    """Statistics of the equivalent linearisation of System I (σ, 2σ, MPM, pass), or why none."""
+    from .nonlinear.equivalent import equivalent_linearisation
+
+    el = equivalent_linearisation(params, excitation)
+    out = {"converged": el.converged, "stable": el.stable, "iterations": el.iterations,
+           "stiffness_factor": el.c}
+    if not (el.converged and el.stable):
+        return {**out, "sigma_roll_deg": None, "note": "no stable fixed point: the approximation breaks down here"}
+    st = roll_statistics(el.sigma_phi, m2_rad=el.sigma_dphi**2, omega0=mapping.omega0, duration_s=duration_s,
+                         criterion_deg=limit)
+    return {**out, "sigma_roll_deg": st.sigma_roll_deg, "significant_roll_deg": st.significant_roll_deg,
+            "mpm_roll_deg": st.mpm_roll_deg, "pass": st.passed}
+
+
 def _stats(sigma, m2, mapping, duration_s, limit, angle, extra=None):
     s = roll_statistics(sigma, m2_rad=m2, omega0=mapping.omega0, duration_s=duration_s, criterion_deg=limit)
     more = dict(extra or {})
@@ -78,7 +95,7 @@ def _stats(sigma, m2, mapping, duration_s, limit, angle, extra=None):
 
 
 def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s=3 * 3600.0, angle=None,
-           monte_carlo: int = 0, seed: int = 0, band=(0.8, 1.2), progress=None) -> Assessment:
+           monte_carlo: int = 0, seed: int = 0, band=(0.8, 1.2), progress=None, equivalent: bool = False) -> Assessment:
     """Roll statistics of a vessel row in a sea state (see the module docstring)."""
     say = progress or (lambda message: None)
     label, limit = criterion_value(criterion)
@@ -108,20 +125,24 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
         out.notes.append("System II is nonlinear: statistics from Monte Carlo of the full equations")
     use_mc = monte_carlo if linear else max(monte_carlo, 16)
     out.method = "linear" if linear and not monte_carlo else ("linear and Monte Carlo" if linear else "Monte Carlo")
+    if equivalent and v.system == "I":
+        out.method += " and equivalent linearisation"
     for case, (params, source) in designs.items():
         extra = {}
         if linear:
             s2 = linear_variance(v.system, params, excitation)
             m2 = linear_variance(v.system, params, excitation, moment=2)
             sigma = math.sqrt(s2)
+            if equivalent and v.system == "I":
+                extra["equivalent_linearisation"] = _equivalent(params, excitation, mapping, duration_s, limit)
         if use_mc:
             from .nonlinear.random import monte_carlo as run_mc
 
             say(f"Monte Carlo of the full equations: {v.name!r}, {case}")
             mc = run_mc(v.system, params, excitation, realisations=use_mc, seed=seed)
-            extra = {"monte_carlo": {"sigma_roll_deg": math.degrees(mc.sigma_phi),
-                                     "ci_low_deg": math.degrees(mc.ci_low), "ci_high_deg": math.degrees(mc.ci_high),
-                                     "realisations": mc.realisations, "seed": mc.seed}}
+            extra["monte_carlo"] = {"sigma_roll_deg": math.degrees(mc.sigma_phi),
+                                    "ci_low_deg": math.degrees(mc.ci_low), "ci_high_deg": math.degrees(mc.ci_high),
+                                    "realisations": mc.realisations, "seed": mc.seed}
             if not linear:
                 sigma = mc.sigma_phi
                 # zero-crossing period from the simulated series: m2 = σ² (2π/Tz)²
@@ -138,8 +159,12 @@ def linearity(mapping: VesselMapping, spectrum: str, tp: float, heights, *, gamm
 
     For the bare vessel and for the minimax-tuned absorber: σ_lin, σ_MC with its 95 % interval
     and standard error, their relative difference, and ``consistent``: the difference is within
-    three standard errors (the Monte Carlo cannot tell them apart). Every Hs uses its own seed.
+    three standard errors (the Monte Carlo cannot tell them apart). The same for the equivalent
+    (statistical) linearisation of System I (:mod:`stabilizer.nonlinear.equivalent`):
+    ``sigma_equivalent_deg`` (None where it has no stable fixed point), its difference from the
+    Monte Carlo and ``equivalent_consistent``. Every Hs uses its own seed.
     """
+    from .nonlinear.equivalent import equivalent_linearisation
     from .nonlinear.random import monte_carlo as run_mc
 
     say = progress or (lambda message: None)
@@ -153,12 +178,20 @@ def linearity(mapping: VesselMapping, spectrum: str, tp: float, heights, *, gamm
         for case, params in (("bare", tuned.replace(mu=0.0)), ("tuned", tuned)):
             say(f"Hs = {hs:g} m, {case}")
             lin = math.degrees(math.sqrt(linear_variance(mapping.system, params, excitation)))
+            if mapping.system == "I":
+                el = equivalent_linearisation(params, excitation)
+                equivalent = math.degrees(el.sigma_phi) if el.converged and el.stable else None
+            else:
+                equivalent = lin  # the TMD model is linear: its equivalent linearisation is itself
             mc = run_mc(mapping.system, params, excitation, realisations=realisations, seed=seed + len(rows),
                         duration=duration)
             lo, hi, mid, se = (math.degrees(v) for v in (mc.ci_low, mc.ci_high, mc.sigma_phi, mc.standard_error))
             rows.append({"hs": hs, "case": case, "sigma_linear_deg": lin, "sigma_mc_deg": mid, "ci_low_deg": lo,
                          "ci_high_deg": hi, "standard_error_deg": se, "difference_pct": 100 * (mid / lin - 1),
-                         "consistent": abs(mid - lin) <= 3 * se, "max_roll_deg": math.degrees(mc.max_phi)})
+                         "consistent": abs(mid - lin) <= 3 * se, "max_roll_deg": math.degrees(mc.max_phi),
+                         "sigma_equivalent_deg": equivalent,
+                         "equivalent_difference_pct": None if equivalent is None else 100 * (mid / equivalent - 1),
+                         "equivalent_consistent": None if equivalent is None else abs(mid - equivalent) <= 3 * se})
     return rows
 
 

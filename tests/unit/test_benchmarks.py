@@ -48,3 +48,10 @@ def test_study_benchmark_runs(capsys):
     figures = load("bench_study").main(rows=12)
     assert figures["same"] and figures["counts"] == {"optimal": 12}
     assert "speed-up 1 → 2 workers" in capsys.readouterr().out
+
+
+def test_irregular_benchmark_runs_and_routes_agree(capsys):
+    figures = load("bench_irregular").main(heights=(4.0,), realisations=6, duration=2000.0)
+    for row in figures["rows"]:
+        assert row["converged"] and abs(row["eq"] / row["mc"] - 1) < 0.05
+    assert "median ratio Monte Carlo / equivalent linearisation" in capsys.readouterr().out

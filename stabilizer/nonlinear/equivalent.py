@@ -1,0 +1,163 @@
+"""Equivalent (statistical) linearisation of System I in irregular seas.
+
+A fast approximation between the linear spectral statistics (small roll) and Monte Carlo of
+the full equations (:mod:`.random`). The response is taken as a zero-mean stationary
+Gaussian process. Each nonlinear term g of eq. (3) is replaced by the linear combination of
+the state x = (φ, w, φ', w', φ'', w'') that is closest to it in mean square; for Gaussian x
+the coefficients are the expected gradients, E[∂g/∂x_j] (Kazakov; Atalik & Utku 1976; Roberts
+& Spanos, *Random Vibration and Statistical Linearization*, 1990). With c = E[cos φ] =
+exp(−σ_φ²/2) and the covariances of the stationary response:
+
+    sin φ            → c φ
+    q² w cos φ       → q² c (w − E[wφ] φ)            (E[w sin φ] = E[wφ]·c, Stein's lemma)
+    w² φ''           → E[w²] φ'' + 2E[wφ''] w
+    2 w w' φ'        → 2E[w'φ'] w + 2E[wφ'] w' + 2E[ww'] φ'
+    w φ'²            → E[φ'²] w + 2E[wφ'] φ'
+
+Stationarity gives E[ww'] = 0 and E[wφ''] = −E[w'φ'], so the w-terms of the second and third
+lines cancel. The equivalent equations are M x'' + C x' + K x = (ε, 0) with
+
+    M = [[1 + μ̄E[w²], μ̄(1+α)], [1+α, 1]]
+    C = [[κ0, 2μ̄E[wφ']], [−2E[wφ'], κ]]
+    K = [[c − μ̄q²c E[wφ], μ̄q²c], [q²c, Q² − E[φ'²]]]
+
+which at zero amplitude is the linearisation of eq. (3) (k12 = μ̄q², k21 = q²). The
+covariances follow from the equivalent system's frequency response H(η) and the excitation
+spectrum S_ε(η): E[ab] = ∫₀^∞ Re(A B*) S_ε dη for responses a, b with transfer functions
+A, B. The two are iterated to a fixed point (under-relaxed). A fixed point whose equivalent
+system is not asymptotically stable is reported, not hidden: the approximation has broken
+down there.
+
+The TMD model is linear (its equivalent linearisation is itself); System II oscillates about
+a non-zero mean w0 with quadratic coupling and is not covered.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..params import Params
+
+__all__ = ["EquivalentLinearisation", "equivalent_linearisation", "quadrature_nodes"]
+
+
+@dataclass(frozen=True)
+class EquivalentLinearisation:
+    """The statistics of the equivalent linear system at its fixed point.
+
+    ``sigma_phi`` [rad] and ``sigma_w`` [-] are the standard deviations of roll and absorber
+    displacement; ``sigma_dphi`` that of the roll rate φ' (so m2 = sigma_dphi²); ``c`` the
+    roll-stiffness factor exp(−σ_φ²/2); ``matrices`` M, C, K of the equivalent system.
+    """
+
+    sigma_phi: float
+    sigma_w: float
+    sigma_dphi: float
+    cov_phi_w: float
+    c: float
+    iterations: int
+    converged: bool
+    stable: bool
+    matrices: dict = field(default_factory=dict, repr=False)
+
+    def to_dict(self) -> dict:
+        return {"sigma_phi": self.sigma_phi, "sigma_w": self.sigma_w, "sigma_dphi": self.sigma_dphi,
+                "cov_phi_w": self.cov_phi_w, "stiffness_factor": self.c, "iterations": self.iterations,
+                "converged": self.converged, "stable": self.stable}
+
+
+@functools.lru_cache(maxsize=8)
+def quadrature_nodes(n_dense: int = 2400, dense=(0.3, 3.0)):
+    """Nodes and weights on [0, ∞) for the covariance integrals: Gauss–Legendre on [0, a], dense
+    on [a, b] where the resonances sit (Δη ≈ 1e-3, far below the bare peak's half-width κ0/2),
+    and on [b, ∞) mapped by η = b/(1 − s). Cached; the arrays are read-only."""
+    from scipy.special import roots_legendre
+
+    a, b = dense
+    parts = []
+    for lo, hi, n in ((0.0, a, 200), (a, b, n_dense)):
+        x, w = roots_legendre(n)
+        parts.append((lo + (x + 1) * (hi - lo) / 2, w * (hi - lo) / 2))
+    x, w = roots_legendre(200)
+    t = (x + 1) / 2
+    parts.append((b / (1 - t), w / 2 * b / (1 - t) ** 2))
+    eta, weights = (np.concatenate(v) for v in zip(*parts))
+    eta.flags.writeable = weights.flags.writeable = False
+    return eta, weights
+
+
+def _matrices(p: Params, s):
+    mb, a1, q2 = p.mu_bar, 1.0 + p.alpha, p.q2
+    c = math.exp(-0.5 * s["pp"])
+    M = np.array([[1.0 + mb * s["ww"], mb * a1], [a1, 1.0]])
+    C = np.array([[p.kappa0, 2.0 * mb * s["w_dp"]], [-2.0 * s["w_dp"], p.kappa]])
+    K = np.array([[c - mb * q2 * c * s["pw"], mb * q2 * c], [q2 * c, p.Q**2 - s["dpdp"]]])
+    return c, M, C, K
+
+
+def _response(M, C, K, eta):
+    """H(η) of ε → (φ, w): (K − η²M + iηC)⁻¹ (1, 0), vectorised (2×2, by Cramer's rule)."""
+    e = eta[:, None, None]
+    Z = K[None] - e**2 * M[None] + 1j * e * C[None]
+    det = Z[:, 0, 0] * Z[:, 1, 1] - Z[:, 0, 1] * Z[:, 1, 0]
+    return Z[:, 1, 1] / det, -Z[:, 1, 0] / det
+
+
+def _statistics(M, C, K, eta, weight):
+    phi, w = _response(M, C, K, eta)
+    dphi = 1j * eta * phi
+    return {
+        "pp": float(np.sum(weight * np.abs(phi) ** 2)),
+        "ww": float(np.sum(weight * np.abs(w) ** 2)),
+        "pw": float(np.sum(weight * np.real(phi * np.conj(w)))),
+        "w_dp": float(np.sum(weight * np.real(w * np.conj(dphi)))),
+        "dpdp": float(np.sum(weight * np.abs(dphi) ** 2)),
+    }
+
+
+def _stable(M, C, K) -> bool:
+    Minv = np.linalg.inv(M)
+    A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ C]])
+    return bool(np.all(np.linalg.eigvals(A).real < 0.0))
+
+
+def equivalent_linearisation(params: Params, excitation, *, nodes=None, tol: float = 1e-10, max_iter: int = 500,
+                             relax: float = 0.5) -> EquivalentLinearisation:
+    """Gaussian equivalent linearisation of System I (eq. 3) under the excitation spectrum.
+
+    Parameters
+    ----------
+    params : Params
+    excitation : callable
+        S_ε(η), e.g. :func:`stabilizer.irregular.vessel_excitation` (white noise has infinite
+        roll-rate variance in this model only in the limit; use a spectrum).
+    nodes : (eta, weights), optional
+        Quadrature on [0, ∞) (default :func:`quadrature_nodes`).
+    tol : float
+        Relative change of every statistic at which the iteration stops.
+    """
+    eta, w = nodes if nodes is not None else quadrature_nodes()
+    weight = w * np.maximum(np.asarray(excitation(eta), dtype=float), 0.0)
+    s = {"pp": 0.0, "ww": 0.0, "pw": 0.0, "w_dp": 0.0, "dpdp": 0.0}
+    converged = False
+    for iteration in range(1, max_iter + 1):
+        _, M, C, K = _matrices(params, s)
+        new = _statistics(M, C, K, eta, weight)
+        if not all(math.isfinite(v) for v in new.values()):
+            break
+        scale = {k: max(abs(new[k]), abs(s[k]), 1e-300) for k in s}
+        change = max(abs(new[k] - s[k]) / scale[k] for k in s if scale[k] > 1e-300)
+        s = new if iteration == 1 else {k: (1 - relax) * s[k] + relax * new[k] for k in s}
+        if change < tol:
+            converged = True
+            s = new
+            break
+    c, M, C, K = _matrices(params, s)
+    return EquivalentLinearisation(
+        sigma_phi=math.sqrt(max(s["pp"], 0.0)), sigma_w=math.sqrt(max(s["ww"], 0.0)),
+        sigma_dphi=math.sqrt(max(s["dpdp"], 0.0)), cov_phi_w=s["pw"], c=c, iterations=iteration,
+        converged=converged, stable=_stable(M, C, K), matrices={"M": M, "C": C, "K": K})
