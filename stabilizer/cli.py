@@ -1358,6 +1358,15 @@ def _format_physical(d, indent="  ") -> str:
                            f"{d['reference']['source']})"),
         ("stroke at worst frequency", f"{d['stroke']:.4g} m{per} (largest over the band {d['stroke_max']:.4g} m)"),
     ]
+    tank = d.get("u_tube")
+    if tank is not None and "error" in tank:
+        rows.append(("U-tube tank (Lloyd)", tank["error"]))
+    elif tank is not None:
+        rows.append(("U-tube tank (Lloyd)", f"reservoirs {tank['w_r']:.3g} m wide, liquid {tank['h_r']:.3g} m deep, "
+                                            f"centres {tank['w']:.3g} m apart; duct {tank['h_d']:.3g} m high; "
+                                            f"{tank['x_t']:.3g} m long"))
+        rows.append(("reservoir level change", f"{tank['level']:.3g} m{per} (largest {tank['level_max']:.3g} m"
+                                               + ("; a reservoir RUNS DRY)" if tank["runs_dry"] else ")")))
     return "\n".join(f"{indent}{label:<26} {value}" for label, value in rows)
 
 

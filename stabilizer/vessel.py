@@ -68,6 +68,7 @@ FIELDS = {
     "absorber_period": ("time", False, "absorber natural period T_a; Q = T0/T_a"),
     "depth": ("length", False, "moulded depth, keel to deck: the highest an absorber can sit (default KM)"),
     "stroke_max": ("length", False, "largest absorber stroke amplitude the absorber allows (tuning limit)"),
+    "beam": ("length", False, "moulded beam B: with it, System I designs get a U-tube tank geometry (Lloyd)"),
     "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),
     "Q_min": ("dimensionless", False, "tuning bound: smallest frequency ratio Q = T0/T_a the absorber can have"),
     "Q_max": ("dimensionless", False, "tuning bound: largest frequency ratio Q"),
@@ -91,7 +92,7 @@ EXAMPLES = {
     "name": "U-tank ship", "system": "I", "displacement": "936 t", "KG": "3.69 m", "KM": "4.42 m",
     "roll_inertia": "12655 t*m^2", "roll_period": "8.63 s", "wave_moment": "163 kN*m", "wave_height": "1 m",
     "absorber_mass": "28.8 t", "absorber_KG": "1.56 m", "roll_damping_ratio": "0.05", "absorber_damping_ratio":
-    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "gm_source": "period",
+    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "beam": "9 m", "gm_source": "period",
     "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
     "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "moment_table": "#RAO",
     "notes": "full load",
@@ -115,7 +116,7 @@ PLAUSIBLE_LIMITS = {
     "KG": (500.0, "m"), "KM": (500.0, "m"), "absorber_KG": (500.0, "m"), "depth": (500.0, "m"),
     "wave_height": (40.0, "m wave height"), "Hs": (25.0, "m significant wave height"),
     "roll_period": (600.0, "s roll period"), "absorber_period": (600.0, "s absorber period"),
-    "Tp": (40.0, "s peak period"), "stroke_max": (500.0, "m"),
+    "Tp": (40.0, "s peak period"), "stroke_max": (500.0, "m"), "beam": (200.0, "m beam"),
 }
 
 
@@ -150,6 +151,7 @@ class Vessel:
     absorber_period: float | None = None
     depth: float | None = None
     stroke_max: float | None = None
+    beam: float | None = None
     gm_source: str = "hydrostatic"
     Q_min: float | None = None
     Q_max: float | None = None
@@ -211,6 +213,7 @@ class Vessel:
             "absorber_period": "the absorber period must be > 0",
             "depth": "the depth must be > 0",
             "stroke_max": "the stroke limit must be > 0",
+            "beam": "the beam must be > 0",
         }
         for name, message in positive.items():
             value = getattr(self, name)

@@ -201,6 +201,11 @@ class PhysicalDesign:
         Roll reduction against them [%].
     reference : dict
         The reference absorber's Q, κ and where they came from.
+    u_tube : dict or None
+        For System I rows with a ``beam``: a U-tube tank that gives T_a with the absorber mass
+        (:func:`stabilizer.utank.size_u_tube`), the reservoir level change at the worst
+        frequency and over the band [m], and whether a reservoir would run dry; or the reason
+        no such tank exists (``error``).
     """
 
     name: str
@@ -222,6 +227,7 @@ class PhysicalDesign:
     reduction_bare: float
     reduction_reference: float
     reference: dict
+    u_tube: dict | None = None
 
     def to_dict(self) -> dict:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
@@ -254,7 +260,22 @@ def physical_design(mapping: VesselMapping, params: Params, band) -> PhysicalDes
                    "source": "vessel data" if mapping.Q is not None else
                    f"the paper's rule Q = {NOMINAL_Q[v.system]:g} with the tuned κ"
                    + ("" if mapping.kappa is None else " (κ from the data)")},
+        u_tube=_u_tube(v, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM),
     )
+
+
+def _u_tube(v, T_a, stroke, stroke_max) -> dict | None:
+    """The U-tube of a System I row with a beam (see :class:`PhysicalDesign`)."""
+    if v.system != "I" or v.beam is None:
+        return None
+    from ..utank import size_u_tube
+
+    try:
+        tank = size_u_tube(T_a, v.absorber_mass, v.beam)
+    except ValueError as exc:
+        return {"error": str(exc)}
+    level, level_max = tank.level(stroke), tank.level(stroke_max)
+    return {**tank.to_dict(), "level": level, "level_max": level_max, "runs_dry": level_max >= tank.h_r}
 
 
 def detuning(system, params: Params, band) -> list[dict]:
