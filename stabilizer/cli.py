@@ -1379,16 +1379,10 @@ def _format_detuning(rows) -> str:
 
 
 def _clean(obj):
-    """JSON-ready: non-finite floats become null, tuples lists."""
-    if isinstance(obj, dict):
-        return {k: _clean(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_clean(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    if hasattr(obj, "item") and not isinstance(obj, (str, bytes)):  # numpy scalars
-        return _clean(obj.item())
-    return obj
+    """JSON-ready (:func:`stabilizer.io.results.json_ready`)."""
+    from .io.results import json_ready
+
+    return json_ready(obj)
 
 
 # -- output helpers ------------------------------------------------------------------------

@@ -17,6 +17,8 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from ..io.results import json_ready
+
 __all__ = ["render_html", "write_report", "fmt", "render_pdf", "write_all", "render_paper", "write_paper"]
 
 TEMPLATES = Path(__file__).with_name("templates")
@@ -125,18 +127,6 @@ def _json_default(obj):
     return str(obj)
 
 
-def _clean(obj):
-    if isinstance(obj, dict):
-        return {k: _clean(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_clean(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    if isinstance(obj, (np.floating,)):
-        return _clean(float(obj))
-    return obj
-
-
 def write_all(stem, outputs: dict) -> list[str]:
     """Write ``stem + suffix`` for every ``suffix: write(path)`` in ``outputs``, atomically
     as a set: all to temporaries first, then renamed; on any error none is left behind."""
@@ -165,7 +155,7 @@ def write_all(stem, outputs: dict) -> list[str]:
 
 
 def _json_writer(data):
-    text = json.dumps(_clean(data), indent=1, ensure_ascii=False, default=_json_default, allow_nan=False)
+    text = json.dumps(json_ready(data), indent=1, ensure_ascii=False, default=_json_default, allow_nan=False)
     return lambda p: p.write_text(text, encoding="utf-8")
 
 
