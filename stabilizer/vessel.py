@@ -92,7 +92,8 @@ EXAMPLES = {
     "name": "U-tank ship", "system": "I", "displacement": "936 t", "KG": "3.69 m", "KM": "4.42 m",
     "roll_inertia": "12655 t*m^2", "roll_period": "8.63 s", "wave_moment": "163 kN*m", "wave_height": "1 m",
     "absorber_mass": "28.8 t", "absorber_KG": "1.56 m", "roll_damping_ratio": "0.05", "absorber_damping_ratio":
-    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "beam": "9 m", "gm_source": "period",
+    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "beam": "9 m",
+    "gm_source": "period",
     "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
     "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "moment_table": "#RAO",
     "notes": "full load",
@@ -334,7 +335,7 @@ class Vessel:
         if self.moment_curve is None:
             return "scaled from wave_moment by wave slope, M(ω) = 2·wave_moment·(ω/ω0)² per metre of wave amplitude"
         omega = self.moment_curve[0]
-        name = str(self.moment_table).strip() or "moment_curve"
+        name = str(self.moment_table or "").strip() or "moment_curve"
         return (f"tabulated M(ω) from {name} ({len(omega)} points, ω = {omega[0]:.3g}–{omega[-1]:.3g} rad/s), "
                 "per metre of wave amplitude")
 
