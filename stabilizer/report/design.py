@@ -279,7 +279,7 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
             say(f"irregular sea state for {row.name!r}")
             try:
                 row.seastate = assess(row.mapping, seaway, criterion=criterion, band=band if band[0] < band[1]
-                                      else (0.8, 1.2))
+                                      else (0.8, 1.2), equivalent=True)
             except (ValueError, RuntimeError) as exc:
                 row.error = (row.error + "; " if row.error else "") + f"irregular seas: {exc}"
     systems = {m.system for m in mappings}

@@ -184,3 +184,7 @@ def test_report_states_a_tabulated_roll_moment(tmp_path):
     assert "ship_roll_moment.csv" in row["seastate"]["roll_moment"]
     html = words(out.with_suffix(".html").read_text())
     assert "roll moment tabulated M(ω) from ship_roll_moment.csv (24 points, ω = 0.2–2.5 rad/s)" in html
+    # System I's irregular-sea table carries the equivalent linearisation beside the linear σ
+    el = row["seastate"]["bare"]["equivalent_linearisation"]
+    assert el["converged"] and 0.9 < el["sigma_roll_deg"] / row["seastate"]["bare"]["sigma_roll_deg"] < 1.0
+    assert "σ equiv. lin. [deg]" in html and fmt(el["sigma_roll_deg"]) in html
