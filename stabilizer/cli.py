@@ -918,7 +918,7 @@ def cmd_seaway(args) -> int:
     return 0
 
 
-def _own_sea_states(args, vessels):
+def _own_sea_states(args, vessels, command: str = "seaway"):
     """Each row's own sea state (its spectrum/Hs/Tp/gamma columns); rows without one are an error."""
     from .seaway import Seaway
 
@@ -926,7 +926,7 @@ def _own_sea_states(args, vessels):
     missing = [f"row {row_of[v.name]} ({v.name!r})" for v in vessels if v.sea_state is None]
     if missing:
         names = ", ".join(missing[:5]) + (" …" if len(missing) > 5 else "")
-        raise UsageError(f"stabilizer seaway: error: {args.file}: no sea state for {names}: give --spectrum, --hs "
+        raise UsageError(f"stabilizer {command}: error: {args.file}: no sea state for {names}: give --spectrum, --hs "
                          "and --tp for every row, or fill the rows' Hs and Tp columns (and spectrum, gamma)")
     return [Seaway(*v.sea_state) for v in vessels]
 
@@ -1248,13 +1248,18 @@ def _tune_vessels(args, objective, band):
     kwargs = dict(objective=objective, band=band, vary=args.vary, Q_range=args.Q_range,
                   kappa_range=args.kappa_range, alpha_range=args.alpha_range,
                   eta_star=band[0] if objective == "harmonic" else None, starts=args.starts)
-    seaway = None
+    seaway, own = None, None
     if objective == "rms":
-        if args.spectrum is None:
-            raise UsageError("stabilizer tune: error: option --spectrum is required with --objective rms")
         if args.robust:
             raise UsageError("stabilizer tune: error: option --robust is not available with --objective rms")
-        seaway = _seaway_from(args, "tune")
+        given = [o for o, v in (("--hs", args.hs), ("--tp", args.tp), ("--t1", args.t1), ("--tz", args.tz),
+                                ("--scatter", args.scatter)) if v is not None]
+        if args.spectrum is None and given:
+            raise UsageError(f"stabilizer tune: error: option --spectrum is required with {given[0]}")
+        if args.spectrum is None:
+            own = _own_sea_states(args, vessels, "tune")  # each row's own sea state
+        else:
+            seaway = _seaway_from(args, "tune")
     scatter = None
     if args.scatter is not None:
         if objective != "rms":
@@ -1275,6 +1280,8 @@ def _tune_vessels(args, objective, band):
                 if scatter is not None:
                     kwargs["excitations"] = [(vessel_excitation(m, s), p) for s, p in
                                              zip(scatter.seaways, scatter.probabilities)]
+                elif own is not None:
+                    kwargs["excitations"] = [vessel_excitation(m, own[i])]
                 else:
                     kwargs["excitations"] = [white_noise(1.0) if seaway is None else vessel_excitation(m, seaway)]
             r = tune_vessel(m, stroke_max_m=args.stroke_max, **kwargs)
@@ -1283,6 +1290,8 @@ def _tune_vessels(args, objective, band):
         results.append((m.vessel.name, r))
         rows.append(dict(name=m.vessel.name, **r.to_dict(), physical=physical_design(m, r.params, cert_band).to_dict(),
                          detuning=detuning(m.system, r.params, cert_band), warnings=list(m.warnings)))
+        if own is not None:
+            rows[-1]["sea_state"] = _sea_dict(own[i])
     robust = None
     if args.robust:
         _progress(f"robust tuning over {len(mappings)} conditions")

@@ -177,3 +177,22 @@ def test_seaway_equivalent_linearisation(capsys):
     assert el["sigma_roll_deg"] == pytest.approx(math.degrees(direct.sigma_phi), rel=1e-12)
     code, text, _ = run(capsys, "seaway", SHIP, "--spectrum", "jonswap", "--hs", "6", "--tp", "8.63", "--equivalent")
     assert "equivalent linearisation: σ = 22.52°" in text
+
+
+def test_rms_tuning_uses_each_rows_own_sea_state(capsys, tmp_path):
+    """`tune FILE --objective rms` without sea-state options tunes every row for its own sea
+    state: the same absorber as `seaway` tunes for that row."""
+    header, row = Path(SHIP).read_text().splitlines()[:2]
+    path = tmp_path / "own.csv"
+    path.write_text(f"{header},spectrum,Hs [m],Tp [s]\n{row},pm,3,10\n")
+    code, out, _ = run(capsys, "tune", str(path), "--objective", "rms", "--json")
+    assert code == 0
+    (tuned,) = json.loads(out)["vessels"]
+    assert tuned["sea_state"] == {"spectrum": "pm", "hs": 3.0, "tp": 10.0, "gamma": None}
+    code, out, _ = run(capsys, "seaway", str(path), "--json")
+    design = json.loads(out)["vessels"][0]["designs"]["tuned"]
+    assert tuned["Q"] == pytest.approx(design["Q"], rel=1e-6) and tuned["kappa"] == pytest.approx(design["kappa"], rel=1e-6)
+    code, out, err = run(capsys, "tune", SHIP, "--objective", "rms")
+    assert code == 2 and "stabilizer tune: error:" in err and "no sea state for row 2" in err
+    code, out, err = run(capsys, "tune", SHIP, "--objective", "rms", "--hs", "2", "--tp", "8")
+    assert code == 2 and "option --spectrum is required with --hs" in err
