@@ -879,7 +879,7 @@ def cmd_seaway(args) -> int:
         top = ({"spectrum": None, "hs": None, "tp": None, "gamma": None, "sea_states": "each row's own"}
                if seaway is None else _sea_dict(seaway))
         _print_json(_clean({**top, "duration_h": args.duration,
-                            "vessels": [{**r.to_dict(), "sea_state": _sea_dict(s)} for r, s in zip(results, seaways)],
+                            "vessels": [r.to_dict() for r in results],
                             "invalid": _invalid(args)}))
         return 0
     heading = _sea_text(seaway) if seaway is not None else "each row's own sea state"

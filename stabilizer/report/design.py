@@ -18,6 +18,7 @@ import numpy as np
 from .. import __version__
 from ..io import load_vessels
 from ..response import FrequencyResponse, frequency_response
+from ..seaway import Seaway
 from ..systems import get_system
 from ..tuning.design import detuning, physical_design, reference_params, tune_robust, tune_vessel
 from ..vessel import FIELDS, VesselMapping, map_vessel
@@ -252,7 +253,9 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
     nonlinear : bool
         Overlay the exact periodic response of the full equations (shooting).
     seaway : Seaway, optional
-        An irregular sea state: adds roll statistics bare, rms-tuned and minimax-tuned.
+        An irregular sea state for every row: adds roll statistics bare, rms-tuned and
+        minimax-tuned. Without it, rows with their own sea state (spectrum, Hs, Tp columns) get
+        those statistics in that sea state.
     criterion : str or float, optional
         RMS roll limit for the sea-state table (default merchant ship, 6°).
     progress : callable, optional
@@ -272,13 +275,17 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
         objective=objective, band=tuple(band), vary=tuple(vary), rows=rows, seaway=seaway,
         invalid=loaded.rejected_dicts(), sheet=loaded.sheet,
     )
-    if seaway is not None:
+    seas = [seaway if seaway is not None else
+            Seaway(*m.vessel.sea_state) if m.vessel.sea_state is not None else None for m in mappings]
+    if any(s is not None for s in seas):
         from ..seastate import assess
 
-        for row in rows:
+        for row, sea in zip(rows, seas):
+            if sea is None:
+                continue
             say(f"irregular sea state for {row.name!r}")
             try:
-                row.seastate = assess(row.mapping, seaway, criterion=criterion, band=band if band[0] < band[1]
+                row.seastate = assess(row.mapping, sea, criterion=criterion, band=band if band[0] < band[1]
                                       else (0.8, 1.2), equivalent=True)
             except (ValueError, RuntimeError) as exc:
                 row.error = (row.error + "; " if row.error else "") + f"irregular seas: {exc}"

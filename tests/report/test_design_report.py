@@ -188,3 +188,22 @@ def test_report_states_a_tabulated_roll_moment(tmp_path):
     el = row["seastate"]["bare"]["equivalent_linearisation"]
     assert el["converged"] and 0.9 < el["sigma_roll_deg"] / row["seastate"]["bare"]["sigma_roll_deg"] < 1.0
     assert "σ equiv. lin. [deg]" in html and fmt(el["sigma_roll_deg"]) in html
+
+
+def test_rows_own_sea_states_without_options(tmp_path):
+    """Without --spectrum the rows' own sea states (spectrum, Hs, Tp columns) give the
+    irregular-sea table; a row without one is left out of it, and the report says so."""
+    header, row = SHIP.read_text().splitlines()[:2]
+    sister = "Sister" + row[row.index(","):]
+    vessels = tmp_path / "own.csv"
+    vessels.write_text(f"{header},spectrum,Hs [m],Tp [s]\n{row},pm,3,10\n{sister},,,\n")
+    out = tmp_path / "own"
+    assert main(["design", str(vessels), "--out", str(out), "--quiet", "--no-nonlinear", "--no-pdf"]) == 0
+    doc = json.loads(out.with_suffix(".json").read_text())
+    assert doc["seaway"] is None
+    first, second = doc["rows"]
+    assert first["seastate"]["sea_state"] == {"spectrum": "pm", "hs": 3.0, "tp": 10.0, "gamma": None}
+    assert second["seastate"] is None
+    html = words(out.with_suffix(".html").read_text())
+    assert "each row in its own sea state" in html and "rows without one are not listed" in html
+    assert "PM H<sub>s</sub> 3 m, T<sub>p</sub> 10 s" in html
