@@ -812,8 +812,7 @@ def cmd_seaway(args) -> int:
                          "(--tp), not a scatter diagram (--scatter)")
     if args.linearity and args.hs is None:
         args.hs = args.linearity[0]  # the Hs list replaces --hs
-    given = [o for o, v in (("--hs", args.hs), ("--tp", args.tp), ("--t1", args.t1), ("--tz", args.tz),
-                            ("--scatter", args.scatter)) if v is not None]
+    given = _sea_options_given(args)
     if given and args.spectrum is None:
         raise UsageError(f"stabilizer seaway: error: option --spectrum is required with {given[0]} (pm, ittc or "
                          "jonswap)")
@@ -877,7 +876,7 @@ def cmd_seaway(args) -> int:
                for v, s in zip(vessels, seaways)]
     if args.json:
         top = ({"spectrum": None, "hs": None, "tp": None, "gamma": None, "sea_states": "each row's own"}
-               if seaway is None else _sea_dict(seaway))
+               if seaway is None else seaway.to_dict())
         _print_json(_clean({**top, "duration_h": args.duration,
                             "vessels": [r.to_dict() for r in results],
                             "invalid": _invalid(args)}))
@@ -931,9 +930,10 @@ def _own_sea_states(args, vessels, command: str = "seaway"):
     return [Seaway(*v.sea_state) for v in vessels]
 
 
-def _sea_dict(seaway) -> dict:
-    return {"spectrum": seaway.spectrum, "hs": seaway.hs, "tp": seaway.tp,
-            "gamma": seaway.gamma if seaway.spectrum == "jonswap" else None}
+def _sea_options_given(args) -> list[str]:
+    """The sea-state options given besides --spectrum (--hs, a period, --scatter)."""
+    return [o for o, v in (("--hs", args.hs), ("--tp", args.tp), ("--t1", args.t1), ("--tz", args.tz),
+                           ("--scatter", args.scatter)) if v is not None]
 
 
 def _sea_text(seaway) -> str:
@@ -1252,8 +1252,7 @@ def _tune_vessels(args, objective, band):
     if objective == "rms":
         if args.robust:
             raise UsageError("stabilizer tune: error: option --robust is not available with --objective rms")
-        given = [o for o, v in (("--hs", args.hs), ("--tp", args.tp), ("--t1", args.t1), ("--tz", args.tz),
-                                ("--scatter", args.scatter)) if v is not None]
+        given = _sea_options_given(args)
         if args.spectrum is None and given:
             raise UsageError(f"stabilizer tune: error: option --spectrum is required with {given[0]}")
         if args.spectrum is None:
@@ -1291,7 +1290,7 @@ def _tune_vessels(args, objective, band):
         rows.append(dict(name=m.vessel.name, **r.to_dict(), physical=physical_design(m, r.params, cert_band).to_dict(),
                          detuning=detuning(m.system, r.params, cert_band), warnings=list(m.warnings)))
         if own is not None:
-            rows[-1]["sea_state"] = _sea_dict(own[i])
+            rows[-1]["sea_state"] = own[i].to_dict()
     robust = None
     if args.robust:
         _progress(f"robust tuning over {len(mappings)} conditions")

@@ -9,6 +9,7 @@ gives the response's zero-crossing period for the most probable maximum.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -116,18 +117,24 @@ def _breakpoints(model, params, excitation):
     return out + list(excitation.breaks)
 
 
+@functools.lru_cache(maxsize=16)
 def spectral_nodes(n_dense: int = 240, dense=(0.4, 2.5)):
     """Quadrature nodes and weights on [0, ∞) for ∫ g(η) dη: Gauss–Legendre on [0, a],
-    densely on [a, b] (where the resonances sit) and on [b, ∞) mapped by η = b/(1 − s)."""
+    densely on [a, b] (where the resonances sit) and on [b, ∞) mapped by η = b/(1 − s).
+    Cached; the arrays are read-only."""
+    from scipy.special import roots_legendre
+
     a, b = dense
     out_eta, out_w = [], []
     for lo, hi, n in ((0.0, a, max(24, n_dense // 8)), (a, b, n_dense)):
-        x, w = np.polynomial.legendre.leggauss(n)
+        x, w = roots_legendre(n)
         out_eta.append(lo + (x + 1) * (hi - lo) / 2)
         out_w.append(w * (hi - lo) / 2)
-    x, w = np.polynomial.legendre.leggauss(max(24, n_dense // 8))
+    x, w = roots_legendre(max(24, n_dense // 8))
     s = (x + 1) / 2  # s ∈ (0, 1)
     out_eta.append(b / (1 - s))
     out_w.append(w / 2 * b / (1 - s) ** 2)
-    return np.concatenate(out_eta), np.concatenate(out_w)
+    eta, weights = np.concatenate(out_eta), np.concatenate(out_w)
+    eta.flags.writeable = weights.flags.writeable = False
+    return eta, weights
 

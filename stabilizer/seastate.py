@@ -64,11 +64,8 @@ class Assessment:
     roll_moment: str = ""
 
     def to_dict(self) -> dict:
-        sea = self.seaway
         return {"name": self.name, "system": self.system, "method": self.method, "criterion": self.criterion,
-                "roll_moment": self.roll_moment,
-                "sea_state": {"spectrum": sea.spectrum, "hs": sea.hs, "tp": sea.tp,
-                              "gamma": sea.gamma if sea.spectrum == "jonswap" else None},
+                "roll_moment": self.roll_moment, "sea_state": self.seaway.to_dict(),
                 **{k: v.to_dict() for k, v in self.cases.items()}, "designs": self.designs, "notes": self.notes}
 
 

@@ -122,6 +122,11 @@ class Seaway:
         object.__setattr__(self, "hs", float(self.hs))
         object.__setattr__(self, "tp", float(self.tp))
 
+    def to_dict(self) -> dict:
+        """``{"spectrum", "hs", "tp", "gamma"}``; γ only for JONSWAP (else None)."""
+        return {"spectrum": self.spectrum, "hs": self.hs, "tp": self.tp,
+                "gamma": self.gamma if self.spectrum == "jonswap" else None}
+
     @property
     def omega_p(self) -> float:
         return 2 * np.pi / self.tp

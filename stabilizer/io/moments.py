@@ -24,7 +24,8 @@ from pathlib import Path
 
 from ..errors import InputError, Problem
 from ..units import UnitProblem, to_si
-from .tables import SPREADSHEETS, Table, _present, parse_number, read_table
+from .tables import SPREADSHEETS, Table, _present, parse_header, parse_number, read_table
+from .tables import cell_text as _text
 
 __all__ = ["read_moment_table", "resolve_reference", "FREQUENCY_COLUMNS"]
 
@@ -137,16 +138,8 @@ _POSITIVE = {"omega": "the angular frequency ω must be > 0", "frequency": "the 
              "period": "the period must be > 0"}
 
 
-def _text(cell) -> str:
-    if isinstance(cell, float) and cell.is_integer():
-        return str(int(cell))
-    return "" if cell is None else str(cell).strip()
-
-
 def _columns(table: Table, problems: list) -> dict:
     """column key -> (index, SI factor, header as written); problems for a bad header."""
-    from .vessels import parse_header
-
     records = table.kind == "records"
     where = table.where(None if records else table.header_row)
     valid = "one of 'omega [rad/s]', 'frequency [Hz]', 'period [s]'; 'moment [kN*m/m]'; optionally 'name'"

@@ -33,11 +33,13 @@ from pathlib import Path
 
 from ..errors import InputError, Problem
 
-__all__ = ["Table", "read_table", "parse_number", "SPREADSHEETS", "FORMATS", "column_letter"]
+__all__ = ["Table", "read_table", "parse_number", "parse_header", "cell_text", "SPREADSHEETS", "FORMATS",
+           "column_letter"]
 
 SPREADSHEETS = (".xlsx", ".xlsm", ".xls", ".ods")
 FORMATS = (".csv", ".txt") + SPREADSHEETS + (".json", ".yaml", ".yml")
 
+_HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[(.*)\])?\s*$")
 _NUMBER = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
 _DECIMAL_COMMA = re.compile(r"^[+-]?(\d+,\d*|,\d+)([eE][+-]?\d+)?$")
 _EXCEL_ERRORS = {"#DIV/0!", "#N/A", "#NAME?", "#NULL!", "#NUM!", "#REF!", "#VALUE!", "#GETTING_DATA", "#SPILL!",
@@ -123,6 +125,26 @@ def column_letter(index: int) -> str:
         index, rest = divmod(index - 1, 26)
         letters = chr(ord("A") + rest) + letters
     return letters
+
+
+def parse_header(text: str):
+    """Split ``'KG [m]'`` into ``('KG', 'm')``; ``('name', None)`` without brackets.
+
+    Returns ``None`` if the header is not of that form.
+    """
+    match = _HEADER.match(text)
+    if not match:
+        return None
+    return match.group(1), match.group(2)
+
+
+def cell_text(cell) -> str:
+    """A text field from any cell: workbooks give numbers for a name like 1 or a system 2."""
+    if cell is None:
+        return ""
+    if isinstance(cell, float) and cell.is_integer():
+        return str(int(cell))
+    return str(cell).strip()
 
 
 def parse_number(cell, decimal_comma: bool = False):

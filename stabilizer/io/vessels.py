@@ -16,11 +16,10 @@ from ..errors import InputError, Problem
 from ..units import UnitProblem, to_si
 from ..vessel import FIELDS, Vessel
 from .moments import read_moment_table, resolve_reference
-from .tables import Table, _present, parse_number, read_table
+from .tables import Table, _present, parse_header, parse_number, read_table
+from .tables import cell_text as _text
 
 __all__ = ["read_vessels", "load_vessels", "VesselFile", "Rejected", "parse_header", "template_header"]
-
-_HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[(.*)\])?\s*$")
 
 #: default unit written in the template, per kind
 _TEMPLATE_UNITS = {"mass": "t", "length": "m", "inertia": "t*m^2", "time": "s", "moment": "kN*m",
@@ -33,17 +32,6 @@ def template_header() -> list[str]:
     for name, (kind, _, _) in FIELDS.items():
         out.append(name if kind == "text" else f"{name} [{_TEMPLATE_UNITS[kind]}]")
     return out
-
-
-def parse_header(text: str):
-    """Split ``'KG [m]'`` into ``('KG', 'm')``; ``('name', None)`` without brackets.
-
-    Returns ``None`` if the header is not of that form.
-    """
-    match = _HEADER.match(text)
-    if not match:
-        return None
-    return match.group(1), match.group(2)
 
 
 @dataclass(frozen=True)
@@ -201,13 +189,6 @@ def _raw_cell(row, index):
     if cell is None:
         return ""
     return cell.strip() if isinstance(cell, str) else cell
-
-
-def _text(cell) -> str:
-    """A text field from any cell: workbooks give numbers for a name like 1 or a system 2."""
-    if isinstance(cell, float) and cell.is_integer():
-        return str(int(cell))
-    return str(cell).strip()
 
 
 def _columns(table: Table):

@@ -24,6 +24,7 @@ machine is used (about twice as slow).
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import inspect
@@ -56,6 +57,19 @@ class _SymbolicParams:
     def __init__(self, v):
         self.eps, self.mu, self.alpha, self.kappa0, self.kappa, self.Q = (v[i] for i in range(6))
         _, self.mu_bar, self.q2 = derived_groups(self.mu, self.alpha)
+
+
+@contextlib.contextmanager
+def _symbolic_numpy(ca):
+    """CasADi's numpy mode while building: numpy functions on CasADi symbols stay symbolic."""
+    mode = getattr(ca.GlobalOptions, "getNumpyMode", lambda: None)()
+    if hasattr(ca.GlobalOptions, "setNumpyMode"):
+        ca.GlobalOptions.setNumpyMode(-1)
+    try:
+        yield
+    finally:
+        if mode is not None:
+            ca.GlobalOptions.setNumpyMode(mode)
 
 
 def _dop853():
@@ -102,14 +116,8 @@ class PeriodMap:
         import casadi as ca
 
         self.system, self.steps = system, steps
-        mode = getattr(ca.GlobalOptions, "getNumpyMode", lambda: None)()
-        if hasattr(ca.GlobalOptions, "setNumpyMode"):
-            ca.GlobalOptions.setNumpyMode(-1)  # numpy functions on CasADi symbols stay symbolic
-        try:
+        with _symbolic_numpy(ca):
             self._build(ca)
-        finally:
-            if mode is not None:
-                ca.GlobalOptions.setNumpyMode(mode)
         self._maps: dict = {}
 
     def _build(self, ca):
@@ -227,14 +235,8 @@ class ForcedIntegrator:
         import casadi as ca
 
         self.system = system
-        mode = getattr(ca.GlobalOptions, "getNumpyMode", lambda: None)()
-        if hasattr(ca.GlobalOptions, "setNumpyMode"):
-            ca.GlobalOptions.setNumpyMode(-1)
-        try:
+        with _symbolic_numpy(ca):
             self._build(ca)
-        finally:
-            if mode is not None:
-                ca.GlobalOptions.setNumpyMode(mode)
         self._maps: dict = {}
 
     def _build(self, ca):

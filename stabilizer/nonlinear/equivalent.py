@@ -34,7 +34,6 @@ a non-zero mean w0 with quadratic coupling and is not covered.
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass, field
 
@@ -70,24 +69,13 @@ class EquivalentLinearisation:
                 "converged": self.converged, "stable": self.stable}
 
 
-@functools.lru_cache(maxsize=8)
 def quadrature_nodes(n_dense: int = 2400, dense=(0.3, 3.0)):
-    """Nodes and weights on [0, ∞) for the covariance integrals: Gauss–Legendre on [0, a], dense
-    on [a, b] where the resonances sit (Δη ≈ 1e-3, far below the bare peak's half-width κ0/2),
-    and on [b, ∞) mapped by η = b/(1 − s). Cached; the arrays are read-only."""
-    from scipy.special import roots_legendre
+    """Nodes and weights on [0, ∞) for the covariance integrals
+    (:func:`stabilizer.irregular.spectral_nodes`), dense where the resonances sit: Δη ≈ 1e-3
+    there, far below the bare peak's half-width κ0/2."""
+    from ..irregular import spectral_nodes
 
-    a, b = dense
-    parts = []
-    for lo, hi, n in ((0.0, a, 200), (a, b, n_dense)):
-        x, w = roots_legendre(n)
-        parts.append((lo + (x + 1) * (hi - lo) / 2, w * (hi - lo) / 2))
-    x, w = roots_legendre(200)
-    t = (x + 1) / 2
-    parts.append((b / (1 - t), w / 2 * b / (1 - t) ** 2))
-    eta, weights = (np.concatenate(v) for v in zip(*parts))
-    eta.flags.writeable = weights.flags.writeable = False
-    return eta, weights
+    return spectral_nodes(n_dense, dense)
 
 
 def _matrices(p: Params, s):

@@ -26,7 +26,7 @@ import numpy as np
 
 from ..params import Params
 from ..systems import System, get_system
-from .compiled import _SymbolicParams, param_vector, period_map
+from .compiled import _SymbolicParams, _symbolic_numpy, param_vector, period_map
 from .periodic import Continuation
 
 __all__ = ["HarmonicBalance", "harmonic_balance_curve", "fourier_coefficients"]
@@ -61,14 +61,8 @@ class HarmonicBalance:
         phi, dphi, ddphi = signal(c[:n1])
         w, dw, ddw = signal(c[n1:])
         tau = ca.DM(theta) / eta
-        mode = getattr(ca.GlobalOptions, "getNumpyMode", lambda: None)()
-        if hasattr(ca.GlobalOptions, "setNumpyMode"):
-            ca.GlobalOptions.setNumpyMode(-1)
-        try:
+        with _symbolic_numpy(ca):
             acc_phi, acc_w = system.accelerations(tau, phi, w, dphi, dw, _SymbolicParams(pv), eta)
-        finally:
-            if mode is not None:
-                ca.GlobalOptions.setNumpyMode(mode)
         parts = []
         for E in (ddphi - acc_phi, ddw - acc_w):
             parts.append(ca.sum1(E) / M)
