@@ -175,7 +175,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p_map.add_argument("file", metavar="FILE", help="vessel file (CSV, XLSX, ODS, JSON, YAML) (see vessels/ and docs/vessel-template.md)")
     _add_input_options(p_map)
-    p_map.add_argument("--json", action="store_true", help="print JSON to stdout")
+    _add_output_options(p_map)
     p_map.set_defaults(func=cmd_map)
 
     p_curve = sub.add_parser(
@@ -187,8 +187,7 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     _add_model_options(p_curve)
-    p_curve.add_argument("--json", action="store_true", help="print JSON to stdout")
-    p_curve.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
+    _add_output_options(p_curve, csv=True)
     p_curve.set_defaults(func=cmd_curve)
 
     p_sim = sub.add_parser(
@@ -205,8 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help="start each η from rest (default) or sweep up/down carrying the state")
     p_sim.add_argument("--max-periods", dest="max_periods", type=_positive_int, default=3000, metavar="N",
                        help="forcing periods before a response is classified as not settling (default 3000)")
-    p_sim.add_argument("--json", action="store_true", help="print JSON to stdout")
-    p_sim.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
+    _add_output_options(p_sim, csv=True)
     p_sim.set_defaults(func=cmd_simulate)
 
     p_per = sub.add_parser(
@@ -218,8 +216,7 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     _add_model_options(p_per)
-    p_per.add_argument("--json", action="store_true", help="print JSON to stdout")
-    p_per.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
+    _add_output_options(p_per, csv=True)
     p_per.set_defaults(func=cmd_periodic)
 
     p_val = sub.add_parser(
@@ -231,7 +228,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _add_model_options(p_val)
     p_val.add_argument("--out", metavar="DIR", help="output directory (default reports/validate-<system>-Q<Q>)")
-    p_val.add_argument("--json", action="store_true", help="print JSON to stdout")
+    _add_output_options(p_val)
     p_val.set_defaults(func=cmd_validate)
 
     p_sea = sub.add_parser(
@@ -263,7 +260,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_sea.add_argument("--linearity", type=_float_list, metavar="H1,H2,...",
                        help="compare linear statistics with Monte Carlo of the full equations at these Hs [m]")
     _add_input_options(p_sea)
-    p_sea.add_argument("--json", action="store_true", help="print JSON to stdout")
+    _add_output_options(p_sea)
     p_sea.set_defaults(func=cmd_seaway)
 
     p_design = sub.add_parser(
@@ -379,7 +376,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_tune.add_argument("--robust", action="store_true", help="one absorber for every row of the vessel file")
     p_tune.add_argument("--name", help="tune only this vessel row")
     _add_input_options(p_tune)
-    p_tune.add_argument("--json", action="store_true", help="print JSON to stdout")
+    _add_output_options(p_tune)
     p_tune.set_defaults(func=cmd_tune)
     return parser
 
@@ -446,6 +443,13 @@ def _add_model_options(parser) -> None:
 
 
 # -- subcommands ---------------------------------------------------------------------------
+def _add_output_options(parser, csv: bool = False) -> None:
+    """--json (and --csv FILE for the curve-like commands)."""
+    parser.add_argument("--json", action="store_true", help="print JSON to stdout")
+    if csv:
+        parser.add_argument("--csv", metavar="FILE", help="also write the table to this CSV file")
+
+
 def _add_input_options(parser) -> None:
     """--sheet and --skip-invalid for commands that read a vessel file."""
     parser.add_argument("--sheet", metavar="NAME", help="workbook sheet to read (XLSX/ODS; default the first)")

@@ -72,6 +72,15 @@ def _symbolic_numpy(ca):
             ca.GlobalOptions.setNumpyMode(mode)
 
 
+def _batch(y0, p, eta):
+    """States (4, B), parameters (6, B) and frequencies (B,) of a batch, broadcast to B = columns of y0."""
+    y0 = np.asarray(y0, float).reshape(4, -1)
+    b = y0.shape[1]
+    P = np.broadcast_to(np.asarray(p, float).reshape(6, -1), (6, b))
+    E = np.broadcast_to(np.asarray(eta, float).ravel(), (b,))
+    return y0, P, E
+
+
 def _dop853():
     from scipy.integrate._ivp import dop853_coefficients as dc
 
@@ -177,20 +186,16 @@ class PeriodMap:
     # -- batched calls ----------------------------------------------------------------
     def run_samples(self, y0, p, eta):
         """States (4, B, N) and accelerations (2, B, N) over one period for a batch."""
-        y0 = np.asarray(y0, float).reshape(4, -1)
+        y0, P, E = _batch(y0, p, eta)
         b = y0.shape[1]
-        P = np.broadcast_to(np.asarray(p, float).reshape(6, -1), (6, b))
-        E = np.broadcast_to(np.asarray(eta, float).ravel(), (b,))
         Ys, As = self._mapped("samples", b)(y0, P, E)
         N = self.steps
         return np.asarray(Ys).reshape(4, b, N), np.asarray(As).reshape(2, b, N)
 
     def run_flow(self, y0, p, eta):
         """End states (4, B) and Jacobians (B, 4, 5) after one period for a batch."""
-        y0 = np.asarray(y0, float).reshape(4, -1)
+        y0, P, E = _batch(y0, p, eta)
         b = y0.shape[1]
-        P = np.broadcast_to(np.asarray(p, float).reshape(6, -1), (6, b))
-        E = np.broadcast_to(np.asarray(eta, float).ravel(), (b,))
         yT, J = self._mapped("flow", b)(y0, P, E)
         J = np.asarray(J).reshape(4, b, 5).transpose(1, 0, 2)
         return np.asarray(yT), J
