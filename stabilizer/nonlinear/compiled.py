@@ -81,6 +81,23 @@ def _batch(y0, p, eta):
     return y0, P, E
 
 
+def _rk_step(stage, y, h, A, B):
+    """One explicit Runge–Kutta step of tableau (A, B): ``stage(i, y_i)`` is the derivative at
+    stage i. Zero coefficients are skipped, so symbolic expressions stay small."""
+    K = []
+    for i in range(len(B)):
+        yi = y
+        for j in range(i):
+            if A[i, j] != 0.0:
+                yi = yi + h * A[i, j] * K[j]
+        K.append(stage(i, yi))
+    y_next = y
+    for i in range(len(B)):
+        if B[i] != 0.0:
+            y_next = y_next + h * B[i] * K[i]
+    return y_next
+
+
 def _dop853():
     from scipy.integrate._ivp import dop853_coefficients as dc
 
@@ -143,17 +160,7 @@ class PeriodMap:
             return ca.vertcat(s[2], s[3], a[0], a[1])
 
         h = 2.0 * ca.pi / eta / N
-        K = []
-        for i in range(12):
-            yi = y
-            for j in range(i):
-                if A[i, j] != 0.0:
-                    yi = yi + h * A[i, j] * K[j]
-            K.append(f(tau + C[i] * h, yi))
-        y_next = y
-        for i in range(12):
-            if B[i] != 0.0:
-                y_next = y_next + h * B[i] * K[i]
+        y_next = _rk_step(lambda i, yi: f(tau + C[i] * h, yi), y, h, A, B)
         acc = f(tau + h, y_next)[2:]
         step = ca.Function("step", [y, tau, pv, eta], [y_next, tau + h, acc])
         loop = step.mapaccum("loop", N, [0, 1], [0, 1])
@@ -257,17 +264,7 @@ class ForcedIntegrator:
             a = self.system.accelerations(0.0, s[0], s[1], s[2], s[3], _WithForcing(P, F[i]), 0.0)
             return ca.vertcat(s[2], s[3], a[0], a[1])
 
-        K = []
-        for i in range(12):
-            yi = y
-            for j in range(i):
-                if A[i, j] != 0.0:
-                    yi = yi + h * A[i, j] * K[j]
-            K.append(f(i, yi))
-        y_next = y
-        for i in range(12):
-            if B[i] != 0.0:
-                y_next = y_next + h * B[i] * K[i]
+        y_next = _rk_step(f, y, h, A, B)
         step = ca.Function("fstep", [y, pv, h, F], [y_next])
         loop = step.mapaccum("floop", self.CHUNK, [0], [0])
         y0 = ca.MX.sym("y0", 4)
