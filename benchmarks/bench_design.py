@@ -16,8 +16,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-from stabilizer.report.design import build_design  # noqa: E402
-from stabilizer.report.render import write_report  # noqa: E402
+from stabilizer.pipelines.report import build_design  # noqa: E402
+from stabilizer.output.report.render import write_report  # noqa: E402
 
 VESSELS = Path(__file__).resolve().parents[1] / "vessels" / "paper_vessels.csv"
 

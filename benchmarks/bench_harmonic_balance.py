@@ -21,9 +21,9 @@ import time
 
 import numpy as np
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II, TMD
-from stabilizer.systems.system_ii import coefficients, slow_flow_jacobian
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II, TMD
+from stabilizer.models.system_ii import coefficients, slow_flow_jacobian
 
 REPEAT = 7
 PARAMS_I = Params(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.05, kappa=0.02, Q=1.0)

@@ -15,12 +15,12 @@ import time
 from pathlib import Path
 
 from stabilizer.io import read_vessels
-from stabilizer.irregular import linear_variance, vessel_excitation
-from stabilizer.nonlinear.equivalent import equivalent_linearisation, quadrature_nodes
-from stabilizer.nonlinear.random import monte_carlo
-from stabilizer.seaway import Seaway
+from stabilizer.analysis.irregular import linear_variance
+from stabilizer.vessel import vessel_excitation
+from stabilizer.analysis.nonlinear.equivalent import equivalent_linearisation, quadrature_nodes
+from stabilizer.analysis.nonlinear.random import monte_carlo
+from stabilizer.waves.spectra import Seaway
 from stabilizer.vessel import map_vessel
-
 SHIP = Path(__file__).resolve().parents[1] / "vessels" / "paper_ship.csv"
 
 
@@ -43,7 +43,7 @@ def main(heights=(2.0, 4.0, 8.0), realisations: int = 32, duration: float = 8000
         ex = vessel_excitation(mapping, Seaway("jonswap", hs, 8.63))
         for case, p in (("bare", tank.replace(mu=0.0)), ("tank", tank)):
             lin, t_lin = timed(lambda: math.sqrt(linear_variance("I", p, ex)))
-            el, t_eq = timed(lambda: equivalent_linearisation(p, ex))
+            el, t_eq = timed(lambda: equivalent_linearisation("I", p, ex))
             mc, t_mc = timed(lambda: monte_carlo("I", p, ex, realisations=realisations, duration=duration, seed=1))
             d = [math.degrees(x) for x in (lin, el.sigma_phi, mc.sigma_phi)]
             row = dict(hs=hs, case=case, lin=d[0], eq=d[1], mc=d[2], se=math.degrees(mc.standard_error),

@@ -14,8 +14,8 @@ import time
 
 import numpy as np
 
-from stabilizer.nonlinear.compare import FIGURE_SETTINGS
-from stabilizer.nonlinear.periodic import periodic_orbits
+from stabilizer.analysis.nonlinear.compare import FIGURE_SETTINGS
+from stabilizer.analysis.nonlinear.periodic import periodic_orbits
 
 ETA = np.linspace(0.8, 1.2, 200)
 

@@ -3,7 +3,7 @@
 A 200-η sweep (band 0.8–1.2, Figures 11/12's settings: ε = 0.02, μ = 0.01, κ0 = 0.05,
 κ = 0.02, α = 1; Q = 1.1 for System I, 2.05 for System II), side by side in one run:
 
-  ours, rest   stabilizer.nonlinear.simulate from rest, batched over η (compiled fixed-step
+  ours, rest   stabilizer.analysis.nonlinear.simulate from rest, batched over η (compiled fixed-step
                DOP853 period map, stroboscopic steady-state criterion, shooting);
   ours, up     the same as an upward sweep carrying the state from one η to the next;
   baseline     per-η scipy.integrate.solve_ivp(method="DOP853", rtol=1e-9, atol=1e-11)
@@ -24,9 +24,9 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from stabilizer.nonlinear import simulate
-from stabilizer.params import Params
-from stabilizer.systems import get_system
+from stabilizer.analysis.nonlinear import simulate
+from stabilizer.models.parameters import Params
+from stabilizer.models import get_model
 
 BASE = Params(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.05, kappa=0.02, Q=1.1)
 ETA = np.linspace(0.8, 1.2, 200)
@@ -43,7 +43,7 @@ def extremes_ivp(system, p, eta, periods, rtol, atol, samples=20001):
 def main(subset: int = 8) -> dict:
     out = {}
     for name, Q in (("I", 1.1), ("II", 2.05)):
-        system, p = get_system(name), BASE.replace(Q=Q)
+        system, p = get_model(name), BASE.replace(Q=Q)
         simulate(system, p, ETA[:2])  # compile/load the period map once
         t0 = time.perf_counter()
         rest = simulate(system, p, ETA)

@@ -2,7 +2,7 @@
 
 Runs ``stabilizer study FLEET --workers N --json`` as a user would (a fresh process each:
 start-up, reading, planning, tuning, checkpoints, CSV/XLSX table and summary report) on a
-synthetic fleet (stabilizer.study.fleet: the paper's ship, Froude-scaled with seeded
+synthetic fleet (stabilizer.pipelines.study.fleet: the paper's ship, Froude-scaled with seeded
 variation), with 1 and with 2 workers, and checks the two tables are identical.
 Goals: ≤ 60 s for 1000 rows on this 2-core machine; speed-up from 1 to 2 workers ≥ 1.8×.
 Run:  python benchmarks/bench_study.py [ROWS]
@@ -18,7 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from stabilizer.study.fleet import fleet_csv
+from stabilizer.pipelines.study.fleet import fleet_csv
 
 RUN = "import sys\nfrom stabilizer.cli import main\nsys.exit(main(sys.argv[1:]))\n"
 

@@ -4,7 +4,7 @@ The problem (issue 4): System I, 3-variable minimax of R over the band 0.8–1.2
 400 band points, varying Q ∈ [0.5, 1.5], κ ∈ [1e-3, 2], α ∈ [−0.9, 4] at ε = 0.02,
 μ = 0.01, κ0 = 0.05.
 
-  ours       stabilizer.tuning.tune: IPOPT from 4 starts, local reduction / exchange,
+  ours       stabilizer.analysis.tuning.tune: IPOPT from 4 starts, local reduction / exchange,
              certification (exact peak by polynomial roots, plus a second route);
   baseline   scipy.optimize.differential_evolution on the grid objective
              max_j R(η_j) over the same 400 points, vectorised over η, tol=1e-8,
@@ -24,10 +24,10 @@ import time
 
 import numpy as np
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I
-from stabilizer.tuning import Bounds, tune
-from stabilizer.tuning.certify import exact_linear_peaks
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I
+from stabilizer.analysis.tuning import Bounds, tune
+from stabilizer.models.certificate import exact_linear_peaks
 
 BASE = Params(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.05, kappa=0.1, Q=1.0)
 BAND = (0.8, 1.2)
@@ -69,7 +69,7 @@ def main(repeats: int = 5) -> dict:
         res, z_base = baseline(seed=i)
         t_base.append(time.perf_counter() - t0)
     build_t0 = time.perf_counter()
-    from stabilizer.tuning.nlp import TuningNLP
+    from stabilizer.analysis.tuning.nlp import TuningNLP
 
     TuningNLP(SYSTEM_I, "minimax", 16, 1, False, 2)
     t_build = time.perf_counter() - build_t0

@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-__all__ = ["Problem", "InputError"]
+__all__ = ["Problem", "InputError", "OptionError"]
 
 
 @dataclass(frozen=True)
@@ -75,3 +75,8 @@ class InputError(ValueError):
     def __init__(self, problems):
         self.problems = list(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
+
+
+class OptionError(ValueError):
+    """A choice given to a pipeline that is not valid; the message names the option (as the
+    command line spells it), the value and what would be valid."""

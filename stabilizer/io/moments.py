@@ -23,7 +23,7 @@ import math
 from pathlib import Path
 
 from ..errors import InputError, Problem
-from ..units import UnitProblem, to_si
+from .units import UnitProblem, to_si
 from .tables import SPREADSHEETS, Table, _present, parse_header, parse_number, read_table
 from .tables import cell_text as _text
 

@@ -13,10 +13,9 @@ import json
 from pathlib import Path
 
 from ..errors import InputError, Problem
-from ..units import DIMENSIONS
-from ..vessel import EXAMPLES, FIELDS
 from .atomic import atomic_write, atomic_write_text
-from .vessels import _TEMPLATE_UNITS, template_header
+from .columns import EXAMPLES, FIELDS, TEMPLATE_UNITS, template_header
+from .units import DIMENSIONS
 
 __all__ = ["write_template", "column_guide", "TEMPLATE_FORMATS"]
 
@@ -39,7 +38,7 @@ def column_guide() -> list[dict]:
         if kind == "text":
             unit, accepted = "", _TEXT_VALUES.get(name, "text")
         else:
-            unit = _TEMPLATE_UNITS[kind]
+            unit = TEMPLATE_UNITS[kind]
             accepted = DIMENSIONS[kind][1]
         out.append({"column": header, "required": "yes" if required else "no", "unit": unit,
                     "accepted": accepted, "meaning": meaning, "example": EXAMPLES[name]})
@@ -77,7 +76,7 @@ def write_template(path) -> str:
 
 
 def _units() -> dict:
-    return {name: _TEMPLATE_UNITS[kind] for name, (kind, _, _) in FIELDS.items() if kind != "text"}
+    return {name: TEMPLATE_UNITS[kind] for name, (kind, _, _) in FIELDS.items() if kind != "text"}
 
 
 def _xlsx(tmp, header, guide) -> None:

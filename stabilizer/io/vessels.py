@@ -1,4 +1,4 @@
-"""Read vessel spreadsheets (CSV, XLSX, ODS, JSON, YAML) into validated :class:`~stabilizer.vessel.Vessel` objects.
+"""Read vessel spreadsheets (CSV, XLSX, ODS, JSON, YAML) into validated :class:`~stabilizer.vessel.data.VesselRow` objects.
 
 Headers are ``name [unit]``; units go through pint and each column's dimension is
 checked. Every problem in the file is collected and reported at once, each naming
@@ -13,26 +13,14 @@ import re
 from dataclasses import dataclass
 
 from ..errors import InputError, Problem
-from ..units import UnitProblem, to_si
-from ..vessel import FIELDS, Vessel
+from ..vessel.data import VesselRow
+from .columns import FIELDS, TEMPLATE_UNITS, template_header
 from .moments import read_moment_table, resolve_reference
 from .tables import Table, _present, parse_header, parse_number, read_table
 from .tables import cell_text as _text
+from .units import UnitProblem, to_si
 
 __all__ = ["read_vessels", "load_vessels", "VesselFile", "Rejected", "parse_header", "template_header"]
-
-#: default unit written in the template, per kind
-_TEMPLATE_UNITS = {"mass": "t", "length": "m", "inertia": "t*m^2", "time": "s", "moment": "kN*m",
-                   "dimensionless": "-"}
-
-
-def template_header() -> list[str]:
-    """The documented template's column headers, with their default units."""
-    out = []
-    for name, (kind, _, _) in FIELDS.items():
-        out.append(name if kind == "text" else f"{name} [{_TEMPLATE_UNITS[kind]}]")
-    return out
-
 
 @dataclass(frozen=True)
 class Rejected:
@@ -50,7 +38,8 @@ class Rejected:
 
 @dataclass(frozen=True)
 class VesselFile:
-    """The vessels of a file, the row each came from, and the rows rejected (``skip_invalid``)."""
+    """The vessel rows of a file (:class:`~stabilizer.vessel.data.VesselRow`), the spreadsheet row
+    each came from, and the rows rejected (``skip_invalid``)."""
 
     file: str
     sheet: str | None
@@ -62,7 +51,7 @@ class VesselFile:
         return [r.to_dict() for r in self.rejected]
 
 
-def read_vessels(path: str | os.PathLike, sheet: str | None = None) -> list[Vessel]:
+def read_vessels(path: str | os.PathLike, sheet: str | None = None) -> list[VesselRow]:
     """Read and validate every vessel in a CSV, XLSX, ODS, JSON or YAML file.
 
     Parameters
@@ -73,7 +62,7 @@ def read_vessels(path: str | os.PathLike, sheet: str | None = None) -> list[Vess
 
     Returns
     -------
-    list of Vessel
+    list of VesselRow
 
     Raises
     ------
@@ -88,6 +77,19 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
 
     Problems with the file itself (unreadable, bad header) always raise; so does a file
     in which no row is valid.
+
+    Parameters
+    ----------
+    path : str or PathLike
+        CSV, XLSX, ODS, JSON or YAML.
+    sheet : str, optional
+        The workbook sheet (default: the first).
+    skip_invalid : bool
+        Keep the valid rows and list the rejected ones instead of raising.
+
+    Returns
+    -------
+    VesselFile
 
     Raises
     ------
@@ -126,7 +128,7 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
         vessel = None
         if not row_problems:
             try:
-                vessel = Vessel(**values)
+                vessel = VesselRow.from_fields(**values)
             except InputError as exc:
                 row_problems.extend(_locate(p, columns, table, row, row_number) for p in exc.problems)
         if vessel is not None and vessel.name in seen:
@@ -247,7 +249,7 @@ def _columns(table: Table):
     for field, (kind, required, _) in FIELDS.items():
         if field not in columns:
             if required:
-                unit = "" if kind == "text" else f" [{_TEMPLATE_UNITS[kind]}]"
+                unit = "" if kind == "text" else f" [{TEMPLATE_UNITS[kind]}]"
                 problems.append(Problem(f"missing column {field + unit!r} ({FIELDS[field][2]})", **where()))
             columns[field] = (field, None, 1.0)
     return columns, problems
@@ -308,7 +310,7 @@ def _quantity(cell, kind, key):
         if isinstance(number, str) or kind == "dimensionless":
             return number
         return (f"no unit: write the key as '{key} [unit]', give it in 'units', or write the value with its unit, "
-                f"e.g. '{number:g} {_TEMPLATE_UNITS[kind]}'")
+                f"e.g. '{number:g} {TEMPLATE_UNITS[kind]}'")
     number = parse_number(match.group(1), decimal_comma=True)
     if isinstance(number, str):
         return number

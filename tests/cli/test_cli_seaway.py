@@ -159,11 +159,10 @@ def test_seaway_equivalent_linearisation(capsys):
     """--equivalent adds the equivalent linearisation's statistics per case: the library's σ,
     below the linear σ for the bare vessel in a steep sea (the pendulum softens)."""
     from stabilizer.io import read_vessels
-    from stabilizer.irregular import vessel_excitation
-    from stabilizer.nonlinear.equivalent import equivalent_linearisation
-    from stabilizer.seaway import Seaway
+    from stabilizer.vessel import vessel_excitation
+    from stabilizer.analysis.nonlinear.equivalent import equivalent_linearisation
+    from stabilizer.waves.spectra import Seaway
     from stabilizer.vessel import map_vessel
-
     code, out, _ = run(capsys, "seaway", SHIP, "--spectrum", "jonswap", "--hs", "6", "--tp", "8.63", "--equivalent",
                        "--json")
     assert code == 0
@@ -173,7 +172,7 @@ def test_seaway_equivalent_linearisation(capsys):
     assert el["converged"] and el["stable"] and el["sigma_roll_deg"] < 0.95 * v["bare"]["sigma_roll_deg"]
     m = map_vessel(read_vessels(SHIP)[0])
     bare = m.params(Q=1.0, kappa=0.1).replace(mu=0.0)
-    direct = equivalent_linearisation(bare, vessel_excitation(m, Seaway("jonswap", 6.0, 8.63)))
+    direct = equivalent_linearisation("I", bare, vessel_excitation(m, Seaway("jonswap", 6.0, 8.63)))
     assert el["sigma_roll_deg"] == pytest.approx(math.degrees(direct.sigma_phi), rel=1e-12)
     code, text, _ = run(capsys, "seaway", SHIP, "--spectrum", "jonswap", "--hs", "6", "--tp", "8.63", "--equivalent")
     assert "equivalent linearisation: σ = 22.52°" in text

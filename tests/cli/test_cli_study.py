@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from stabilizer.cli import main
-from stabilizer.study.fleet import fleet_csv
+from stabilizer.pipelines.study.fleet import fleet_csv
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIP = str(ROOT / "vessels" / "paper_ship.csv")

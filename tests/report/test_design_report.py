@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from stabilizer.cli import main
-from stabilizer.report.render import fmt
+from stabilizer.output.report.render import fmt
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIP = ROOT / "vessels" / "paper_ship.csv"
@@ -134,7 +134,7 @@ def test_report_for_several_vessels_with_a_failure_shown(tmp_path, capsys):
 
 
 def test_no_partial_files_when_writing_fails(tmp_path, monkeypatch):
-    import stabilizer.report.render as render
+    import stabilizer.output.report.render as render
 
     def broken(html, target):
         raise RuntimeError("disk full (simulated)")

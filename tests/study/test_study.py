@@ -7,13 +7,12 @@ import math
 import pytest
 
 from stabilizer.io import read_vessels
-from stabilizer.study import StudySettings, plan_study, run_case, run_study
-from stabilizer.study.cases import plan_cases
-from stabilizer.study.fleet import fleet_csv, synthetic_fleet
-from stabilizer.study.runner import checkpoint_path
-from stabilizer.tuning.design import physical_design, tune_vessel
+from stabilizer.pipelines.study import StudySettings, plan_study, run_case, run_study
+from stabilizer.pipelines.study.cases import plan_cases
+from stabilizer.pipelines.study.fleet import fleet_csv, synthetic_fleet
+from stabilizer.pipelines.study.runner import checkpoint_path
+from stabilizer.pipelines.design import physical_design, tune_vessel
 from stabilizer.vessel import map_vessel
-
 BOTH = "vessels/paper_vessels.csv"
 
 
@@ -38,7 +37,7 @@ def test_plan_order_and_keys():
     keys = [c.key for c in cases]
     assert len(set(keys)) == len(keys)
     assert keys == [c.key for c in plan_cases(vessels, [2, 3], settings, "test")]  # stable
-    changed = plan_cases([dataclasses.replace(vessels[0], roll_damping_ratio=0.06), vessels[1]], [2, 3], settings,
+    changed = plan_cases([vessels[0].replace(roll_damping_ratio=0.06), vessels[1]], [2, 3], settings,
                          "test")
     assert [c.key for c in changed][:6] != keys[:6] and [c.key for c in changed][6:] == keys[6:]
     assert [c.key for c in plan_cases(vessels, [2, 3], settings, "other version")][0] != keys[0]
@@ -60,9 +59,8 @@ def test_a_case_equals_direct_tuning():
 
 def test_sea_state_columns_two_routes():
     """σ in a sea state from the study against seastate.assess (bare and the same absorber)."""
-    from stabilizer.seastate import assess
-    from stabilizer.seaway import Seaway
-
+    from stabilizer.pipelines.assess import assess
+    from stabilizer.waves.spectra import Seaway
     (v,) = [x for x in read_vessels(BOTH) if x.system == "I"]
     (case,) = plan_cases([v], [2], StudySettings(sea_states=(("jonswap", 2.0, 8.63, 3.3),)), "test")
     (rec,) = run_case(case)
@@ -142,7 +140,7 @@ def test_synthetic_fleet_is_plausible():
 def test_tasks_hold_at_least_a_tenth_of_a_second(fleet, tmp_path):
     """Batching: every task but the study's last holds ≥ 0.1 s of work by the measured cost
     (System I cases take ~30 ms, so tasks hold several cases)."""
-    from stabilizer.study.runner import FLOOR_TASK_SECONDS, run_cases
+    from stabilizer.pipelines.study.runner import FLOOR_TASK_SECONDS, run_cases
 
     loaded, cases = plan_study(fleet, StudySettings(mass_ratios=(0.01, 0.02, 0.03, 0.04)))
     results, stats = run_cases(cases, tmp_path / "s", executor=None, workers=2)

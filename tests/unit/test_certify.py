@@ -5,9 +5,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II, TMD
-from stabilizer.tuning.certify import certify, exact_linear_peaks, refined_peaks
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II, TMD
+from stabilizer.models.certificate import certify, exact_linear_peaks, refined_peaks
 
 
 @st.composite

@@ -16,16 +16,16 @@ import pytest
 from stabilizer.cli import main
 from stabilizer.errors import InputError
 from stabilizer.io import load_vessels, read_vessels
-from stabilizer.vessel import FIELDS, Vessel
-
+from stabilizer.io.columns import FIELDS
+from stabilizer.vessel import Vessel, VesselRow
 ROOT = Path(__file__).resolve().parents[2]
 BAD = ROOT / "tests" / "corpus" / "bad"
 GOOD = ROOT / "tests" / "corpus" / "good"
 MANIFEST = json.loads((BAD / "manifest.json").read_text(encoding="utf-8"))
 #: the corpus ship: the paper's Section 3.1 data, with KM = 4.42 m (hydrostatic GM 0.73 m)
-REFERENCE = Vessel(name="U-tank ship (paper 3.1)", system="I", displacement=936e3, KG=3.69, KM=4.42,
-                   roll_inertia=12655e3, roll_period=8.63, wave_moment=163e3, absorber_mass=28.8e3,
-                   absorber_KG=1.56, roll_damping_ratio=0.05)
+REFERENCE = VesselRow(Vessel(name="U-tank ship (paper 3.1)", system="I", displacement=936e3, KG=3.69, KM=4.42,
+                             roll_inertia=12655e3, roll_period=8.63, wave_moment=163e3, absorber_mass=28.8e3,
+                             absorber_KG=1.56, roll_damping_ratio=0.05))
 
 
 def run(capsys, *argv):
@@ -78,7 +78,7 @@ def test_readable_variants_read_to_the_reference_ship(name):
     for field, (kind, _, _) in FIELDS.items():
         if kind == "text":
             continue
-        got, want = getattr(v, field), getattr(REFERENCE, field)
+        got, want = v.fields()[field], REFERENCE.fields()[field]
         if field in ("wave_height",) or want is None:
             assert got == want or (field == "wave_height" and got == 1.0)
             continue
@@ -89,7 +89,6 @@ def test_readable_variants_read_to_the_reference_ship(name):
 def test_whole_numbers_do_not_change_the_arithmetic(tmp_path):
     """936 and 936.0, as text and as workbook integers, give bit-identical dimensionless parameters."""
     from stabilizer.vessel import map_vessel
-
     text = (GOOD / "lf_only.csv").read_text()
     floats = tmp_path / "floats.csv"
     floats.write_text(text.replace(",936,", ",936.0,").replace(",12655,", ",12655.0,").replace(",163,", ",163.0,"))

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stabilizer.cubic import polyval3, real_cubic_roots
+from stabilizer.models.cubic import polyval3, real_cubic_roots
 
 
 def reference_real_roots(a, b, c, d):

@@ -12,8 +12,7 @@ from hypothesis import strategies as st
 from stabilizer.errors import InputError
 from stabilizer.io import read_vessels
 from stabilizer.io.scatter import read_scatter
-from stabilizer.vessel import Vessel
-
+from stabilizer.vessel import VesselRow
 ROOT = Path(__file__).resolve().parents[2]
 GOOD = ROOT / "tests" / "corpus" / "good"
 WORK = Path(tempfile.mkdtemp(prefix="stabilizer-fuzz-"))
@@ -30,7 +29,7 @@ def outcome(data: bytes, suffix: str, reader=read_vessels):
         assert all(p.file == str(path) for p in exc.problems), [str(p) for p in exc.problems]
         return None
     if reader is read_vessels:
-        assert all(isinstance(v, Vessel) for v in result)
+        assert all(isinstance(v, VesselRow) for v in result)
     return result
 
 

@@ -7,8 +7,7 @@ import pytest
 
 from stabilizer.errors import InputError
 from stabilizer.io.scatter import read_scatter
-from stabilizer.seaway import ScatterDiagram
-
+from stabilizer.waves.spectra import ScatterDiagram
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "scatter_north_atlantic_sample.csv"
 
 

@@ -7,8 +7,7 @@ import pytest
 
 from stabilizer.errors import InputError
 from stabilizer.io import read_vessels, template_header
-from stabilizer.vessel import EXAMPLES, FIELDS
-
+from stabilizer.io.columns import EXAMPLES, FIELDS
 VESSELS = Path(__file__).resolve().parents[2] / "vessels"
 
 HEADER = ("name,system,displacement [t],KG [m],KM [m],roll_inertia [t*m^2],roll_period [s],"
@@ -153,8 +152,8 @@ def test_template_header_reads_back(tmp_path):
     (v,) = read_vessels(write(tmp_path, header + "\n" + row))
     assert v.absorber_period == 8.63 and v.notes == "full load" and v.depth == 5.2 and v.stroke_max == 0.5
     assert (v.Q_min, v.Q_max, v.kappa_min, v.kappa_max, v.alpha_min, v.alpha_max) == (0.7, 1.3, 0.05, 1, 1, 4)
-    assert v.sea_state == ("jonswap", 2.0, 8.63, 3.3)
-    omega, moment = v.moment_curve  # periods become increasing ω; MN·m/m becomes N·m/m
+    assert v.sea_state.as_tuple() == ("jonswap", 2.0, 8.63, 3.3)
+    omega, moment = v.moment_table.curve  # periods become increasing ω; MN·m/m becomes N·m/m
     assert omega == pytest.approx((2 * math.pi / 20, 2 * math.pi / 8.63, 2 * math.pi / 4), rel=1e-12)
     assert moment == pytest.approx((0.05e6, 0.326e6, 0.7e6), rel=1e-12)
 

@@ -1,13 +1,31 @@
-"""The layering rules: physics imports no I/O, pandas, matplotlib or pint; the CLI's
---help imports no scientific library. Checked in fresh interpreters."""
+"""The layering rules (docs/architecture.md): physics imports no I/O, pandas, matplotlib or pint;
+the CLI's --help imports no scientific library; every layer imports only the layers below it.
+Checked in fresh interpreters and by source inspection."""
 
+import ast
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 HEAVY = ["pandas", "matplotlib", "pint", "scipy", "casadi", "cvxpy"]
+ROOT = Path(__file__).resolve().parents[2] / "stabilizer"
+
+#: each layer and the layers it may import (besides itself); ``errors`` is the standard-library base
+ALLOWED = {
+    "errors": set(),
+    "models": {"errors"},
+    "waves": {"errors"},
+    "vessel": {"errors", "models", "waves"},
+    "analysis": {"errors", "models", "waves"},
+    "io": {"errors", "models", "waves", "vessel"},
+    "pipelines": {"errors", "models", "waves", "vessel", "analysis", "io"},
+    "output": {"errors", "models", "waves", "vessel", "analysis", "io", "pipelines"},
+    "cli": {"errors", "models", "waves", "vessel", "analysis", "io", "pipelines", "output", "root"},
+    "root": {"errors", "models", "waves", "vessel", "analysis", "io", "pipelines", "output"},
+}
 
 
 def imported_after(code: str) -> set[str]:
@@ -16,10 +34,11 @@ def imported_after(code: str) -> set[str]:
     return {name.split(".")[0] for name in json.loads(out.splitlines()[-1])}
 
 
-@pytest.mark.parametrize("module", ["stabilizer.params", "stabilizer.systems", "stabilizer.cubic",
-                                    "stabilizer.response", "stabilizer.vessel", "stabilizer.tuning",
-                                    "stabilizer.nonlinear", "stabilizer.seaway", "stabilizer.irregular",
-                                    "stabilizer.seastate"])
+@pytest.mark.parametrize("module", ["stabilizer.models", "stabilizer.models.system_i", "stabilizer.models.system_ii",
+                                    "stabilizer.models.tmd", "stabilizer.models.cubic", "stabilizer.waves",
+                                    "stabilizer.vessel", "stabilizer.analysis.response", "stabilizer.analysis.tuning",
+                                    "stabilizer.analysis.nonlinear", "stabilizer.analysis.irregular",
+                                    "stabilizer.pipelines.assess", "stabilizer.pipelines.design"])
 def test_physics_imports_no_io_libraries(module):
     loaded = imported_after(f"import {module}")
     assert not loaded & {"pandas", "matplotlib", "pint"}, loaded & set(HEAVY)
@@ -30,35 +49,58 @@ def test_cli_help_imports_nothing_heavy():
     assert not loaded & set(HEAVY + ["numpy"])
 
 
-def test_lower_layers_never_import_upper_ones():
-    """params ← systems ← response ← vessel ← io ← plotting/cli (by source inspection)."""
-    import ast
-    from pathlib import Path
+def layer_of(path: Path) -> str:
+    parts = path.relative_to(ROOT).parts
+    if len(parts) == 1:
+        stem = Path(parts[0]).stem
+        return "cli" if stem.startswith("cli") or stem == "__main__" else "root" if stem == "__init__" else stem
+    return parts[0]
 
-    root = Path(__file__).resolve().parents[2] / "stabilizer"
-    upper = {"tuning", "cli", "report"}
-    forbidden = {
-        "params.py": {"systems", "response", "vessel", "io", "plotting", "units"} | upper,
-        "cubic.py": {"params", "systems", "response", "vessel", "io", "plotting", "units"} | upper,
-        "classical.py": {"params", "systems", "response", "vessel", "io", "plotting", "units"} | upper,
-        "systems": {"response", "vessel", "io", "plotting", "units"} | upper,
-        "response.py": {"vessel", "io", "units"} | upper,
-        "vessel.py": {"response", "io", "plotting", "units"} | upper,
-        "io": {"plotting", "response"} | upper,
-        "tuning": {"io", "cli", "units", "nonlinear"},
-        "nonlinear": {"io", "cli", "units", "tuning", "vessel", "report"},
-        "report": {"cli"},
-        "seaway.py": {"systems", "response", "vessel", "io", "plotting", "units", "tuning", "nonlinear",
-                      "irregular", "seastate", "params"} | upper,
-        "irregular.py": {"vessel", "io", "plotting", "units", "nonlinear", "seastate"} | upper,
-        "seastate.py": {"io", "plotting", "units", "cli", "report"},
-        "study": {"cli", "report", "units"},  # plot() imports plotting lazily, as TuningResult does
-        "progress.py": {"study", "tuning", "io"} | upper,
-    }
-    for name, banned in forbidden.items():
-        files = [root / name] if name.endswith(".py") else sorted((root / name).glob("*.py"))
-        for file in files:
-            for node in ast.walk(ast.parse(file.read_text())):
-                if isinstance(node, ast.ImportFrom) and node.level >= 1:
-                    target = (node.module or "").split(".")[0]
-                    assert target not in banned, f"{file.name} imports .{target}"
+
+def imports(path: Path):
+    """(target layer, inside a ``plot`` method) of every package-relative import in a file."""
+    package = list(path.relative_to(ROOT).parent.parts)
+    tree = ast.parse(path.read_text())
+    parents = {child: node for node in ast.walk(tree) for child in ast.iter_child_nodes(node)}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level >= 1:
+            if not node.module and [a.name for a in node.names] == ["__version__"]:
+                continue  # the package's version: metadata every layer may print
+            base = package[: len(package) - (node.level - 1)] if node.level > 1 else package
+            target = base + (node.module.split(".") if node.module else [])
+            layer = target[0] if target else "root"
+            layer = "cli" if layer.startswith("cli") else layer
+            scope = parents.get(node)
+            while scope is not None and not isinstance(scope, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                scope = parents.get(scope)
+            yield layer, scope is not None and scope.name == "plot", ".".join(target)
+
+
+def test_lower_layers_never_import_upper_ones():
+    """models, waves ← vessel ← analysis ← io ← pipelines ← output ← cli (docs/architecture.md). The one
+    exception: a result's ``plot()`` delegates to ``output.plotting`` (python-control's pattern)."""
+    checked = 0
+    for path in sorted(ROOT.rglob("*.py")):
+        own = layer_of(path)
+        for layer, in_plot, target in imports(path):
+            checked += 1
+            if layer == own or layer in ALLOWED[own]:
+                continue
+            assert in_plot and target == "output.plotting", f"{path.relative_to(ROOT)} ({own}) imports {target}"
+    assert checked > 100
+
+
+def test_no_model_name_is_compared_outside_the_models():
+    """Callers ask the model (``model.linear``, ``model.has_offset``), never its name."""
+    import re
+
+    pattern = re.compile(r"""([=!]=\s*["'](I|II|tmd)["'])|(["'](I|II|tmd)["']\s*[=!]=)|(in\s*[(\[{]\s*["'](I|II|tmd)["'])""")
+    offenders = [f"{p.relative_to(ROOT)}:{i}" for p in ROOT.rglob("*.py") if layer_of(p) != "models"
+                 for i, line in enumerate(p.read_text().splitlines(), 1) if pattern.search(line)]
+    assert not offenders, offenders
+
+
+def test_the_command_line_is_thin():
+    """The CLI only parses, calls and prints (issue: under 500 lines in all)."""
+    lines = sum(len(p.read_text().splitlines()) for p in ROOT.glob("cli*.py"))
+    assert lines < 500, lines

@@ -13,11 +13,11 @@ from stabilizer.cli import main
 from stabilizer.errors import InputError
 from stabilizer.io import read_vessels
 from stabilizer.io.moments import read_moment_table
-from stabilizer.irregular import linear_variance, vessel_excitation
-from stabilizer.seaway import Seaway, tabulated_moment
-from stabilizer.study.cases import StudySettings, plan_cases
+from stabilizer.analysis.irregular import linear_variance
+from stabilizer.vessel import vessel_excitation
+from stabilizer.waves.spectra import Seaway, tabulated_moment
+from stabilizer.pipelines.study.cases import StudySettings, plan_cases
 from stabilizer.vessel import map_vessel
-
 ROOT = Path(__file__).resolve().parents[2]
 
 SHIP_FILE = ROOT / "vessels" / "paper_ship.csv"
@@ -26,7 +26,7 @@ EXAMPLE = ROOT / "examples" / "ship_with_moment_table.csv"
 
 def ship(**changes):
     (v,) = read_vessels(SHIP_FILE)
-    return dataclasses.replace(v, **changes)
+    return v.replace(**changes)
 
 
 def wave_slope_table(v, lo=0.05, hi=8.0, n=200):
@@ -99,7 +99,7 @@ def test_a_vessel_row_names_a_table_relative_to_its_own_file(tmp_path, capsys):
     (sub / "tables").mkdir()
     (sub / "tables" / "rao.csv").write_text("omega [rad/s],moment [kN*m/m]\n0.3,60\n0.7,300\n1.6,700\n")
     (v,) = read_vessels(sub / "ships.csv")
-    assert v.moment_table == "tables/rao.csv" and v.moment_curve == ((0.3, 0.7, 1.6), (60e3, 300e3, 700e3))
+    assert v.moment_table.reference == "tables/rao.csv" and v.moment_table.curve == ((0.3, 0.7, 1.6), (60e3, 300e3, 700e3))
     (sub / "tables" / "rao.csv").write_text("omega [rad/s],moment [kN*m/m]\n0.3,-60\n0.7,300\n")
     out = tmp_path / "out.json"
     code = main(["design", str(sub / "ships.csv"), "--out", str(tmp_path / "r"), "--quiet"])
@@ -131,7 +131,7 @@ def test_a_table_of_the_wave_slope_law_reproduces_the_default_sigma():
     """Two routes to σ_φ: the wave-slope scaling in closed form, and the same law tabulated
     (200 points, Δη = 0.04: linear interpolation raises M² by about (Δη/η)²/3 ≈ 5e-4 near resonance)."""
     v = ship()
-    assert v.moment_curve is None
+    assert v.moment_table is None
     tabled = ship(moment_curve=wave_slope_table(v))
     for seaway in (SEA, Seaway("pm", 4.0, 12.0)):
         assert sigma(tabled, seaway) == pytest.approx(sigma(v, seaway), rel=1e-3)
@@ -140,8 +140,8 @@ def test_a_table_of_the_wave_slope_law_reproduces_the_default_sigma():
 def test_sigma_scales_with_the_table():
     """Linearity: a table c·M(ω) gives c·σ, whatever the shape."""
     (v,) = read_vessels(EXAMPLE)
-    w, m = v.moment_curve
-    doubled = dataclasses.replace(v, moment_curve=(w, tuple(2.5 * x for x in m)))
+    w, m = v.moment_table.curve
+    doubled = v.replace(moment_curve=(w, tuple(2.5 * x for x in m)))
     assert sigma(doubled, SEA) == pytest.approx(2.5 * sigma(v, SEA), rel=1e-9)
 
 
@@ -173,8 +173,8 @@ def test_seaway_cli_uses_the_table(capsys):
 def test_study_cases_depend_on_the_table():
     """A study's checkpoint key covers the table's values: changing M(ω) re-runs the case."""
     (v,) = read_vessels(EXAMPLE)
-    w, m = v.moment_curve
-    other = dataclasses.replace(v, moment_curve=(w, tuple(1.01 * x for x in m)))
+    w, m = v.moment_table.curve
+    other = v.replace(moment_curve=(w, tuple(1.01 * x for x in m)))
     settings = StudySettings(objectives=("rms",), sea_states=(("jonswap", 2.0, 8.63, 3.3),))
     (a,), (b,) = (plan_cases([x], [2], settings, "test") for x in (v, other))
     assert a.key != b.key

@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from stabilizer.nonlinear import simulate
-from stabilizer.nonlinear.compiled import PeriodMap, param_vector, period_map
-from stabilizer.nonlinear.simulate import _classify
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II, TMD
+from stabilizer.analysis.nonlinear import simulate
+from stabilizer.analysis.nonlinear.compiled import PeriodMap, param_vector, period_map
+from stabilizer.analysis.nonlinear.simulate import _classify
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II, TMD
 
 FIG = Params(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.05, kappa=0.02, Q=1.1)
 

@@ -1,11 +1,11 @@
-"""Unit tests of stabilizer.params (the parameter set of eq. 3)."""
+"""Unit tests of stabilizer.models.parameters (the parameter set of eq. 3)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from stabilizer.params import ParameterError, Params
+from stabilizer.models.parameters import ParameterError, Params
 
 GOOD = dict(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.05, kappa=0.02, Q=1.0)
 

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from stabilizer.params import Params
-from stabilizer.response import frequency_response
-from stabilizer.systems import SYSTEM_II
+from stabilizer.models.parameters import Params
+from stabilizer.analysis.response import frequency_response
+from stabilizer.models import SYSTEM_II
 
 from ..helpers import PAPER
 

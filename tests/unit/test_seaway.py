@@ -11,11 +11,12 @@ import math
 import numpy as np
 import pytest
 
-from stabilizer.irregular import Excitation, linear_variance, spectral_nodes, white_noise
-from stabilizer.params import Params
-from stabilizer.seaway import (Seaway, jonswap, most_probable_maximum, rayleigh_exceedance, roll_statistics)
+from stabilizer.waves import Excitation, white_noise
 
-
+from stabilizer.analysis.irregular import linear_variance, spectral_nodes
+from stabilizer.models.parameters import Params
+from stabilizer.waves.spectra import Seaway, jonswap
+from stabilizer.waves.statistics import most_probable_maximum, rayleigh_exceedance, roll_statistics
 def closed_moment(A, B, n):
     return A / 4 * B ** ((n - 4) / 4) * math.gamma(1 - n / 4)
 
@@ -77,8 +78,8 @@ def test_white_noise_variance_two_routes():
     closed = linear_variance("I", p, white_noise(2.5))
     quad = linear_variance("I", p, Excitation(function=lambda e: np.full_like(e, 2.5)))
     assert quad == pytest.approx(closed, rel=1e-8)
-    from stabilizer.irregular import _amplitude2
-    from stabilizer.systems import SYSTEM_I
+    from stabilizer.analysis.irregular import _amplitude2
+    from stabilizer.models import SYSTEM_I
 
     eta, w = spectral_nodes(480)
     assert float(np.sum(w * 2.5 * _amplitude2(SYSTEM_I, p, eta))) == pytest.approx(closed, rel=1e-8)

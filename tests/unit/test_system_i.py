@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, TMD
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, TMD
 
 from ..helpers import PAPER, ROUNDOFF, assert_close, printed_eq8
 

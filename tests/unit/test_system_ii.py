@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_II
-from stabilizer.systems.system_ii import (
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_II
+from stabilizer.models.system_ii import (
     _equilibria,
     characteristic_quartic,
     coefficients,

@@ -8,9 +8,7 @@ from stabilizer.cli import main
 from stabilizer.io import read_vessels, template_header
 from stabilizer.io.tables import read_table
 from stabilizer.io.template import column_guide, write_template
-from stabilizer.vessel import EXAMPLES, FIELDS
-
-
+from stabilizer.io.columns import EXAMPLES, FIELDS
 @pytest.mark.parametrize("suffix", [".csv", ".xlsx", ".ods", ".json", ".yaml"])
 def test_every_format_has_every_column(tmp_path, suffix):
     import yaml
@@ -47,8 +45,8 @@ def test_a_filled_template_reads(tmp_path):
         book["RAO"].append(row)  # the template's own moment sheet
     book.save(path)
     (v,) = read_vessels(path)
-    assert v.name == "U-tank ship" and v.displacement == 936e3 and v.sea_state == ("jonswap", 2.0, 8.63, 3.3)
-    assert v.moment_curve == ((0.5, 0.7, 1.0, 1.5), (170.8e3, 305.9e3, 515.6e3, 725.7e3))
+    assert v.name == "U-tank ship" and v.displacement == 936e3 and v.sea_state.as_tuple() == ("jonswap", 2.0, 8.63, 3.3)
+    assert v.moment_table.curve == ((0.5, 0.7, 1.0, 1.5), (170.8e3, 305.9e3, 515.6e3, 725.7e3))
     assert {g["example"] for g in column_guide()} >= {"936 t", "jonswap"}
 
 

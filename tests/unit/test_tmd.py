@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, TMD
-from stabilizer.systems.tmd import from_den_hartog, to_den_hartog
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, TMD
+from stabilizer.models.tmd import from_den_hartog, to_den_hartog
 
 from ..helpers import assert_close
 

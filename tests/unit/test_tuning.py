@@ -7,14 +7,13 @@ import numpy as np
 import pytest
 
 from stabilizer.io import read_vessels
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I
-from stabilizer.tuning import Bounds, tune
-from stabilizer.tuning.certify import certify
-from stabilizer.tuning.design import (detuning, physical_design, robust_conditions, tune_robust, tune_vessel,
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I
+from stabilizer.analysis.tuning import Bounds, tune
+from stabilizer.models.certificate import certify
+from stabilizer.pipelines.design import (detuning, physical_design, robust_conditions, tune_robust, tune_vessel,
                                       vessel_bounds)
 from stabilizer.vessel import map_vessel
-
 from ..helpers import PAPER
 
 SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0])
@@ -37,10 +36,10 @@ def test_without_refinement_a_sharp_peak_is_not_called_optimal():
     """Sixteen spread points miss the sharp peaks; without the refinement the certificate
     exceeds the objective and the status says so, never a silent 'optimal'."""
     sharp = BASE.replace(kappa0=0.005)
-    r = tune("I", sharp, vary=("Q", "kappa"), bounds=Bounds((0.5, 1.5), (1e-3, 0.01), (1, 1)), max_refine=0)
+    r = tune("I", sharp, vary=("Q", "kappa"), bounds=Bounds(Q=(0.5, 1.5), kappa=(1e-3, 0.01), alpha=(1, 1)), max_refine=0)
     assert r.status == "not certified" and "differs from the grid objective" in r.message
     assert r.certified_peak_R > r.value * 1.01
-    good = tune("I", sharp, vary=("Q", "kappa"), bounds=Bounds((0.5, 1.5), (1e-3, 0.01), (1, 1)))
+    good = tune("I", sharp, vary=("Q", "kappa"), bounds=Bounds(Q=(0.5, 1.5), kappa=(1e-3, 0.01), alpha=(1, 1)))
     assert good.status == "optimal"
 
 
@@ -55,7 +54,7 @@ def test_stroke_limit_is_met_over_the_continuous_band():
 
 
 def test_impossible_stroke_limit_is_reported_in_one_line():
-    r = tune("I", BASE, vary=("Q", "kappa"), stroke_max=0.3, bounds=Bounds((0.5, 1.5), (1e-3, 0.05), (1, 1)))
+    r = tune("I", BASE, vary=("Q", "kappa"), stroke_max=0.3, bounds=Bounds(Q=(0.5, 1.5), kappa=(1e-3, 0.05), alpha=(1, 1)))
     assert r.status == "infeasible" and not r.success
     assert r.message.startswith("IPOPT: infeasible — stroke limit") and "band 0.8–1.2" in r.message
 
@@ -106,10 +105,10 @@ def test_physical_design_formulas():
 
 def test_vessel_bounds_keep_the_absorber_in_the_hull():
     lo, hi = vessel_bounds(SHIP).alpha
-    v = SHIP.vessel
+    v = SHIP.row
     assert v.KG - hi * SHIP.GM == pytest.approx(0.0, abs=1e-12)  # at the keel
     assert v.KG - lo * SHIP.GM == pytest.approx(v.KM, abs=1e-12)  # at KM (no depth given)
-    deep = map_vessel(replace(v, depth=6.0))
+    deep = map_vessel(v.replace(depth=6.0))
     assert v.KG - vessel_bounds(deep).alpha[0] * deep.GM == pytest.approx(6.0)
     r = tune_vessel(SHIP, vary=("Q", "kappa", "alpha"))
     kgb = physical_design(SHIP, r.params, r.band).KG_B
@@ -118,12 +117,12 @@ def test_vessel_bounds_keep_the_absorber_in_the_hull():
 
 def conditions_of_ship():
     """Three loading conditions of the paper's ship: GM, T0 and ε differ."""
-    v = SHIP.vessel
-    rows = [v, replace(v, name="light", KG=3.50, displacement=880e3, roll_period=8.0, wave_moment=150e3,
+    v = SHIP.row
+    rows = [v, v.replace(name="light", KG=3.50, displacement=880e3, roll_period=8.0, wave_moment=150e3,
                        roll_inertia=11800e3),
-            replace(v, name="deep", KG=3.80, displacement=990e3, roll_period=9.4, wave_moment=170e3,
+            v.replace(name="deep", KG=3.80, displacement=990e3, roll_period=9.4, wave_moment=170e3,
                     roll_inertia=13400e3)]
-    return [map_vessel(replace(r, gm_source="period")) for r in rows]
+    return [map_vessel(r.replace(gm_source="period")) for r in rows]
 
 
 def test_robust_tuning_holds_every_rows_bound_columns():
@@ -133,17 +132,17 @@ def test_robust_tuning_holds_every_rows_bound_columns():
     free = tune_robust(mappings)
     deep_Q = free.condition_params[2].Q
     limit = round(0.97 * deep_Q, 4)
-    bounded = [*mappings[:2], map_vessel(replace(mappings[2].vessel, Q_max=limit, kappa_min=0.5))]
+    bounded = [*mappings[:2], map_vessel(mappings[2].row.replace(Q_max=limit, kappa_min=0.5))]
     r = tune_robust(bounded)
     assert r.status == "optimal", r.message
     assert r.condition_params[2].Q <= limit * (1 + 1e-9)
     assert r.condition_params[2].Q == pytest.approx(limit, rel=1e-6)  # the bound is active
     assert r.condition_params[2].kappa >= 0.5 * (1 - 1e-9)
     assert r.certified_peak_R >= free.certified_peak_R * (1 - 1e-9)  # a narrower choice is no better
-    clash = [map_vessel(replace(mappings[0].vessel, Q_min=1.2)), *bounded[1:]]
+    clash = [map_vessel(mappings[0].row.replace(Q_min=1.2)), *bounded[1:]]
     with pytest.raises(ValueError, match=r"no shared Q satisfies every loading condition's bounds \(of the first "
                                          r"row, 'deep' \(Q_max = "):
-        tune_robust([clash[0], clash[1], map_vessel(replace(mappings[2].vessel, Q_max=1.0))])
+        tune_robust([clash[0], clash[1], map_vessel(mappings[2].row.replace(Q_max=1.0))])
 
 
 def test_robust_tuning_minimises_the_worst_condition():
@@ -166,7 +165,6 @@ def test_robust_tuning_minimises_the_worst_condition():
         b_coef = single.kappa * m.vessel.absorber_mass * m.omega0
         Q0 = mappings[0].vessel.roll_period / T_a
         k0 = b_coef / (mappings[0].vessel.absorber_mass * mappings[0].omega0)
-        worst = max(certify(SYSTEM_I, Params(eps=c.eps, mu=c.mu, kappa0=c.kappa0, Q=c.design(Q0, k0, 0)[0],
-                                            kappa=c.design(Q0, k0, 0)[1], alpha=c.design(0, 0, robust.alpha)[2]),
+        worst = max(certify(SYSTEM_I, c.params(SYSTEM_I, {"Q": Q0, "kappa": k0, "alpha": robust.alpha}),
                             robust.band).peak_R for c in conditions)
         assert worst_robust <= worst * (1 + 1e-9)

@@ -3,24 +3,21 @@
 import numpy as np
 import pytest
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_II
-from stabilizer.systems.system_ii import coefficients
-from stabilizer.tuning.nlp import Condition, get_nlp
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_II
+from stabilizer.models.system_ii import coefficients
+from stabilizer.analysis.tuning.nlp import Condition, get_nlp
 
-CONDITIONS = [Condition(eps=0.02, mu=0.01, kappa0=0.05, stroke=2.0),
-              Condition(eps=0.03, mu=0.012, kappa0=0.04, sQ=1.05, sK=0.9, aA=0.1, bA=1.1, stroke=1.5)]
+CONDITIONS = [Condition(fixed=dict(eps=0.02, mu=0.01, kappa0=0.05), stroke=2.0),
+              Condition(fixed=dict(eps=0.03, mu=0.012, kappa0=0.04), scale={"Q": 1.05, "kappa": 0.9, "alpha": 1.1},
+                        offset={"alpha": 0.1}, stroke=1.5)]
 
 
 def random_point(nlp, rng, n, k):
-    z = np.array([rng.uniform(0.8, 1.2) if nlp.system.name != "II" else rng.uniform(1.8, 2.2),
-                  rng.uniform(0.05, 0.5), rng.uniform(0.5, 2.0)])
-    roots = rng.uniform(0.01, 0.2, size=(n, k))
-    slack = rng.uniform(0.0, 0.1, size=(n, k))
-    m = nlp.n_peaks
-    peaks = rng.uniform(0.9, 1.1, size=(m, k)) if m else None
-    x = nlp.pack_x(z, 0.5, roots, slack, peaks, rng.uniform(0.01, 0.2, size=(m, k)) if m else None,
-                   rng.uniform(0, 0.1, size=(m, k)) if m else None)
+    z = np.array([nlp.model.nominal["Q"] + rng.uniform(-0.2, 0.2), rng.uniform(0.05, 0.5), rng.uniform(0.5, 2.0)])
+    ranges = {"eta_p": (0.9, 1.1), "x": (0.01, 0.2), "y": (0.0, 0.1)}  # peak points, System II's roots and slacks
+    blocks = {b.key: rng.uniform(*ranges[b.name], size=b.size) for b in nlp.blocks}
+    x = nlp.pack_x(z, 0.5, blocks)
     eta = np.sort(rng.uniform(0.8, 1.2, size=(n, k)), axis=0)
     weight = np.full((n, k), 1.0 / n)
     return x, nlp.pack_parameters(CONDITIONS[:k], eta, weight, 0.3)
@@ -53,7 +50,7 @@ def test_problem_is_built_once_and_re_solved_with_new_parameters():
     eta = np.linspace(0.8, 1.2, 16)
     results = []
     for eps in (0.01, 0.02):
-        p = a.pack_parameters([Condition(eps=eps, mu=0.01, kappa0=0.05)], eta, np.zeros(16), eps / 0.05)
+        p = a.pack_parameters([Condition(fixed=dict(eps=eps, mu=0.01, kappa0=0.05))], eta, np.zeros(16), eps / 0.05)
         x0 = a.pack_x([1.0, 0.1, 1.0], 1.0)
         x0[3] = a.epigraph_level(x0, p)
         x, stats = a.solve(x0, p, [0.5, 1e-3, 1.0], [1.5, 2.0, 1.0])

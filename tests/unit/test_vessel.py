@@ -6,8 +6,7 @@ from dataclasses import replace
 import pytest
 
 from stabilizer.errors import InputError
-from stabilizer.vessel import G, Vessel, map_vessel
-
+from stabilizer.vessel import G, Vessel, VesselRow, map_vessel
 SHIP = dict(name="ship", system="I", displacement=936e3, KG=3.69, KM=4.42, roll_inertia=12655e3,
             roll_period=8.63, wave_moment=163e3, absorber_mass=28.8e3, absorber_KG=1.56,
             roll_damping_ratio=0.05)
@@ -15,7 +14,7 @@ SHIP = dict(name="ship", system="I", displacement=936e3, KG=3.69, KM=4.42, roll_
 
 def problems(**changes):
     with pytest.raises(InputError) as info:
-        Vessel(**{**SHIP, **changes})
+        VesselRow.from_fields(**{**SHIP, **changes})
     return {p.column: p for p in info.value.problems}
 
 

@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from stabilizer.systems import TMD
-from stabilizer.systems.tmd import from_den_hartog
+from stabilizer.models import TMD
+from stabilizer.models.tmd import from_den_hartog
 
 from ..helpers import assert_close
 

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II
-from stabilizer.systems.system_ii import coefficients
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II
+from stabilizer.models.system_ii import coefficients
 
 from . import derivation as d
 
@@ -77,7 +77,7 @@ def test_code_accelerations_match_derivation(system):
         state = rng.uniform(-1.5, 1.5, size=4)
         tau, eta = rng.uniform(0, 50), rng.uniform(0.1, 3)
         want = np.array([f(*state, tau, p.eps, p.mu, p.alpha, p.kappa0, p.kappa, p.Q, eta) for f in (f_phi, f_w)])
-        got = np.array(system.accelerations(tau, *state, p, eta))
+        got = np.array(system.accelerations(*state, p, p.eps * np.cos(eta * tau)))
         # tolerance: rounding relative to the size of the terms in the equations
         scale = 1.0 + np.abs(state).max() ** 3 + p.Q**2
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-12 * scale)

@@ -13,12 +13,13 @@ import numpy as np
 import pytest
 
 from stabilizer.io import read_vessels
-from stabilizer.irregular import linear_variance, vessel_excitation
-from stabilizer.nonlinear.equivalent import _matrices, equivalent_linearisation
-from stabilizer.nonlinear.random import monte_carlo
-from stabilizer.seaway import Seaway
+from stabilizer.analysis.irregular import linear_variance
+from stabilizer.vessel import vessel_excitation
+from stabilizer.analysis.nonlinear.equivalent import equivalent_linearisation
+from stabilizer.models import SYSTEM_I
+from stabilizer.analysis.nonlinear.random import monte_carlo
+from stabilizer.waves.spectra import Seaway
 from stabilizer.vessel import map_vessel
-
 SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0])
 DESIGN = SHIP.params(Q=0.8532, kappa=0.3646)  # the ship's minimax tank
 
@@ -31,7 +32,7 @@ def sea(hs):
 def test_small_seas_give_the_linear_spectral_sigma(params):
     """As Hs → 0 the fixed point is the linearisation of eq. (3): its σ (fixed Gauss–Legendre
     nodes) equals the adaptive quadrature of the linear model to 1e-6."""
-    el = equivalent_linearisation(params, sea(0.01))
+    el = equivalent_linearisation("I", params, sea(0.01))
     assert el.converged and el.stable
     assert el.sigma_phi == pytest.approx(math.sqrt(linear_variance("I", params, sea(0.01))), rel=1e-6)
     assert el.c == pytest.approx(1.0, abs=1e-6)
@@ -66,7 +67,8 @@ def test_coefficients_are_the_least_squares_regression(s_phi, s_w, rho):
     assert regress(lambda w, dp: w * dp**2) == pytest.approx([cov[1, 1], 2 * cov[0, 1]], rel=1e-10)
     # and the model's matrices place them so (bare stiffness c, coupling q²c, softened Q² − E[φ'²])
     s = {"pp": s_phi**2, "ww": s_w**2, "pw": cov[0, 1], "w_dp": 0.1, "dpdp": 0.2}
-    cc, M, C, K = _matrices(DESIGN, s)
+    cc = math.exp(-0.5 * s["pp"])  # E[cos φ], the bare stiffness factor
+    M, C, K = SYSTEM_I.equivalent_matrices(DESIGN, s)
     q2, mb = DESIGN.q2, DESIGN.mu_bar
     assert cc == pytest.approx(c)
     assert K == pytest.approx(np.array([[c - mb * q2 * c * cov[0, 1], mb * q2 * c], [q2 * c, DESIGN.Q**2 - 0.2]]))
@@ -79,7 +81,7 @@ def test_the_pendulum_softens():
     from the spectral peak (Tp = T0): σ below the linear answer, and increasingly so."""
     ratios = []
     for hs in (2.0, 4.0, 8.0):
-        el = equivalent_linearisation(DESIGN.replace(mu=0.0), sea(hs))
+        el = equivalent_linearisation("I", DESIGN.replace(mu=0.0), sea(hs))
         assert el.converged and el.stable
         assert el.c == pytest.approx(math.exp(-el.sigma_phi**2 / 2), rel=1e-12)
         ratios.append(el.sigma_phi / math.sqrt(linear_variance("I", DESIGN.replace(mu=0.0), sea(hs))))
@@ -98,7 +100,7 @@ def test_equivalent_linearisation_against_monte_carlo(hs, case):
     params = DESIGN if case == "tuned" else DESIGN.replace(mu=0.0)
     ex = sea(hs)
     mc = monte_carlo("I", params, ex, realisations=24, duration=6000.0, seed=11)
-    el = equivalent_linearisation(params, ex)
+    el = equivalent_linearisation("I", params, ex)
     lin = math.sqrt(linear_variance("I", params, ex))
     assert el.converged and el.stable
     assert abs(el.sigma_phi / mc.sigma_phi - 1) < 0.035

@@ -11,15 +11,16 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from stabilizer.classical import crandall_mark_h2
+from tests.validation.reference import crandall_mark_h2
 from stabilizer.io import read_vessels
-from stabilizer.irregular import linear_variance, vessel_excitation, white_noise
-from stabilizer.nonlinear.random import monte_carlo, synthesise
-from stabilizer.seaway import Seaway
-from stabilizer.systems.tmd import from_den_hartog, to_den_hartog
-from stabilizer.tuning import Bounds, tune
+from stabilizer.analysis.irregular import linear_variance
+from stabilizer.vessel import vessel_excitation
+from stabilizer.waves import white_noise
+from stabilizer.analysis.nonlinear.random import monte_carlo, synthesise
+from stabilizer.waves.spectra import Seaway
+from stabilizer.models.tmd import from_den_hartog, to_den_hartog
+from stabilizer.analysis.tuning import Bounds, tune
 from stabilizer.vessel import map_vessel
-
 SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0])
 DESIGN = SHIP.params(Q=0.8532, kappa=0.3646)  # the ship's minimax tank
 
@@ -55,8 +56,7 @@ def test_linear_answer_degrades_as_hs_grows():
     """The full equations part from the linear answer as the roll grows: within 3 standard
     errors at Hs = 1 m, beyond them and growing at 4 and 8 m (the bare vessel's roll is
     lower than linear theory says: the pendulum softens)."""
-    from stabilizer.seastate import linearity
-
+    from stabilizer.pipelines.assess import linearity
     rows = [r for r in linearity(SHIP, "jonswap", 8.63, [1.0, 4.0, 8.0], realisations=24, duration=6000.0)
             if r["case"] == "bare"]
     assert rows[0]["consistent"]
@@ -77,7 +77,7 @@ def test_rms_tuning_under_white_noise_is_crandall_mark(mu):
     """The rms objective (spectral route: quadrature of |H|²·S on fixed nodes, certified
     by adaptive quadrature) with white noise reproduces the H2 optimum to 1e-4."""
     p = from_den_hartog(mu, 1.0, 0.1, 0.0)
-    r = tune("tmd", p, objective="rms", vary=("Q", "kappa"), bounds=Bounds((0.5, 1.5), (1e-3, 2.0), (0, 0)),
+    r = tune("tmd", p, objective="rms", vary=("Q", "kappa"), bounds=Bounds(Q=(0.5, 1.5), kappa=(1e-3, 2.0), alpha=(0, 0)),
              excitations=[white_noise(1.0)])
     assert r.status == "optimal", r.message
     f, zeta, integral = crandall_mark_h2(mu)
@@ -107,9 +107,8 @@ def test_scatter_assessment_two_routes():
     summary recomputed from the per-state variances (quadrature) equals the weighted sums,
     and perturbing the tuned Q or κ by ±2 % raises the weighted σ (a local optimum)."""
     from stabilizer.io.scatter import read_scatter
-    from stabilizer.seastate import assess_scatter
-    from stabilizer.seaway import ScatterDiagram
-
+    from stabilizer.pipelines.assess import assess_scatter
+    from stabilizer.waves.spectra import ScatterDiagram
     hs, tp, P = read_scatter("examples/scatter_north_atlantic_sample.csv")
     scatter = ScatterDiagram.from_table("jonswap", hs, tp, P)
     out = assess_scatter(SHIP, scatter, criterion="merchant ship")
@@ -138,7 +137,7 @@ def test_rms_design_keeps_the_vessels_excitation():
     """Regression: the rms NLP runs at ε = 1 (the spectrum carries the size), but the tuned
     design must carry the vessel's ε, so that its regular-wave figures (bare roll, peak
     roll) are the vessel's and equal those of any other tuning of the same vessel."""
-    from stabilizer.tuning.design import physical_design, tune_vessel
+    from stabilizer.pipelines.design import physical_design, tune_vessel
 
     ex = vessel_excitation(SHIP, Seaway("jonswap", 2.0, 8.63))
     rms = tune_vessel(SHIP, objective="rms", excitations=[ex])

@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from stabilizer.nonlinear import simulate
-from stabilizer.nonlinear.compare import FIGURE_SETTINGS, compare
-from stabilizer.nonlinear.periodic import periodic_orbits
-from stabilizer.params import Params
-from stabilizer.systems import get_system
-from stabilizer.systems.system_ii import coefficients
+from stabilizer.analysis.nonlinear import simulate
+from stabilizer.analysis.nonlinear.compare import FIGURE_SETTINGS, compare
+from stabilizer.analysis.nonlinear.periodic import periodic_orbits
+from stabilizer.models.parameters import Params
+from stabilizer.models import get_model
+from stabilizer.models.system_ii import coefficients
 
 
 def reference_extremes(system, p, eta, periods=700):
@@ -34,7 +34,7 @@ def reference_extremes(system, p, eta, periods=700):
 def test_simulation_and_periodic_orbits_match_the_reference(key):
     """Simulation extremes within 1e-4 and stable periodic orbits within 1e-5 of the
     tight-tolerance reference (measured: ~1e-8)."""
-    system, p = get_system(key[0]), FIGURE_SETTINGS[key]
+    system, p = get_model(key[0]), FIGURE_SETTINGS[key]
     eta = np.array([0.85, 0.97, 1.0, 1.13])
     sim = simulate(system, p, eta)
     orbits = periodic_orbits(system, p, np.linspace(0.85, 1.13, 57), sweeps=False)
@@ -66,7 +66,7 @@ def test_every_branch_the_sweeps_land_on_is_traced_with_stability():
             assert orbits.stable[on][np.argmin(np.max(np.abs(orbits.states[:, on] - sim.final_states[:, i:i + 1]),
                                                         axis=0))]
     # leave an unstable orbit
-    from stabilizer.nonlinear.compiled import param_vector, period_map
+    from stabilizer.analysis.nonlinear.compiled import param_vector, period_map
 
     j = int(np.flatnonzero(~orbits.stable)[0])
     pm = period_map("I")

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from scipy.signal import find_peaks
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II, TMD
-from stabilizer.systems.system_ii import coefficients
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II, TMD
+from stabilizer.models.system_ii import coefficients
 
 from ..helpers import PAPER, assert_close, bare_pendulum
 

@@ -9,9 +9,9 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II, TMD
-from stabilizer.systems.system_ii import coefficients
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II, TMD
+from stabilizer.models.system_ii import coefficients
 
 
 @st.composite

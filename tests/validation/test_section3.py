@@ -12,7 +12,6 @@ import pytest
 
 from stabilizer.io import read_vessels
 from stabilizer.vessel import map_vessel
-
 VESSELS = Path(__file__).resolve().parents[2] / "vessels"
 
 
@@ -49,7 +48,7 @@ def test_ship_data_is_inconsistent_as_printed():
     assert ship.GM_period == pytest.approx(0.73, abs=0.005)
     from dataclasses import replace
 
-    hydro = map_vessel(replace(ship, gm_source="hydrostatic"))
+    hydro = map_vessel(ship.replace(gm_source="hydrostatic"))
     assert hydro.alpha == pytest.approx(3.38, abs=0.005)
     (warning,) = map_vessel(ship).warnings
     assert "0.630 m" in warning and "0.731 m" in warning

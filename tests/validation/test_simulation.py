@@ -8,9 +8,9 @@ rtol 1e-9 (tests/validation/simulate.py). These tests are slow; ``.ci/run`` runs
 import numpy as np
 import pytest
 
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II
-from stabilizer.systems.system_ii import _equilibria
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II
+from stabilizer.models.system_ii import _equilibria
 
 from .simulate import full, phasor_state, steady_state, truncated_system_ii
 

@@ -4,7 +4,7 @@ Sources: Nishihara & Asami (2002), J. Vib. Acoust. 124:576 (exact H∞ optimum, 
 primary); Crandall & Mark (1963) and Warburton (1982) (H2 optimum for white noise);
 Den Hartog, *Mechanical Vibrations* (fixed points); Asami, Nishihara & Baz (2002)
 (damped primary: the optimum beats Den Hartog's setting by about 7 % at μ = 0.05,
-ζ1 = 0.05). Closed forms in ../shared/REFERENCES.md and stabilizer.classical.
+ζ1 = 0.05). Closed forms in ../shared/REFERENCES.md and tests.validation.reference.
 """
 
 import math
@@ -12,12 +12,12 @@ import math
 import numpy as np
 import pytest
 
-from stabilizer.classical import crandall_mark_h2, den_hartog, nishihara_asami
-from stabilizer.params import Params
-from stabilizer.systems import SYSTEM_I, SYSTEM_II, TMD
-from stabilizer.systems.tmd import from_den_hartog, to_den_hartog
-from stabilizer.tuning import Bounds, tune
-from stabilizer.tuning.certify import certify
+from tests.validation.reference import crandall_mark_h2, den_hartog, nishihara_asami
+from stabilizer.models.parameters import Params
+from stabilizer.models import SYSTEM_I, SYSTEM_II, TMD
+from stabilizer.models.tmd import from_den_hartog, to_den_hartog
+from stabilizer.analysis.tuning import Bounds, tune
+from stabilizer.models.certificate import certify
 
 from ..helpers import assert_close
 

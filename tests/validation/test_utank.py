@@ -1,4 +1,4 @@
-"""The U-tube tank sizing (stabilizer.utank) against Lloyd's relation, re-derived.
+"""The U-tube tank sizing (stabilizer.vessel.utank) against Lloyd's relation, re-derived.
 
 Source: Lloyd, *Seakeeping* (1989), and Holden, Perez & Fossen (2011), as quoted in
 ../shared/REFERENCES.md: ω_t² = g / (h_r + w·w_r/(2·h_d)).
@@ -11,11 +11,9 @@ import pytest
 import sympy as sp
 
 from stabilizer.io import read_vessels
-from stabilizer.tuning.design import physical_design, tune_vessel
-from stabilizer.utank import PROPORTIONS, SEAWATER, lloyd_frequency, size_u_tube
+from stabilizer.pipelines.design import physical_design, tune_vessel
+from stabilizer.vessel.utank import PROPORTIONS, SEAWATER, lloyd_frequency, size_u_tube
 from stabilizer.vessel import G, map_vessel
-
-
 def test_lloyd_relation_from_the_energies():
     """Re-derive ω_t² from the liquid's kinetic and potential energy (per unit tank length):
     reservoir level z, duct velocity ż·w_r/h_d by continuity over Lloyd's duct length w."""
@@ -70,7 +68,7 @@ def test_the_paper_ships_design_gets_a_tank():
     assert d.u_tube["period"] == pytest.approx(d.T_a, rel=1e-12) and d.u_tube["mass"] == 28.8e3
     assert d.u_tube["level"] == pytest.approx(d.stroke * d.u_tube["level_per_stroke"], rel=1e-12)
     assert not d.u_tube["runs_dry"]
-    steep = map_vessel(dataclasses.replace(v, wave_height=12.0))
+    steep = map_vessel(v.replace(wave_height=12.0))
     d12 = physical_design(steep, r.params.replace(eps=steep.eps), r.band)
     assert d12.u_tube["runs_dry"] and d12.u_tube["level_max"] >= d12.u_tube["h_r"]
-    assert physical_design(map_vessel(dataclasses.replace(v, beam=None)), r.params, r.band).u_tube is None
+    assert physical_design(map_vessel(v.replace(beam=None)), r.params, r.band).u_tube is None

@@ -1,0 +1,273 @@
+"""The subcommands of the ``stabilizer`` command line: each reads its options, has them checked
+(:mod:`stabilizer.pipelines.inputs`), calls one pipeline and prints (text from
+:mod:`stabilizer.output.text`, or JSON to stdout)."""
+
+from __future__ import annotations
+
+import os
+import sys
+
+from .cli import dest, parameter_options
+from .errors import OptionError
+from .output.progress import reporter as _say
+from .pipelines import inputs
+
+
+def _load(args, path, loaded=None):
+    """The valid rows of ``path``; with --skip-invalid the rejected rows go to stderr and the JSON."""
+    from .io import load_vessels
+
+    args.loaded = loaded or load_vessels(path, sheet=getattr(args, "sheet", None),
+                                         skip_invalid=getattr(args, "skip_invalid", False))
+    for problem in (p for bad in args.loaded.rejected for p in bad.problems):
+        print(f"stabilizer {args.command}: warning: row left out: {problem}", file=sys.stderr)
+    return list(args.loaded.vessels)
+
+
+def _mappings(args):
+    from .vessel.mapping import map_vessel
+
+    rows = [v for v in _load(args, args.file) if getattr(args, "name", None) in (None, v.name)]
+    if not rows:
+        raise OptionError(f"option --name: no vessel {args.name!r} in {args.file}")
+    return [map_vessel(v) for v in rows]
+
+
+def _invalid(args) -> dict:
+    return {"invalid": args.loaded.rejected_dicts() if getattr(args, "loaded", None) is not None else []}
+
+
+def _sea(args, given=False):
+    if given:
+        return inputs.sea_options_given(args.hs, args.tp, args.t1, args.tz, args.scatter)
+    return inputs.sea_state(args.spectrum, args.hs, args.tp, args.t1, args.tz, args.gamma, args.scatter)
+
+
+def _out(args, data, text, records=None):
+    """Print ``data`` as JSON (--json) or ``text``; the table's ``records`` also to --csv."""
+    from .output.files import write_records_csv
+    from .output.text import json_text
+
+    if records is not None and args.csv is not None:
+        write_records_csv(args.csv, records)
+    print(json_text(data) if args.json else text() if callable(text) else text)
+    return 0
+
+
+def _command_line(args):
+    """The command line as typed, for the report's provenance."""
+    return "stabilizer " + " ".join(sys.argv[1:]) if sys.argv and sys.argv[0].endswith("stabilizer") else \
+        f"stabilizer {args.command} {args.file}"
+
+
+def cmd_map(args) -> int:
+    from .output import text
+
+    mappings = _mappings(args)
+    return _out(args, {"vessels": [m.to_dict() for m in mappings]} | _invalid(args),
+                lambda: "\n\n".join(text.mapping(m) for m in mappings))
+
+
+def _inputs(args, positive=False, min_points=1):
+    """(model, params, mapping, η) from the options (a vessel row fills what is not given)."""
+    from .io.paths import output_file
+    from .vessel.mapping import map_vessel
+
+    if args.name is not None and args.vessel is None:
+        raise OptionError("option --name needs --vessel FILE")
+    row = None if args.vessel is None else inputs.choose_vessel(_load(args, args.vessel), args.name, args.vessel)
+    given = {par.name: getattr(args, dest(par)) for par in parameter_options()}
+    model, params, mapping = inputs.model_inputs(args.system, given, mapping=row and map_vessel(row),
+                                                 source=args.vessel)
+    eta = inputs.frequencies(args.eta, model, positive=positive, min_points=min_points)
+    if getattr(args, "csv", None) is not None:
+        output_file(args.csv, "--csv")
+    return model, params, mapping, eta
+
+
+def cmd_curve(args) -> int:
+    from .analysis.response import frequency_response
+    from .output import text
+
+    model, params, mapping, eta = _inputs(args)
+    for w in mapping.warnings if mapping is not None else ():  # only once the inputs are known to be good
+        print(f"stabilizer curve: warning: {mapping.vessel.name}: {w}", file=sys.stderr)
+    response = frequency_response(model, params, eta)
+    records = response.solutions() if mapping is None else response.physical_solutions(mapping.GM)
+    vessel = {} if mapping is None else {"vessel": mapping.vessel_summary()}
+    return _out(args, response.to_dict() | {"solutions": records} | vessel,
+                lambda: text.curve(response, records, mapping), records)
+
+
+def cmd_simulate(args) -> int:
+    from .analysis.nonlinear import simulate
+    from .output import text
+
+    model, params, _, eta = _inputs(args, positive=True)
+    _say("simulate", always=False)(f"simulating {eta.size} frequencies ({args.sweep})")
+    result = simulate(model, params, eta, sweep=args.sweep, max_periods=args.max_periods)
+    return _out(args, result.to_dict(), lambda: text.simulation(result, args.sweep), result.solutions())
+
+
+def cmd_periodic(args) -> int:
+    from .analysis.nonlinear.periodic import periodic_orbits
+    from .output import text
+
+    model, params, _, eta = _inputs(args, positive=True, min_points=2)
+    _say("periodic", always=False)(f"continuing periodic orbits over {eta.size} frequencies")
+    try:
+        result = periodic_orbits(model, params, eta)
+    except RuntimeError as exc:
+        return print(f"stabilizer periodic: {exc}", file=sys.stderr) or 1
+    return _out(args, result.to_dict(), lambda: text.periodic(result), result.solutions())
+
+
+def cmd_validate(args) -> int:
+    from .analysis.nonlinear.compare import compare
+    from .io.paths import output_directory
+    from .output import text
+    from .output.files import write_comparison
+
+    model, params, _, eta = _inputs(args, positive=True, min_points=2)
+    out = output_directory(args.out or os.path.join("reports", f"validate-{model.name}-Q{params.Q:g}"))
+    try:
+        comparison = compare(model, params, eta, progress=_say("validate", always=False))
+    except RuntimeError as exc:
+        return print(f"stabilizer validate: {exc}", file=sys.stderr) or 1
+    files = write_comparison(comparison, out)
+    return _out(args, {"system": model.system, "model": model.family, "params": params.as_dict(),
+                       "summary": comparison.summary(), "files": files}, lambda: text.comparison(comparison, files))
+
+
+def cmd_seaway(args) -> int:
+    from .output import text
+    from .pipelines.assess import assess_rows
+
+    args.hs = args.linearity[0] if args.linearity and args.hs is None else args.hs  # the Hs list replaces --hs
+    inputs.check_seaway(spectrum=args.spectrum, given=_sea(args, given=True), linearity=args.linearity,
+                        scatter=args.scatter, duration=args.duration, criterion=args.criterion)
+    sea, mappings = _sea(args), _mappings(args)
+    run = assess_rows(mappings, sea, seas=inputs.own_sea_states(mappings, args.loaded, args.file) if sea is None else
+                      None, criterion=args.criterion, duration_h=args.duration, angle=args.angle,
+                      monte_carlo=args.monte_carlo, seed=args.seed, equivalent=args.equivalent,
+                      linearity=args.linearity, scatter_file=args.scatter, source=args.file,
+                      progress=_say("seaway", args.json and not sys.stderr.isatty()))
+    for m in run.skipped:
+        print(f"stabilizer seaway: warning: vessel {m.vessel.name!r} skipped: {m.model.label} has no linear "
+              "statistics for a scatter diagram (assess it with --hs and --tp)", file=sys.stderr)
+    return _out(args, run.to_dict() | ({} if run.linearity else _invalid(args)), lambda: text.seaway(run, args.angle))
+
+
+def cmd_tune(args) -> int:
+    from .output import text
+    from .pipelines.design import design_rows, tune_parameters
+
+    band = inputs.check_tune(objective=args.objective, band=args.band, spectrum=args.spectrum,
+                             given=_sea(args, given=True), scatter=args.scatter, file=args.file, robust=args.robust,
+                             name=args.name, system=args.system, stroke_max=args.stroke_max, Q_range=args.Q_range,
+                             kappa_range=args.kappa_range)
+    ranges = {"Q": args.Q_range, "kappa": args.kappa_range, "alpha": args.alpha_range}
+    common = dict(objective=args.objective, band=band, vary=args.vary, starts=args.starts)
+    if args.file is None:
+        given = {par.name: getattr(args, dest(par)) for par in parameter_options()}
+        done = tune_parameters(inputs.resolve_model(args.system), given, stroke_max=args.stroke_max, ranges=ranges,
+                               excitation=_sea(args), **common)
+        _out(args, done.to_dict(), lambda: text.tuning(done.result) + "\n" + text.detuning(done.detuning))
+    else:
+        mappings, rms = _mappings(args), args.objective == "rms"
+        if rms and args.spectrum is None:
+            inputs.own_sea_states(mappings, args.loaded, args.file)
+        done = design_rows(mappings, stroke_max_m=args.stroke_max, sea=_sea(args) if rms else None, robust=args.robust,
+                           source=args.file, progress=_say("tune", always=False),
+                           **{f"{k}_range": v for k, v in ranges.items()}, **common)
+        _out(args, done.to_dict() | _invalid(args), lambda: text.vessel_designs(done.designs, done.robust))
+    failed = [f"stabilizer tune: {name + ': ' if name else ''}{r.status}: {r.message}" for name, r in done.results()
+              if r.status != "optimal"]
+    print("\n".join(failed), file=sys.stderr) if failed else None
+    return 1 if failed else 0
+
+
+def cmd_design(args) -> int:
+    from .io.paths import output_stem
+
+    band = inputs.check_band(args.objective, args.band)
+    stem = output_stem(args.out, os.path.join("reports", os.path.splitext(os.path.basename(args.file))[0]))
+    if args.spectrum == "white":
+        raise OptionError("option --spectrum: the report needs a wave spectrum (pm, ittc or jonswap)")
+    seaway = _sea(args)
+    if args.criterion is not None:
+        inputs.check_criterion(args.criterion)
+    _load(args, args.file)  # bad input: exit 2 before any work
+    from .output import text
+    from .output.report.render import write_report
+    from .pipelines.report import build_design
+
+    say = _say("design", args.quiet)
+    report = build_design(args.file, objective=args.objective, band=band, vary=args.vary, robust=args.robust,
+                          nonlinear=args.nonlinear, command=_command_line(args),
+                          progress=say, seaway=seaway, criterion=args.criterion, sheet=args.sheet,
+                          skip_invalid=args.skip_invalid)
+    say("writing the report")
+    files = write_report(report, stem, pdf=args.pdf)
+    _out(args, report.summary(files), lambda: text.design_summary(report, files))
+    for failure in report.failures:
+        print(f"stabilizer design: {failure}", file=sys.stderr)
+    return say("done") or (1 if report.failures else 0)
+
+
+def cmd_study(args) -> int:
+    from .output import text
+    from .output.progress import ProgressBar
+    from .output.report.study import write_study
+    from .pipelines.study import StudyInterrupted, StudySettings, plan_study, run_study
+
+    settings = StudySettings(objectives=args.objective, mass_ratios=tuple(args.mass_ratios or ()) or None,
+                             sea_states=tuple(args.sea_states), band=tuple(args.band), vary=tuple(args.vary),
+                             criterion=args.criterion).check()
+    loaded, cases = plan_study(args.file, settings, sheet=args.sheet, skip_invalid=args.skip_invalid)
+    _load(args, args.file, loaded)
+    directory = args.out or os.path.join("reports", f"{os.path.splitext(os.path.basename(args.file))[0]}-study")
+    inputs.check_study(settings, workers=args.workers, scheduler=args.scheduler, loaded=args.loaded,
+                       directory=directory)
+    bar = ProgressBar("stabilizer study:", quiet=args.quiet)
+    try:
+        result = run_study(args.file, directory, settings, sheet=args.sheet, skip_invalid=args.skip_invalid,
+                           workers=args.workers, scheduler=args.scheduler, progress=bar, planned=(args.loaded, cases))
+    except StudyInterrupted as exc:
+        bar.close()
+        print(f"stabilizer study: interrupted: {exc.done} of {exc.total} cases are checkpointed in "
+              f"{os.path.join(directory, 'cases')}; rerun the same command to resume", file=sys.stderr)
+        return 130
+    except RuntimeError as exc:  # the dask scheduler
+        raise OptionError(f"option --scheduler: {exc}") from None
+    files = write_study(result, directory, _command_line(args))
+    _out(args, {"directory": directory, "files": files, **result.to_dict()}, lambda: text.study_summary(result, files))
+    for line in text.study_failures(result):
+        print(f"stabilizer study: {line}", file=sys.stderr)
+    return 1 if result.failures else 0
+
+
+def cmd_template(args) -> int:
+    from .io.template import column_guide, write_template
+
+    if os.path.exists(args.file) and not args.force:
+        raise OptionError(f"{args.file}: the file exists; choose another name or pass --force to overwrite it")
+    path = write_template(args.file)
+    return _out(args, {"file": path, "columns": column_guide()},
+                f"wrote {path}: {len(column_guide())} columns (fill one row per vessel or loading condition)")
+
+
+def cmd_paper(args) -> int:
+    from .io.paths import output_stem
+
+    stem = output_stem(args.out, os.path.join("reports", "paper"))
+    from .output.report.render import write_paper
+    from .pipelines.paper import build_paper
+
+    say = _say("paper", args.quiet)
+    figures = build_paper(progress=say)
+    say("writing the page")
+    files = write_paper(figures, stem)
+    _out(args, {"files": files, "figures": [{"number": f.number, "note": f.note} for f in figures]},
+         lambda: "\n".join([f"Figure {f.number}: {f.note}" for f in figures] + ["wrote " + ", ".join(files)]))
+    return say("done") or 0

@@ -1,0 +1,70 @@
+"""The columns of a vessel file: their kind, whether required, meaning, example and default unit.
+
+One table for the reader (:mod:`.vessels`), the template writer (:mod:`.template`) and the
+report's vessel table. The values they hold are validated by :mod:`stabilizer.vessel.data`.
+"""
+
+from __future__ import annotations
+
+__all__ = ["FIELDS", "EXAMPLES", "TEMPLATE_UNITS", "template_header"]
+
+#: the columns, in template order: name -> (kind, required, description)
+FIELDS = {
+    "name": ("text", True, "vessel or loading-condition name, unique in the file"),
+    "system": ("text", True, "absorber system: I (U-tank, transversal), II (TLP damper, axial) or tmd"),
+    "displacement": ("mass", True, "mass displacement M"),
+    "KG": ("length", True, "centre of gravity above keel"),
+    "KM": ("length", True, "metacentre above keel"),
+    "roll_inertia": ("inertia", True, "roll moment of inertia I, including added inertia"),
+    "roll_period": ("time", True, "natural roll period T0 in still water"),
+    "wave_moment": ("moment", True, "roll exciting moment per metre of wave height, synchronous beam wave"),
+    "wave_height": ("length", False, "wave height H (default 1 m)"),
+    "absorber_mass": ("mass", True, "absorber mass m (tank water, damper mass)"),
+    "absorber_KG": ("length", True, "absorber centre of gravity above keel, KG_B"),
+    "roll_damping_ratio": ("dimensionless", True, "roll damping, fraction of critical ζ0; κ0 = 2ζ0"),
+    "absorber_damping_ratio": ("dimensionless", False, "absorber damping, fraction of critical ζ_a; κ = 2ζ_a Q"),
+    "absorber_period": ("time", False, "absorber natural period T_a; Q = T0/T_a"),
+    "depth": ("length", False, "moulded depth, keel to deck: the highest an absorber can sit (default KM)"),
+    "stroke_max": ("length", False, "largest absorber stroke amplitude the absorber allows (tuning limit)"),
+    "beam": ("length", False, "moulded beam B: with it, System I designs get a U-tube tank geometry (Lloyd)"),
+    "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),
+    "Q_min": ("dimensionless", False, "tuning bound: smallest frequency ratio Q = T0/T_a the absorber can have"),
+    "Q_max": ("dimensionless", False, "tuning bound: largest frequency ratio Q"),
+    "kappa_min": ("dimensionless", False, "tuning bound: smallest absorber damping κ (e.g. the tank's own losses)"),
+    "kappa_max": ("dimensionless", False, "tuning bound: largest absorber damping κ"),
+    "alpha_min": ("dimensionless", False, "tuning bound: smallest position ratio α = (KG − KG_B)/GM (highest "
+                                          "absorber)"),
+    "alpha_max": ("dimensionless", False, "tuning bound: largest position ratio α (lowest absorber)"),
+    "spectrum": ("text", False, "sea state of this row: pm, ittc or jonswap (default jonswap when Hs is given)"),
+    "Hs": ("length", False, "sea state: significant wave height"),
+    "Tp": ("time", False, "sea state: spectral peak period"),
+    "gamma": ("dimensionless", False, "sea state: JONSWAP peak factor γ (default 3.3)"),
+    "moment_table": ("text", False, "tabulated roll moment M(ω) per metre of wave amplitude for irregular seas: a "
+                                    "file next to this one (rao.csv), a sheet of another workbook (rao.xlsx#RAO) "
+                                    "or of this workbook (#RAO); default: scaled from wave_moment by wave slope"),
+    "notes": ("text", False, "free text"),
+}
+
+#: an example value per field, for the template's explanation sheet (the paper's ship, Section 3.1)
+EXAMPLES = {
+    "name": "U-tank ship", "system": "I", "displacement": "936 t", "KG": "3.69 m", "KM": "4.42 m",
+    "roll_inertia": "12655 t*m^2", "roll_period": "8.63 s", "wave_moment": "163 kN*m", "wave_height": "1 m",
+    "absorber_mass": "28.8 t", "absorber_KG": "1.56 m", "roll_damping_ratio": "0.05", "absorber_damping_ratio":
+    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "beam": "9 m",
+    "gm_source": "period",
+    "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
+    "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "moment_table": "#RAO",
+    "notes": "full load",
+}
+
+#: default unit written in the template, per kind
+TEMPLATE_UNITS = {"mass": "t", "length": "m", "inertia": "t*m^2", "time": "s", "moment": "kN*m",
+                  "dimensionless": "-"}
+
+
+def template_header() -> list[str]:
+    """The documented template's column headers, with their default units."""
+    out = []
+    for name, (kind, _, _) in FIELDS.items():
+        out.append(name if kind == "text" else f"{name} [{TEMPLATE_UNITS[kind]}]")
+    return out

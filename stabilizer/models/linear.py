@@ -1,0 +1,204 @@
+"""Linear models: a two-degree-of-freedom primary–absorber pair given by its matrices.
+
+A linear model gives the matrices of
+
+    M x'' + C x' + K x = b ε cos ητ,    x = (φ, w),
+
+as nested tuples written with plain arithmetic (:meth:`LinearModel.matrices`), and every
+linear computation follows from them, the same for every linear model:
+
+* the steady state (phasors), Φ and W with (K − η²M + iηC)(Φ, W) = ε b, by Cramer's rule
+  (no division by zero at an undamped absorber resonance);
+* the characteristic quartic det(Ms² + Cs + K) = a0 s⁴ + a1 s³ + a2 s² + a3 s + a4 and the
+  Routh–Hurwitz stability test;
+* the white-noise variance ∫₀^∞ (R/ε)² dη in closed form (the mean-square integral of a
+  quartic transfer function, re-derived in ``tests/validation/test_derivation.py``);
+* the state-space form (A, B, C) for the certificates and the Lyapunov checks;
+* the same response and variance as CasADi expressions for the tuning NLP.
+
+For System I (eq. 5 in complex form) M = [[1, μ̄(1+α)], [1+α, 1]], C = diag(κ0, κ),
+K = [[1, μ̄q²], [q², Q²]], b = (1, 0).
+"""
+
+from __future__ import annotations
+
+from abc import abstractmethod
+
+import numpy as np
+
+from .base import Branches, Model, NLPResponse, routh_hurwitz_quartic
+
+__all__ = ["LinearModel", "quartic_h2"]
+
+
+def quartic_h2(a, n):
+    """∫₀^∞ |H(iη)|² dη of H(s) = (n2 s² + n1 s + n0) / (a0 s⁴ + a1 s³ + a2 s² + a3 s + a4).
+
+    ``a = (a0, ..., a4)``, ``n = (n2, n1, n0)``. The mean-square integral of a quartic
+    transfer function (from the Lyapunov equation of its companion form) is
+
+        (1/2π)∫|H(iω)|²dω = [a0a3n0² − a1a2n0² + 2a1a4n2n0 − a1a4n1² − a3a4n2²]
+                            / [2a4(a0a3² + a1²a4 − a1a2a3)],
+
+    and ∫₀^∞ = π times that. Plain arithmetic (works for CasADi expressions). Valid for an
+    asymptotically stable denominator.
+    """
+    a0, a1, a2, a3, a4 = a
+    b1, b2, b3 = n
+    num = a0 * a3 * b3 * b3 - a1 * a2 * b3 * b3 + 2.0 * a1 * a4 * b1 * b3 - a1 * a4 * b2 * b2 - a3 * a4 * b1 * b1
+    den = 2.0 * a4 * (a0 * a3 * a3 + a1 * a1 * a4 - a1 * a2 * a3)
+    return 3.141592653589793 * num / den
+
+
+class LinearModel(Model):
+    """A model whose harmonic balance is linear: everything follows from its matrices."""
+
+    linear = True
+    max_solutions = 1
+
+    @abstractmethod
+    def matrices(self, params):
+        """(M, C, K, b): the 2×2 mass, damping and stiffness matrices (nested tuples) and the
+        input vector (2,) of the linearised equations (see the module docstring)."""
+
+    # -- equations of motion: the linear equations themselves (models override) ------------
+    def accelerations(self, phi, w, dphi, dw, params, force):
+        """(φ'', w'') of M x'' + C x' + K x = b·force, solved by Cramer's rule."""
+        M, C, K, b = self.matrices(params)
+        (m00, m01), (m10, m11) = M
+        f1 = b[0] * force - C[0][0] * dphi - C[0][1] * dw - K[0][0] * phi - K[0][1] * w
+        f2 = b[1] * force - C[1][0] * dphi - C[1][1] * dw - K[1][0] * phi - K[1][1] * w
+        det = m00 * m11 - m01 * m10
+        return (m11 * f1 - m01 * f2) / det, (m00 * f2 - m10 * f1) / det
+
+    # -- steady state --------------------------------------------------------------------
+    def phasors(self, params, eta):
+        """Steady-state phasors (Φ, W) at ``eta`` (shape ``(N,)``): φ = Re(Φ e^{iητ}).
+
+        Solves (K − η²M + iηC)(Φ, W) = ε b. An undamped resonance of the coupled system
+        (determinant exactly zero) gives an unbounded response (inf), also where 0/0 would
+        give NaN (e.g. μ = 0 and η = Q = 1 without damping).
+        """
+        eta = np.asarray(eta, dtype=float)
+        M, C, K, b = self.matrices(params)
+        e2 = eta * eta
+
+        def z(i, j):
+            return K[i][j] - e2 * M[i][j] + 1j * eta * C[i][j]
+
+        z00, z01, z10, z11 = z(0, 0), z(0, 1), z(1, 0), z(1, 1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            det = z00 * z11 - z01 * z10
+            phi = params.eps * (z11 * b[0] - z01 * b[1]) / det
+            w = params.eps * (z00 * b[1] - z10 * b[0]) / det
+        unbounded = (det == 0) & (params.eps > 0)
+        return np.where(unbounded, np.inf, phi), np.where(unbounded, np.inf, w)
+
+    def characteristic(self, params):
+        """(a0, a1, a2, a3, a4) of det(M s² + C s + K) (plain arithmetic)."""
+        M, C, K, _ = self.matrices(params)
+        (m00, m01), (m10, m11) = M
+        (c00, c01), (c10, c11) = C
+        (k00, k01), (k10, k11) = K
+        a0 = m00 * m11 - m01 * m10
+        a1 = m00 * c11 + c00 * m11 - m01 * c10 - c01 * m10
+        a2 = m00 * k11 + c00 * c11 + k00 * m11 - m01 * k10 - c01 * c10 - k01 * m10
+        a3 = c00 * k11 + k00 * c11 - c01 * k10 - k01 * c10
+        a4 = k00 * k11 - k01 * k10
+        return a0, a1, a2, a3, a4
+
+    def stable(self, params) -> bool:
+        """Asymptotic stability of the linearised equations (independent of η), by
+        Routh–Hurwitz on the characteristic quartic; its constant term a4 = det K is the
+        static limit (System I: the absorber's spring must beat gravity, Q² > μ̄q⁴)."""
+        a0, a1, a2, a3, a4 = (float(a) for a in self.characteristic(params))
+        if not a0 > 0:
+            return False
+        return bool(routh_hurwitz_quartic(a1 / a0, a2 / a0, a3 / a0, a4 / a0))
+
+    def harmonic_balance(self, params, eta) -> Branches:
+        """R(η) = |Φ| and r(η) = |W| (System I: eqs. 8 and 7), vectorised over ``eta``."""
+        eta = np.atleast_1d(np.asarray(eta, dtype=float))
+        phi, w = self.phasors(params, eta)
+        R = np.abs(phi)[:, None]
+        stable = np.full(R.shape, self.stable(params))
+        return Branches(R=R, r=np.abs(w)[:, None], w0=np.zeros_like(R), stable=stable)
+
+    def state_space(self, params):
+        """(A, B, C) of x' = A x + B u, y = C x with x = (φ, w, φ', w'), u = ε cos ητ and
+        y = (φ, w): A = [[0, I], [−M⁻¹K, −M⁻¹C]], B = [0; M⁻¹b]."""
+        M, C, K, b = (np.array(m, dtype=float) for m in self.matrices(params))
+        Minv = np.linalg.inv(M)
+        A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ C]])
+        B = np.concatenate([np.zeros(2), Minv @ b])[:, None]
+        return A, B, np.hstack([np.eye(2), np.zeros((2, 2))])
+
+    # -- symbolic forms (floats, arrays or CasADi expressions) ---------------------------
+    def response_squared(self, params, eta):
+        """((R/ε)², (r/ε)²) at ``eta`` in real arithmetic (the optimiser's model).
+
+        The same quantities as :meth:`phasors`, with +, −, ×, ÷ only, so that floats, numpy
+        arrays and CasADi expressions all work.
+        """
+        M, C, K, b = self.matrices(params)
+        e2 = eta * eta
+
+        def z(i, j):
+            return K[i][j] - e2 * M[i][j], eta * C[i][j]
+
+        (ar, ai), (br, bi), (cr, ci), (dr, di) = z(0, 0), z(0, 1), z(1, 0), z(1, 1)
+        det_r = ar * dr - ai * di - (br * cr - bi * ci)
+        det_i = ar * di + ai * dr - (br * ci + bi * cr)
+        phi_r, phi_i = dr * b[0] - br * b[1], di * b[0] - bi * b[1]
+        w_r, w_i = ar * b[1] - cr * b[0], ai * b[1] - ci * b[0]
+        D = det_r * det_r + det_i * det_i
+        return (phi_r * phi_r + phi_i * phi_i) / D, (w_r * w_r + w_i * w_i) / D
+
+    def numerator(self, params):
+        """(n2, n1, n0) of the roll numerator (M₁₁s² + C₁₁s + K₁₁)b₀ − (M₀₁s² + C₀₁s + K₀₁)b₁."""
+        M, C, K, b = self.matrices(params)
+        return tuple(X[1][1] * b[0] - X[0][1] * b[1] for X in (M, C, K))
+
+    def h2(self, params):
+        """∫₀^∞ (R/ε)² dη: the roll variance under unit white-noise excitation (closed form,
+        :func:`quartic_h2`; valid for a stable model)."""
+        return quartic_h2(self.characteristic(params), self.numerator(params))
+
+    def hurwitz(self, params):
+        """(a4, a1a2a3 − a0a3² − a1²a4): positive for a stable model (a0 > 0 given), the
+        conditions under which :meth:`h2` holds."""
+        a0, a1, a2, a3, a4 = self.characteristic(params)
+        return a4, a1 * a2 * a3 - a0 * a3 * a3 - a1 * a1 * a4
+
+    def nlp_response(self, nlp, params, eta) -> NLPResponse:
+        """R² and r² of :meth:`response_squared` at the points; stationarity from R²."""
+        A2, r2 = self.response_squared(params, eta)
+        eps2 = params.eps * params.eps
+        return NLPResponse(R2=eps2 * A2, r2=eps2 * r2)
+
+    def certify(self, params, band):
+        """Certified band maxima of R and r: the exact route, confirmed by the refined one."""
+        from .certificate import certify_linear
+
+        return certify_linear(self, params, band)
+
+    def linear_polynomials(self, params):
+        """(N, Mden, F2): |roll numerator|², |determinant|² and |stroke numerator|² as
+        coefficient arrays in u = η² (low → high): (R/ε)² = N/Mden, (r/ε)² = F2/Mden."""
+        from numpy.polynomial import polynomial as P
+
+        M, C, K, b = (np.array(m, dtype=float) for m in self.matrices(params))
+
+        def re(i, j):
+            return np.array([K[i, j], -M[i, j]])
+
+        def mag2(real, imag_over_eta):
+            return P.polyadd(P.polymul(real, real), P.polymul([0.0, 1.0], P.polymul(imag_over_eta,
+                                                                                    imag_over_eta)))
+
+        num_phi = mag2(re(1, 1) * b[0] - re(0, 1) * b[1], np.array([C[1, 1] * b[0] - C[0, 1] * b[1]]))
+        num_w = mag2(re(0, 0) * b[1] - re(1, 0) * b[0], np.array([C[0, 0] * b[1] - C[1, 0] * b[0]]))
+        det_r = P.polysub(P.polysub(P.polymul(re(0, 0), re(1, 1)), [0.0, C[0, 0] * C[1, 1]]),
+                          P.polysub(P.polymul(re(0, 1), re(1, 0)), [0.0, C[0, 1] * C[1, 0]]))
+        det_i = (C[0, 0] * re(1, 1) + C[1, 1] * re(0, 0) - C[0, 1] * re(1, 0) - C[1, 0] * re(0, 1))
+        return num_phi, mag2(det_r, det_i), num_w

@@ -1,0 +1,97 @@
+"""The summary report of a finished fleet study: roll reduction against mass ratio.
+
+Reads the study's finished results only (a :class:`~stabilizer.study.StudyResult`): a
+table per objective (vessels × mass ratios, the certified peak-roll reduction against the
+bare vessel) and a plot, as one self-contained HTML page, plus the same numbers as JSON.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+
+from .render import TEMPLATES, _environment, _json_writer, write_all
+
+__all__ = ["summary_tables", "render_study", "write_study_summary", "write_study"]
+
+
+def summary_tables(frame, pivot: bool = True) -> list[dict]:
+    """Per objective, the peak-roll reduction [%] of every vessel (None where a case did not
+    end optimal).
+
+    ``pivot``: one column per mass ratio (a study with mass-ratio variants) —
+    ``{"objective", "mass_ratios", "rows": [{"vessel", "row", "reduction": [...]}], "median"}``;
+    otherwise one line per vessel with its own μ — ``mass_ratios`` is None and each row has
+    ``mass_ratio`` and a one-element ``reduction``.
+    """
+    out = []
+    data = frame[frame["status"] != "invalid"].drop_duplicates(["row", "mass_ratio", "objective"])
+    for objective in dict.fromkeys(data["objective"].dropna()):
+        part = data[data["objective"] == objective]
+        ratios = sorted(part["mass_ratio"].dropna().unique()) if pivot else [None]
+        rows = []
+        for (row, vessel), group in part.groupby(["row", "vessel"], sort=False):
+            by_mu = {m: (r, s) for m, r, s in zip(group["mass_ratio"], group["reduction_pct"], group["status"])}
+            if pivot:
+                reduction = [float(by_mu[m][0]) if m in by_mu and by_mu[m][1] == "optimal" else None for m in ratios]
+                rows.append({"vessel": vessel, "row": int(row), "reduction": reduction})
+            else:
+                (m, (r, st)), = by_mu.items()
+                rows.append({"vessel": vessel, "row": int(row), "mass_ratio": float(m),
+                             "reduction": [float(r) if st == "optimal" else None]})
+        out.append({"objective": objective, "mass_ratios": [float(m) for m in ratios] if pivot else None,
+                    "rows": rows, "median": [_median([r["reduction"][j] for r in rows]) for j in range(len(ratios))]})
+    return out
+
+
+def _median(values):
+    values = sorted(v for v in values if v is not None)
+    if not values:
+        return None
+    n = len(values)
+    return values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2])
+
+
+def render_study(result, command: str = "") -> str:
+    """The study summary as one self-contained HTML page (inline SVG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from ..plotting import figure_to_svg
+
+    frame = result.to_frame()
+    axes = result.plot()
+    svg = figure_to_svg(axes[0].figure)
+    template = _environment().get_template("study.html.j2")
+    return template.render(result=result, tables=summary_tables(frame, _pivot(result)), svg=svg, command=command,
+                           created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+                           version=_version(), css=(TEMPLATES / "style.css").read_text(encoding="utf-8"))
+
+
+def _pivot(result) -> bool:
+    return result.settings.mass_ratios is not None
+
+
+def _version() -> str:
+    from ... import __version__
+
+    return __version__
+
+
+def write_study_summary(result, stem, command: str = "") -> list[str]:
+    """Write ``stem.html`` and ``stem.json`` (the summary tables and the run), atomically together."""
+    html = render_study(result, command)
+    data = {**result.to_dict(), "tables": summary_tables(result.to_frame(), _pivot(result))}
+    return write_all(stem, {".html": lambda p: p.write_text(html, encoding="utf-8"), ".json": _json_writer(data)})
+
+
+def write_study(result, directory, command: str = "") -> list[str]:
+    """The study's tidy table (``results.csv``, ``results.xlsx``) and its summary report in
+    ``directory``; returns the paths."""
+    import os
+
+    from ...io.results import write_table
+
+    frame = result.to_frame()
+    files = [write_table(frame, os.path.join(directory, "results.csv")),
+             write_table(frame, os.path.join(directory, "results.xlsx"))]
+    return files + write_study_summary(result, os.path.join(directory, "summary"), command=command)

@@ -1,0 +1,310 @@
+"""Finished results as plain text for the terminal: the command line prints these.
+
+Each function takes a result object (or its JSON-ready dict) and returns a string; none
+computes anything.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+__all__ = ["mapping", "curve", "table", "tuning", "physical", "detuning", "simulation", "periodic", "comparison",
+           "assessment", "scatter_assessment", "linearity", "design_summary", "study_summary", "sea_text",
+           "vessel_designs", "study_failures", "json_text", "seaway"]
+
+
+def _params_line(params) -> str:
+    return "  " + "  ".join(f"{k} = {v:g}" for k, v in params.as_dict().items())
+
+
+def mapping(m) -> str:
+    """One vessel's mapping (``stabilizer map``)."""
+    v = m.vessel
+    d = m.to_dict()
+    lines = [f"{v.name}  (System {v.system})"]
+    rows = [
+        ("GM", f"{m.GM:.3f} m", f"gm_source = {v.gm_source}; KM − KG = {v.GM_hydrostatic:.3f} m, "
+                                 f"I ω0²/(M g) = {v.GM_period:.3f} m"),
+        ("ω0", f"{m.omega0:.4f} rad/s", f"T0 = {v.roll_period:g} s"),
+        ("l0", f"{m.l0:.3f} m", "KG − absorber_KG"),
+        ("μ", f"{m.mu:.4f}", "absorber_mass / displacement"),
+        ("α", f"{m.alpha:.3f}", "l0 / GM"),
+        ("ε", f"{m.eps:.5f}", f"wave height {v.wave_height:g} m; {d['eps_per_metre']:.5f} per metre"),
+        ("κ0", f"{m.kappa0:.4f}", "2 × roll_damping_ratio"),
+        ("Q", "-" if m.Q is None else f"{m.Q:.4f}", m.Q_source if m.Q is None else "T0 / absorber_period"),
+        ("κ", "-" if m.kappa is None else f"{m.kappa:.4f}",
+         "not given (no absorber_damping_ratio)" if m.kappa is None else "2 × absorber_damping_ratio × Q"),
+    ]
+    for label, value, note in rows:
+        lines.append(f"  {label:<3} {value:>16}   {note}")
+    for w in m.warnings:
+        lines.append(f"  warning: {w}")
+    return "\n".join(lines)
+
+
+def curve(response, records, mapping=None) -> str:
+    """Harmonic-balance response records (``stabilizer curve``)."""
+    model, p = response.model, response.params
+    derived = ", ".join(f"{'μ̄' if k == 'mu_bar' else 'q²' if k == 'q2' else k} = {v:.6g}"
+                        for k, v in p.derived().items())
+    head = [f"System {model.system}: {model.title}", _params_line(p) + (f"   ({derived})" if derived else "")]
+    if mapping is not None:
+        head.append(f"  vessel {mapping.vessel.name!r}: GM = {mapping.GM:.3f} m, ω0 = {mapping.omega0:.4f} rad/s, "
+                    f"wave height {mapping.vessel.wave_height:g} m")
+    head.append(f"  {response.message}")
+    cols = ["eta", "branch", "R [rad]", "r [-]", "w0 [-]", "stable"]
+    if mapping is not None:
+        cols += ["roll [deg]", "stroke [m]"] + (["offset [m]"] if model.has_offset else [])
+    lines = head + ["", "".join(f"{c:>13}" for c in cols)]
+
+    def fmt(v):
+        return f"{'inf':>13}" if v is None else f"{v:>13.6g}"
+
+    for rec in records:
+        row = [fmt(rec["eta"]), f"{rec['branch']:>13d}", fmt(rec["R"]), fmt(rec["r"]), fmt(rec["w0"]),
+               f"{'yes' if rec['stable'] else 'no':>13}"]
+        if mapping is not None:
+            row += [fmt(rec["roll_deg"]), fmt(rec["stroke_m"])]
+            if model.has_offset:
+                row.append(fmt(rec["offset_m"]))
+        lines.append("".join(row))
+    return "\n".join(lines)
+
+
+def table(records, cols) -> str:
+    """A fixed-width text table of records (floats to 6 significant digits)."""
+    def cell(v):
+        return f" {v:>12.6g}" if isinstance(v, float) else f" {str(v):>12}"
+
+    lines = ["".join(f" {c:>12}" for c in cols)]
+    lines += ["".join(cell(r[c]) for c in cols) for r in records]
+    return "\n".join(lines)
+
+
+def simulation(result, sweep) -> str:
+    """Steady-state extremes of the full equations (``stabilizer simulate``)."""
+    cols = ["eta", "phi_max", "phi_min", "w_max", "w_min", "w_mean", "periodic", "periods"]
+    return "\n".join([f"System {result.model.system}: full equations, steady state ({sweep}); {result.message}",
+                      _params_line(result.params), "", table(result.solutions(), cols)])
+
+
+def periodic(result) -> str:
+    """Periodic orbits with stability (``stabilizer periodic``)."""
+    cols = ["eta", "branch", "R", "w_max", "w_min", "w_mean", "stable", "floquet_max"]
+    return "\n".join([f"System {result.model.system}: periodic orbits of the full equations; {result.message}",
+                      _params_line(result.params), "", table(result.solutions(), cols)])
+
+
+def comparison(result, files) -> str:
+    """Every model against the exact periodic orbits (``stabilizer validate``)."""
+    lines = [f"System {result.model.system}: how far each model is from the exact periodic orbits "
+             f"({result.eta.size} frequencies with one stable orbit)", _params_line(result.params), "",
+             f"  {'model':<15}{'peak [φ]':>12}{'at η':>9}{'max |err [φ]|':>16}{'max |err [w]|':>16}"]
+    for row in result.summary():
+        lines.append(f"  {row['model']:<15}{row['peak_R']:>12.6g}{row['peak_eta']:>9.4g}"
+                     f"{row['max_error_R']:>16.3g}{row['max_error_w']:>16.3g}")
+    lines += ["", "  wrote " + ", ".join(files)]
+    return "\n".join(lines)
+
+
+_SYMBOLS = {"Q": "Q", "kappa": "κ", "alpha": "α"}
+
+
+def tuning(r) -> str:
+    """A tuning result: design, objective, certified peak, iterations."""
+    vary = ", ".join(_SYMBOLS.get(v, v) for v in r.vary)
+    band = f"η = {r.eta_star:g}" if r.objective == "harmonic" else f"η {r.band[0]:g}–{r.band[1]:g}"
+    design = "   ".join(f"{_SYMBOLS.get(k, k)} = {v:.6g}{'' if k in r.vary else ' (fixed)'}" for k, v in r.design.items())
+    lines = [
+        f"  System {r.system}, {r.objective} over {band}, varying {vary}: {r.status} — {r.message}",
+        f"  {design}",
+        f"  objective {r.value:.8g}; certified {r.certified_value:.8g}",
+        f"  peak R {r.certified_peak_R:.6g} rad ({math.degrees(r.certified_peak_R):.4g}°) at η = "
+        f"{r.certified_peak_eta:.5g}, certified over the continuous band (grid: {r.peak_R:.6g})",
+        f"  {r.iterations} IPOPT iterations, {len(r.starts)} starts, IPOPT status {r.ipopt_status}",
+    ]
+    return "\n".join(lines)
+
+
+def physical(d, indent="  ") -> str:
+    """A physical design (a :class:`~stabilizer.pipelines.design.PhysicalDesign` dict)."""
+    per = " per m wave height" if d["roll_deg_per_m"] is not None else f" at H = {d['wave_height']:g} m"
+    rows = [
+        ("absorber period T_a", f"{d['T_a']:.4g} s"),
+        ("damping coefficient b", f"{d['damping']:.4g} kN·s/m (ζ_a = {d['zeta_a']:.4g})"),
+        ("absorber height KG_B", f"{d['KG_B']:.4g} m"),
+        ("worst frequency", f"η = {d['worst_eta']:.4g} (wave period {d['worst_period']:.4g} s)"),
+        ("roll amplitude", f"{d['roll_deg']:.4g}°{per} (bare {d['bare_roll_deg']:.4g}°, "
+                           f"reference {d['reference_roll_deg']:.4g}°)"),
+        ("roll reduction", f"{d['reduction_bare']:.1f} % against the bare vessel, "
+                           f"{d['reduction_reference']:.1f} % against the reference absorber "
+                           f"(Q = {d['reference']['Q']:.4g}, κ = {d['reference']['kappa']:.4g}: "
+                           f"{d['reference']['source']})"),
+        ("stroke at worst frequency", f"{d['stroke']:.4g} m{per} (largest over the band {d['stroke_max']:.4g} m)"),
+    ]
+    tank = d.get("u_tube")
+    if tank is not None and "error" in tank:
+        rows.append(("U-tube tank (Lloyd)", tank["error"]))
+    elif tank is not None:
+        rows.append(("U-tube tank (Lloyd)", f"reservoirs {tank['w_r']:.3g} m wide, liquid {tank['h_r']:.3g} m deep, "
+                                            f"centres {tank['w']:.3g} m apart; duct {tank['h_d']:.3g} m high; "
+                                            f"{tank['x_t']:.3g} m long"))
+        rows.append(("reservoir level change", f"{tank['level']:.3g} m{per} (largest {tank['level_max']:.3g} m"
+                                               + ("; a reservoir RUNS DRY)" if tank["runs_dry"] else ")")))
+    return "\n".join(f"{indent}{label:<26} {value}" for label, value in rows)
+
+
+def detuning(rows) -> str:
+    """The detuning table."""
+    lines = ["  detuning        Q          κ     peak R   change"]
+    for row in rows:
+        lines.append(f"  {row['case']:<9} {row['Q']:>8.5g} {row['kappa']:>10.5g} {row['peak_R']:>10.5g} "
+                     f"{row['change_pct']:>+7.2f} %")
+    return "\n".join(lines)
+
+
+def vessel_designs(designs, robust=None) -> str:
+    """Every row's design (``stabilizer tune VESSEL_FILE``) and the robust one."""
+    blocks = []
+    for d in designs:
+        blocks.append(f"{d.name}\n" + tuning(d.result) + "\n" + physical(d.physical.to_dict()) + "\n"
+                      + detuning(d.detuning))
+    if robust is not None:
+        text = [f"robust design for all {len(robust.rows)} rows\n" + tuning(robust.result)]
+        for cond in robust.rows:
+            text.append(f"  {cond['name']}:\n" + physical(cond["physical"], indent="    "))
+        blocks.append("\n".join(text))
+    return "\n\n".join(blocks)
+
+
+def sea_text(seaway) -> str:
+    """A sea state in words."""
+    return (f"{seaway.spectrum.upper()} sea state: Hs = {seaway.hs:g} m, Tp = {seaway.tp:.4g} s"
+            + (f", γ = {seaway.gamma:g}" if seaway.spectrum == "jonswap" else ""))
+
+
+def assessment(results, seaways, common, duration, angle) -> str:
+    """Roll statistics per vessel in its sea state (``stabilizer seaway``)."""
+    heading = sea_text(common) if common is not None else "each row's own sea state"
+    lines = [f"{heading}; exposure {duration:g} h"]
+    for r, s in zip(results, seaways):
+        lines += ["", f"{r.name} (System {r.system}; {r.method}; criterion {r.criterion})"]
+        if common is None:
+            lines.append(f"  {sea_text(s)} (the row's own)")
+        lines += [f"  roll moment: {r.roll_moment}",
+                  f"  {'case':<9}{'σ [deg]':>9}{'2σ [deg]':>10}{'MPM [deg]':>11}{'limit':>8}{'':>3}{'pass':<6}"
+                  f"{'Q':>9}{'κ':>9}  absorber"]
+        for case in ("bare", "tuned", "minimax"):
+            st, d = r.cases[case], r.designs[case]
+            verdict = "pass" if st.passed else "FAIL"
+            mc = st.extra.get("monte_carlo")
+            q = "–" if d["Q"] is None else f"{d['Q']:.4g}"
+            k = "–" if d["kappa"] is None else f"{d['kappa']:.4g}"
+            lines.append(f"  {case:<9}{st.sigma_roll_deg:>9.4g}{st.significant_roll_deg:>10.4g}"
+                         f"{st.mpm_roll_deg:>11.4g}{st.criterion_deg:>8.3g}   {verdict:<6}{q:>9}{k:>9}  {d['source']}")
+            if angle is not None:
+                lines.append(f"  {'':<9}P(a roll amplitude > {angle:g}°) = {st.extra['p_exceed_per_cycle']:.3g} "
+                             f"per cycle, {st.extra['p_exceed_duration']:.3g} in {duration:g} h")
+            el = st.extra.get("equivalent_linearisation")
+            if el is not None:
+                lines.append(f"  {'':<9}" + ("equivalent linearisation: no stable fixed point" if el["sigma_roll_deg"]
+                                             is None else
+                                             f"equivalent linearisation: σ = {el['sigma_roll_deg']:.4g}°, 2σ = "
+                                             f"{el['significant_roll_deg']:.4g}°, MPM {el['mpm_roll_deg']:.4g}° "
+                                             f"({'pass' if el['pass'] else 'FAIL'})"))
+            if mc and "linear" in r.method:
+                lines.append(f"  {'':<9}Monte Carlo of the full equations: σ = {mc['sigma_roll_deg']:.4g}° "
+                             f"(95 % CI {mc['ci_low_deg']:.4g}–{mc['ci_high_deg']:.4g}°)")
+        for note in r.notes:
+            lines.append(f"  note: {note}")
+    return "\n".join(lines)
+
+
+def scatter_assessment(results, scatter_file) -> str:
+    """Roll statistics over a scatter diagram (``stabilizer seaway --scatter``)."""
+    lines = []
+    for r in results:
+        lines.append(f"{r['name']} (System {r['system']}) over {len(r['sea_states'])} sea states of {scatter_file}; "
+                     f"criterion {r['criterion']}")
+        lines.append(f"  roll moment: {r['roll_moment']}")
+        lines.append(f"  {'Hs [m]':>7}{'Tp [s]':>8}{'p':>8}   {'σ bare':>8} {'':4} {'σ tuned':>8} {'':4} "
+                     f"{'σ minimax':>9}")
+        for st in r["sea_states"]:
+            cells = [f"{st[c]['sigma_roll_deg']:>8.3g} {'pass' if st[c]['pass'] else 'FAIL':<4}"
+                     for c in ("bare", "tuned", "minimax")]
+            lines.append(f"  {st['hs']:>7g}{st['tp']:>8g}{st['probability']:>8.3g}   " + " ".join(cells))
+        for case in ("bare", "tuned", "minimax"):
+            sm = r["summary"][case]
+            lines.append(f"  {case:<8} probability-weighted σ {sm['mean_sigma_deg']:.4g}°, passes with probability "
+                         f"{sm['p_pass']:.3g}")
+        d = r["designs"]
+        lines.append(f"  tuned over the diagram: Q = {d['tuned']['Q']:.4g}, κ = {d['tuned']['kappa']:.4g} "
+                     f"({d['tuned']['status']}); minimax: Q = {d['minimax']['Q']:.4g}, κ = {d['minimax']['kappa']:.4g}")
+    return "\n".join(lines)
+
+
+def linearity(rows, seaway) -> str:
+    """Linear σ against Monte Carlo per Hs (``stabilizer seaway --linearity``)."""
+    lines = []
+    for name, table_rows in rows.items():
+        lines.append(f"{name}: linear σ against Monte Carlo of the full equations ({seaway.spectrum.upper()}, "
+                     f"Tp = {seaway.tp:.4g} s)")
+        lines.append(f"  {'Hs [m]':>7} {'case':<6} {'σ lin [deg]':>12} {'σ MC [deg]':>11} {'95 % CI':>17} "
+                     f"{'diff':>8}  {'linear ok':<9} {'σ eq. lin [deg]':>15} {'diff':>8}  eq. lin ok")
+        for r in table_rows:
+            eq = r["sigma_equivalent_deg"]
+            eq_text = (f"{'no fixed point':>15} {'':>8}  -" if eq is None else
+                       f"{eq:>15.4g} {r['equivalent_difference_pct']:>+7.2f}%  "
+                       f"{'yes' if r['equivalent_consistent'] else 'NO'}")
+            lines.append(f"  {r['hs']:>7g} {r['case']:<6} {r['sigma_linear_deg']:>12.4g} {r['sigma_mc_deg']:>11.4g} "
+                         f"{r['ci_low_deg']:>8.4g}–{r['ci_high_deg']:<8.4g} {r['difference_pct']:>+7.2f}%  "
+                         f"{'yes' if r['consistent'] else 'NO':<9} {eq_text}")
+        lines.append("  ok: within 3 standard errors of the Monte Carlo; eq. lin: equivalent (statistical) "
+                     "linearisation")
+    return "\n".join(lines)
+
+
+def design_summary(report, files) -> str:
+    """One line per row of a design report, and the files written (``stabilizer design``)."""
+    lines = []
+    for r in report.rows:
+        if r.physical:
+            d = r.physical
+            lines.append(f"{r.name}: {r.result.status}; T_a = {d['T_a']:.4g} s, b = {d['damping']:.4g} kN·s/m, "
+                         f"KG_B = {d['KG_B']:.4g} m; roll {d['roll_deg']:.4g}° (bare {d['bare_roll_deg']:.4g}°, "
+                         f"−{d['reduction_bare']:.1f} %)")
+    lines.append("wrote " + ", ".join(files))
+    return "\n".join(lines)
+
+
+def study_summary(result, files) -> str:
+    """What a study run did and wrote (``stabilizer study``)."""
+    run = result.run
+    counts = ", ".join(f"{k} {v}" for k, v in result.counts.items())
+    return (f"{run['total']} cases ({run['reused']} resumed from checkpoints, {run['computed']} computed on "
+            f"{run['executor']} in {run['seconds']:.1f} s): {counts}\nwrote " + ", ".join(files))
+
+
+def study_failures(result, limit: int = 20) -> list[str]:
+    """The first ``limit`` cases that did not end optimal, and how many more."""
+    lines = list(result.failures[:limit])
+    if len(result.failures) > limit:
+        lines.append(f"... and {len(result.failures) - limit} more cases not optimal (see results.csv)")
+    return lines
+
+
+def seaway(run, angle=None) -> str:
+    """A :class:`~stabilizer.pipelines.assess.SeawayRun` (``stabilizer seaway``)."""
+    if run.scatter is not None:
+        return scatter_assessment(run.scatter, run.scatter_file)
+    if run.linearity is not None:
+        return linearity(run.linearity, run.sea)
+    return assessment(run.assessments, run.seas, run.sea, run.duration_h, angle)
+
+
+def json_text(obj) -> str:
+    """Strict JSON of a result (non-finite numbers become null), indented."""
+    from ..io.results import json_ready
+
+    return json.dumps(json_ready(obj), indent=2, ensure_ascii=False, allow_nan=False)

@@ -1,0 +1,536 @@
+"""A vessel row to a certified design in physical terms: the tuning pipeline.
+
+* :func:`design_vessel` — the job: tune one row (bounds from the hull and the row's bound
+  columns), express the tuned absorber in physical units and check it against detuning;
+  returns a :class:`VesselDesign`. The command line, the design report and the study call it.
+* :func:`design_robust` — one absorber for several loading conditions (rows): the absorber's
+  natural period T_a, damping coefficient b and height KG_B are shared, so each row sees
+  Q_i = T0_i/T_a, κ_i = b/(m_i ω0_i), α_i = (KG_i − KG_B)/GM_i; the worst condition is
+  minimised; returns a :class:`RobustDesign`.
+* :func:`physical_design` maps a tuned row back to seconds, kN·s/m, metres and degrees
+  (paper Section 3 scales): T_a = T0/Q, b = κ m ω0, ζ_a = κ/(2Q), KG_B = KG − α·GM,
+  stroke u = r·GM, roll R in degrees, and the reductions against the bare vessel and
+  against a reference absorber.
+* :func:`detuning` gives the certified peak with Q off by ±2 %, ±5 % and κ by ±20 %.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, get_objective, tune
+from ..vessel.data import BOUND_FIELDS
+from ..vessel.mapping import VesselMapping, vessel_excitation
+from ..waves.excitation import Excitation
+from ..waves.spectra import ScatterDiagram, Seaway
+
+__all__ = ["design_vessel", "design_robust", "VesselDesign", "RobustDesign", "tune_vessel", "tune_robust",
+           "physical_design", "detuning", "PhysicalDesign", "vessel_bounds", "reference_params", "robust_conditions",
+           "excitations_for", "DETUNING"]
+
+#: the detuning cases reported: (label, factor on Q, factor on κ)
+DETUNING = (("Q −5 %", 0.95, 1.0), ("Q −2 %", 0.98, 1.0), ("tuned", 1.0, 1.0), ("Q +2 %", 1.02, 1.0),
+            ("Q +5 %", 1.05, 1.0), ("κ −20 %", 1.0, 0.8), ("κ +20 %", 1.0, 1.2))
+
+
+def reference_params(mapping: VesselMapping, kappa: float | None = None):
+    """The vessel's own absorber: Q and κ from its data, else the model's nominal tuning rule
+    (the paper's Q = 1 for System I and the TMD, 2 for System II) and the given κ (default the
+    model's, 0.1)."""
+    k = kappa if kappa is not None else mapping.model.defaults["kappa"]
+    return mapping.params(Q=mapping.Q if mapping.Q is not None else mapping.model.nominal["Q"],
+                          kappa=mapping.kappa if mapping.kappa is not None else k)
+
+
+def hull_alpha(mapping: VesselMapping) -> tuple[float, float]:
+    """The α range of an absorber inside the hull (keel to depth, or to KM without a depth),
+    with the locked system's restoring moment kept positive, 1 + μ(1+α) > 0."""
+    lo, hi = mapping.vessel.alpha_range()
+    if mapping.mu > 0:
+        lo = max(lo, -1.0 - 0.99 / mapping.mu)
+    return lo, hi
+
+
+def vessel_bounds(mapping: VesselMapping, Q_range=None, kappa_range=None, alpha_range=None) -> Bounds:
+    """Design bounds for a vessel: the model's defaults, narrowed by the row's bound
+    columns (``Q_min`` … ``alpha_max``) and by the given ranges, with α limited to positions
+    inside the hull (:func:`hull_alpha`).
+
+    Raises
+    ------
+    ValueError
+        If the row's bounds and the given ranges leave nothing to choose from.
+    """
+    base = default_bounds(mapping.model)
+    lo, hi = hull_alpha(mapping)
+    ranges = {"Q": list(Q_range or base.Q), "kappa": list(kappa_range or base.kappa), "alpha": [lo, hi]}
+    if alpha_range is not None:
+        ranges["alpha"] = [max(lo, alpha_range[0]), min(hi, alpha_range[1])]
+    for name, value in mapping.bounds.given().items():
+        var, side = BOUND_FIELDS[name]
+        ranges[var][side] = max(ranges[var][side], value) if side == 0 else min(ranges[var][side], value)
+    for var, (a, b) in ranges.items():
+        if not a <= b:
+            raise ValueError(f"no {var} satisfies both the vessel's bound columns ({var}_min, {var}_max) and "
+                             f"the requested range: they leave [{a:g}, {b:g}]")
+    extra = {k: v for k, v in base.items() if k not in ranges}
+    return Bounds(**{k: tuple(v) for k, v in ranges.items()}, **extra)
+
+
+def excitations_for(mapping: VesselMapping, sea=None):
+    """The excitation(s) of the rms objective for a row: ``sea`` is a
+    :class:`~stabilizer.waves.spectra.Seaway`, a :class:`~stabilizer.waves.spectra.ScatterDiagram`
+    (excitation, probability pairs), an :class:`~stabilizer.waves.excitation.Excitation` (white
+    noise), or None for the row's own sea state.
+
+    Raises
+    ------
+    ValueError
+        When ``sea`` is None and the row has no sea state.
+    """
+    if sea is None:
+        sea = mapping.row.sea_state
+        if sea is None:
+            raise ValueError(f"vessel {mapping.vessel.name!r} has no sea state (Hs and Tp columns)")
+    if isinstance(sea, Excitation):
+        return [sea]
+    if isinstance(sea, ScatterDiagram):
+        return [(vessel_excitation(mapping, s), p) for s, p in zip(sea.seaways, sea.probabilities)]
+    if isinstance(sea, Seaway):
+        return [vessel_excitation(mapping, sea)]
+    raise TypeError(f"a sea state is a Seaway, a ScatterDiagram or an Excitation, not {type(sea).__name__}")
+
+
+def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+                Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
+                eta_star=None, starts=4, excitations=None) -> TuningResult:
+    """Tune one vessel row (see :func:`vessel_bounds`); ``excitations`` for the rms objective."""
+    start = reference_params(mapping)
+    limit = stroke_max_m if stroke_max_m is not None else mapping.bounds.stroke_max
+    bounds = vessel_bounds(mapping, Q_range, kappa_range, alpha_range)
+    for name in mapping.model.design:  # a fixed value is the vessel's own, whatever the bounds
+        value = getattr(start, name)
+        lo, hi = getattr(bounds, name)
+        if name not in vary and not lo <= value <= hi:
+            bounds = bounds.replace(**{name: (value, value)})
+    if excitations is not None:
+        limit = None  # the rms objective takes no stroke limit
+    return tune(mapping.model, start, objective=objective, band=band, vary=vary, bounds=bounds,
+                stroke_max=None if limit is None else limit / mapping.GM, eta_star=eta_star, starts=starts,
+                excitations=excitations)
+
+
+def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:
+    """The loading conditions of one shared absorber, relative to the first row."""
+    ref = mappings[0]
+    v0 = ref.vessel
+    out = []
+    for m in mappings:
+        v = m.vessel
+        stroke = m.bounds.stroke_max / m.GM if m.bounds.stroke_max is not None else math.inf
+        fixed = reference_params(m).as_dict()
+        out.append(Condition(
+            fixed=fixed,
+            scale={"Q": v.roll_period / v0.roll_period,  # T_a shared: Q_i = T0_i/T_a
+                   "kappa": (v0.absorber_mass * ref.omega0) / (v.absorber_mass * m.omega0),  # b shared
+                   "alpha": ref.GM / m.GM},  # KG_B shared
+            offset={"alpha": (v.KG - v0.KG) / m.GM},
+            stroke=stroke,
+        ))
+    return out
+
+
+def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+                Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4) -> TuningResult:
+    """One absorber for every loading condition: minimise the worst condition.
+
+    The design variables are those of the first row; ``result.condition_params`` holds
+    each row's parameters. Every row's bound columns (``Q_min`` … ``alpha_max``) and hull
+    hold for that row's own Q, κ and α.
+    """
+    models = {m.model for m in mappings}
+    if len(models) > 1:
+        raise ValueError(f"robust tuning needs one absorber system; the rows have "
+                         f"{sorted(m.model.system for m in mappings)}")
+    conditions = robust_conditions(mappings)
+    bounds = vessel_bounds(mappings[0], Q_range, kappa_range, alpha_range)
+    # α of the first row such that every row's absorber is inside its hull
+    lo, hi = bounds.alpha
+    for m, c in zip(mappings, conditions):
+        a, b = m.vessel.alpha_range()
+        aA, bA = c.offset.get("alpha", 0.0), c.scale.get("alpha", 1.0)
+        lo, hi = max(lo, (a - aA) / bA), min(hi, (b - aA) / bA)
+    if lo > hi:
+        raise ValueError("no absorber height fits inside the hull of every loading condition")
+    start = reference_params(mappings[0])
+    bounds = _shared_bounds(bounds.replace(alpha=(lo, hi)), mappings, conditions)
+    if "alpha" in mappings[0].model.design and "alpha" not in vary and not lo <= start.alpha <= hi:
+        raise ValueError(f"the absorber height of row {mappings[0].vessel.name!r} is outside the hull or the "
+                         "alpha bounds of another loading condition; vary alpha or move the absorber")
+    return tune(mappings[0].model, start, objective=objective, band=band, vary=vary, bounds=bounds,
+                conditions=conditions, eta_star=eta_star, starts=starts)
+
+
+def _shared_bounds(bounds: Bounds, mappings, conditions) -> Bounds:
+    """Narrow the first row's bounds by every other row's bound columns (``Q_min`` …), each
+    mapped to the shared absorber through its condition's map d_i = scale·d + offset (all
+    scale factors positive).
+
+    Raises
+    ------
+    ValueError
+        Naming the rows whose bounds leave nothing to choose from.
+    """
+    ranges = {"Q": list(bounds.Q), "kappa": list(bounds.kappa), "alpha": list(bounds.alpha)}
+    binding = {"Q": ["the first row"], "kappa": ["the first row"], "alpha": ["the first row"]}
+    for m, c in list(zip(mappings, conditions))[1:]:
+        for name, value in m.bounds.given().items():
+            var, side = BOUND_FIELDS[name]
+            shared = (value - c.offset.get(var, 0.0)) / c.scale.get(var, 1.0)
+            if (side == 0 and shared > ranges[var][0]) or (side == 1 and shared < ranges[var][1]):
+                ranges[var][side] = shared
+                binding[var].append(f"{m.vessel.name!r} ({name} = {value:g})")
+    for var, (a, b) in ranges.items():
+        if not a <= b:
+            raise ValueError(f"no shared {var} satisfies every loading condition's bounds (of "
+                             f"{', '.join(binding[var])}): they leave [{a:.4g}, {b:.4g}] in the first row's terms")
+    return bounds.replace(**{k: tuple(v) for k, v in ranges.items()})
+
+
+@dataclass(frozen=True)
+class PhysicalDesign:
+    """A tuned absorber in physical units, for one vessel row.
+
+    Attributes
+    ----------
+    T_a : float
+        Absorber natural period T0/Q [s].
+    damping : float
+        Damping coefficient b = κ m ω0 [kN·s/m].
+    zeta_a : float
+        Absorber damping ratio κ/(2Q) [-].
+    KG_B : float
+        Absorber centre of gravity above keel, KG − α·GM [m].
+    stroke : float
+        Absorber stroke amplitude r·GM at the worst frequency (the certified peak of R),
+        at the row's wave height [m]; ``stroke_per_m`` per metre of wave height (linear
+        models only, else None).
+    stroke_max : float
+        The largest stroke over the band [m].
+    roll_deg : float
+        Certified peak roll over the band at the row's wave height [deg];
+        ``roll_deg_per_m`` per metre of wave height (linear models only).
+    bare_roll_deg, reference_roll_deg : float
+        The same peak for the bare vessel and for the reference absorber [deg].
+    reduction_bare, reduction_reference : float
+        Roll reduction against them [%].
+    reference : dict
+        The reference absorber's Q, κ and where they came from.
+    u_tube : dict or None
+        For a transverse absorber in a row with a ``beam``: a U-tube tank that gives T_a with
+        the absorber mass (:func:`stabilizer.vessel.utank.size_u_tube`), the reservoir level
+        change at the worst frequency and over the band [m], and whether a reservoir would run
+        dry; or the reason no such tank exists (``error``).
+    """
+
+    name: str
+    system: str
+    wave_height: float
+    worst_eta: float
+    worst_period: float
+    T_a: float
+    damping: float
+    zeta_a: float
+    KG_B: float
+    stroke: float
+    stroke_per_m: float | None
+    stroke_max: float
+    roll_deg: float
+    roll_deg_per_m: float | None
+    bare_roll_deg: float
+    reference_roll_deg: float
+    reduction_bare: float
+    reduction_reference: float
+    reference: dict
+    u_tube: dict | None = None
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
+    """The tuned design ``params`` of vessel ``mapping`` in physical units."""
+    v, model = mapping.vessel, mapping.model
+    cert = model.certify(params, band)
+    _, r_worst = model.largest_response(params, [cert.peak_eta])
+    stroke = float(r_worst[0]) * mapping.GM
+    bare = model.certify(model.bare(params), band).peak_R
+    ref = reference_params(mapping, kappa=params.kappa)
+    ref_peak = model.certify(ref, band).peak_R
+    H = v.wave_height
+    linear = model.linear
+    return PhysicalDesign(
+        name=v.name, system=v.system, wave_height=H, worst_eta=cert.peak_eta,
+        worst_period=v.roll_period / cert.peak_eta,
+        T_a=v.roll_period / params.Q, damping=params.kappa * v.absorber_mass * mapping.omega0 / 1e3,
+        zeta_a=params.kappa / (2.0 * params.Q), KG_B=v.KG - getattr(params, "alpha", mapping.alpha) * mapping.GM,
+        stroke=stroke, stroke_per_m=stroke / H if linear else None, stroke_max=cert.stroke_r * mapping.GM,
+        roll_deg=math.degrees(cert.peak_R), roll_deg_per_m=math.degrees(cert.peak_R) / H if linear else None,
+        bare_roll_deg=math.degrees(bare), reference_roll_deg=math.degrees(ref_peak),
+        reduction_bare=100.0 * (1.0 - cert.peak_R / bare),
+        reduction_reference=100.0 * (1.0 - cert.peak_R / ref_peak),
+        reference={"Q": ref.Q, "kappa": ref.kappa,
+                   "source": "vessel data" if mapping.Q is not None else
+                   f"the paper's rule Q = {model.nominal['Q']:g} with the tuned κ"
+                   + ("" if mapping.kappa is None else " (κ from the data)")},
+        u_tube=_u_tube(mapping, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM),
+    )
+
+
+def _u_tube(mapping, T_a, stroke, stroke_max) -> dict | None:
+    """The U-tube of a transverse absorber in a row with a beam (see :class:`PhysicalDesign`)."""
+    v = mapping.vessel
+    if not mapping.model.u_tube or v.beam is None:
+        return None
+    from ..vessel.utank import size_u_tube
+
+    try:
+        tank = size_u_tube(T_a, v.absorber_mass, v.beam)
+    except ValueError as exc:
+        return {"error": str(exc)}
+    level, level_max = tank.level(stroke), tank.level(stroke_max)
+    return {**tank.to_dict(), "level": level, "level_max": level_max, "runs_dry": level_max >= tank.h_r}
+
+
+def detuning(model, params, band) -> list[dict]:
+    """Certified peak R with Q off by ±2 %, ±5 % and κ off by ±20 % (see :data:`DETUNING`)."""
+    from ..models.registry import get_model
+
+    model = get_model(model)
+    tuned = model.certify(params, band).peak_R
+    rows = []
+    for label, fq, fk in DETUNING:
+        p = params.replace(Q=params.Q * fq, kappa=params.kappa * fk)
+        cert = model.certify(p, band)
+        rows.append({"case": label, "Q": p.Q, "kappa": p.kappa, "peak_R": cert.peak_R, "peak_eta": cert.peak_eta,
+                     "change_pct": 100.0 * (cert.peak_R / tuned - 1.0)})
+    return rows
+
+
+@dataclass
+class VesselDesign:
+    """One row's certified design in physical terms (the result of :func:`design_vessel`).
+
+    Attributes
+    ----------
+    mapping : VesselMapping
+    result : TuningResult
+    physical : PhysicalDesign
+    detuning : list of dict
+        The certified peak when the absorber is detuned (:func:`detuning`); empty when not asked.
+    cert_band : (float, float)
+        The band the design was certified over ((η*, η*) for the harmonic objective).
+    """
+
+    mapping: VesselMapping
+    result: TuningResult
+    physical: PhysicalDesign
+    detuning: list = field(default_factory=list)
+    cert_band: tuple = (0.8, 1.2)
+
+    @property
+    def name(self) -> str:
+        return self.mapping.vessel.name
+
+    @property
+    def params(self):
+        return self.result.params
+
+    def to_dict(self) -> dict:
+        """``{"name", ...the tuning's fields..., "physical", "detuning", "warnings"}``."""
+        return dict(name=self.name, **self.result.to_dict(), physical=self.physical.to_dict(),
+                    detuning=self.detuning, warnings=list(self.mapping.warnings))
+
+    def to_frame(self):
+        """A one-row pandas DataFrame: the tuning's fields and the physical design."""
+        import pandas as pd
+
+        return pd.DataFrame([{**self.result.to_dict(), **{f"physical.{k}": v for k, v in self.physical.to_dict().items()
+                                                         if not isinstance(v, dict)}}])
+
+
+def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+                  Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
+                  eta_star=None, starts=4, sea=None, detune: bool = True) -> VesselDesign:
+    """A vessel row to a certified design in physical terms (see the module docstring).
+
+    Parameters
+    ----------
+    mapping : VesselMapping
+        The row, mapped onto its model (:func:`~stabilizer.vessel.mapping.map_vessel`).
+    objective, band, vary, eta_star, starts :
+        As for :func:`~stabilizer.analysis.tuning.tune`; for the harmonic objective the band is
+        the single frequency (η*, η*).
+    Q_range, kappa_range, alpha_range : (float, float), optional
+        Narrow the design bounds (the hull and the row's bound columns always apply).
+    stroke_max_m : float, optional
+        Stroke limit [m], instead of the row's ``stroke_max``.
+    sea : Seaway, ScatterDiagram or Excitation, optional
+        The sea state(s) of the rms objective (default: the row's own; see :func:`excitations_for`).
+    detune : bool
+        Also compute the detuning table.
+
+    Raises
+    ------
+    ValueError
+        If the bounds leave nothing to choose from, or the rms objective has no sea state.
+    """
+    excitations = excitations_for(mapping, sea) if get_objective(objective).spectral else None
+    result = tune_vessel(mapping, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
+                         alpha_range=alpha_range, stroke_max_m=stroke_max_m, eta_star=eta_star, starts=starts,
+                         excitations=excitations)
+    physical = physical_design(mapping, result.params, band)
+    rows = detuning(mapping.model, result.params, band) if detune else []
+    return VesselDesign(mapping=mapping, result=result, physical=physical, detuning=rows, cert_band=tuple(band))
+
+
+@dataclass
+class RobustDesign:
+    """One absorber for several rows (the result of :func:`design_robust`)."""
+
+    mappings: list
+    result: TuningResult
+    rows: list  # per row: {"name", "Q", "kappa", "alpha", "physical"}
+
+    def to_dict(self) -> dict:
+        """The tuning's fields and ``conditions``: every row's design in physical terms."""
+        return dict(**self.result.to_dict(), conditions=self.rows)
+
+
+def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+                  Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4) -> RobustDesign:
+    """One absorber for every row (loading conditions), with each row's physical design.
+
+    Parameters
+    ----------
+    mappings : list of VesselMapping
+        The rows (one absorber system).
+    objective, band, vary, eta_star, starts :
+        As for :func:`~stabilizer.analysis.tuning.tune`.
+    Q_range, kappa_range, alpha_range : (float, float), optional
+        Narrow the first row's design bounds (every row's hull and bound columns also apply).
+
+    Returns
+    -------
+    RobustDesign
+
+    Raises
+    ------
+    ValueError
+        If the rows have different systems, or no shared design fits every row's hull and bounds.
+    """
+    r = tune_robust(mappings, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
+                    alpha_range=alpha_range, eta_star=eta_star, starts=starts)
+    rows = [dict(name=m.vessel.name, Q=p.Q, kappa=p.kappa, alpha=getattr(p, "alpha", None),
+                 physical=physical_design(m, p, band).to_dict()) for m, p in zip(mappings, r.condition_params)]
+    return RobustDesign(mappings=list(mappings), result=r, rows=rows)
+
+
+@dataclass
+class ParameterTuning:
+    """A tuning from parameter values (no vessel), with its detuning table."""
+
+    result: TuningResult
+    detuning: list
+
+    def to_dict(self) -> dict:
+        return {**self.result.to_dict(), "detuning": self.detuning}
+
+    def results(self) -> list:
+        return [("", self.result)]
+
+
+def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), ranges=None,
+                    stroke_max=None, starts=4, excitation=None) -> ParameterTuning:
+    """Tune from parameter values: the model's default bounds narrowed by ``ranges`` (name →
+    (lower, upper)); design values not given start from the model's rule (see
+    :func:`~stabilizer.pipelines.inputs.tuning_start`); ``excitation`` for the rms objective.
+
+    Raises
+    ------
+    OptionError
+        For missing or invalid values and impossible settings.
+    """
+    from ..errors import OptionError
+    from .inputs import tuning_start
+
+    bounds = default_bounds(model)
+    bounds = bounds.replace(**{k: v for k, v in (ranges or {}).items() if v is not None and k in bounds.names()})
+    params = tuning_start(model, given, vary, bounds)
+    try:
+        result = tune(model, params, objective=objective, band=band, vary=vary, bounds=bounds, stroke_max=stroke_max,
+                      eta_star=band[0] if objective == "harmonic" else None, starts=starts,
+                      excitations=None if excitation is None else [excitation])
+    except ValueError as exc:
+        raise OptionError(str(exc)) from None
+    return ParameterTuning(result, detuning(model, result.params, band))
+
+
+@dataclass
+class DesignSet:
+    """Every row's design, and the robust one (the result of :func:`design_rows`)."""
+
+    objective: str
+    band: tuple
+    designs: list
+    robust: RobustDesign | None = None
+    seas: list | None = None  # each row's own sea state, when the rms objective used them
+
+    def to_dict(self) -> dict:
+        """``{"objective", "band", "vessels", "robust"}`` (the ``stabilizer tune VESSEL_FILE --json`` contract)."""
+        rows = [d.to_dict() | ({"sea_state": self.seas[i].to_dict()} if self.seas else {})
+                for i, d in enumerate(self.designs)]
+        return {"objective": self.objective, "band": list(self.band), "vessels": rows,
+                "robust": None if self.robust is None else self.robust.to_dict()}
+
+    def results(self) -> list:
+        """(name, TuningResult) of every design, the robust one last."""
+        return [(d.name, d.result) for d in self.designs] + ([("robust", self.robust.result)] if self.robust else [])
+
+
+def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), Q_range=None,
+                kappa_range=None, alpha_range=None, stroke_max_m=None, starts=4, sea=None, robust=False,
+                source="", progress=None) -> DesignSet:
+    """:func:`design_vessel` for every row, and :func:`design_robust` over them if asked.
+
+    ``sea`` as for :func:`design_vessel` (None: each row's own sea state for the rms objective).
+
+    Raises
+    ------
+    OptionError
+        Naming the row (of ``source``) whose tuning could not be set up.
+    """
+    from ..errors import OptionError
+
+    say = progress or (lambda message: None)
+    kwargs = dict(objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
+                  alpha_range=alpha_range, eta_star=band[0] if objective == "harmonic" else None, starts=starts)
+    designs = []
+    for i, m in enumerate(mappings):
+        say(f"tuning {m.vessel.name!r} ({i + 1}/{len(mappings)})")
+        try:
+            designs.append(design_vessel(m, stroke_max_m=stroke_max_m, sea=sea, **kwargs))
+        except ValueError as exc:
+            raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
+    shared = None
+    if robust:
+        say(f"robust tuning over {len(mappings)} conditions")
+        try:
+            shared = design_robust(mappings, **kwargs)
+        except ValueError as exc:
+            raise OptionError(f"{source}: --robust: {exc}") from None
+    own = [m.row.sea_state for m in mappings] if get_objective(objective).spectral and sea is None else None
+    return DesignSet(objective, tuple(band), designs, shared, own)

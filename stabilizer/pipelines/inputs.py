@@ -1,0 +1,364 @@
+"""What the user chose, checked and turned into pipeline inputs: a model and its parameters
+(from parameter values, a vessel row, or both), a band, a sea state, a criterion.
+
+The command line's options arrive here; every problem is an
+:class:`~stabilizer.errors.OptionError` naming the option, the value and what is valid.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+
+from ..analysis.tuning.objectives import get_objective
+from ..errors import OptionError
+from ..models import registry
+from ..models.parameters import ParameterError
+
+__all__ = ["parse_finite", "parse_eta_range", "parse_range", "parse_band", "parse_vary", "parse_float_list",
+           "parse_objectives", "parse_sea_state", "parse_positive_int", "model_inputs", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
+           "sea_options_given", "sea_state", "own_sea_states", "choose_vessel", "frequencies", "check_seaway", "check_tune",
+           "check_study"]
+
+
+def resolve_model(system: str | None, family: str | None = None, option: str = "--system"):
+    """The model of ``system`` (and ``family``), or an OptionError naming the option."""
+    try:
+        return registry.resolve(system, family)
+    except ValueError as exc:
+        raise OptionError(f"option {option}: {exc}") from None
+
+
+def model_inputs(system: str | None, given: dict, *, mapping=None, source: str = ""):
+    """(model, params, mapping) from parameter values and an optional vessel mapping.
+
+    Parameters
+    ----------
+    system : str or None
+        The system option; default the mapping's model.
+    given : dict
+        Parameter name → value given (None when not given).
+    mapping : VesselMapping, optional
+        The vessel row whose quantities fill what is not given.
+    source : str
+        Where the mapping came from (the vessel file), for messages.
+
+    Raises
+    ------
+    OptionError
+        For a missing or invalid value, naming the option.
+    """
+    model = resolve_model(system) if system is not None or mapping is None else mapping.model
+    if system is None and mapping is None:
+        raise OptionError(f"option --system is required ({', '.join(registry.systems())}) unless --vessel gives it")
+    spec = model.params_type.SPEC
+    given = {par.name: given.get(par.name) for par in spec}
+    if mapping is not None:
+        mapping = dataclasses.replace(mapping, model=model)
+        if given.get("kappa") is None and mapping.vessel.absorber_damping_ratio is None:
+            raise OptionError(f"option --kappa is required: {source} gives no absorber_damping_ratio for this vessel")
+    else:
+        missing = [par.cli_option for par in spec if given[par.name] is None]
+        if missing:
+            raise OptionError(f"missing option(s) {', '.join(missing)} (or give --vessel FILE)")
+    try:
+        if mapping is None:
+            params = model.params(**given)
+        else:
+            overrides = {k: v for k, v in given.items() if v is not None and k not in ("Q", "kappa")}
+            params = mapping.params(Q=given.get("Q"), kappa=given.get("kappa"), **overrides)
+    except ParameterError as exc:
+        where = "" if given.get(exc.name) is not None or mapping is None else f" (from {source})"
+        raise OptionError(f"option {model.params_type.parameter(exc.name).cli_option}{where}: {exc}") from None
+    return model, params, mapping
+
+
+def tuning_start(model, given: dict, vary, bounds):
+    """The start of a tuning from parameter values: the design values not given come from the
+    model's nominal rule and defaults, or the middle of the bounds when varied.
+
+    Raises
+    ------
+    OptionError
+        For a missing non-design value, a missing fixed design value, or an invalid value.
+    """
+    spec = model.params_type.SPEC
+    values = {par.name: given.get(par.name) for par in spec}
+    missing = [par.cli_option for par in spec if par.name not in model.design and values[par.name] is None]
+    if missing:
+        raise OptionError(f"missing option(s) {', '.join(missing)}")
+    for name in model.design:
+        if values[name] is None:
+            start = {**model.defaults, **model.nominal}.get(name)
+            if start is None and name not in vary:
+                raise OptionError(f"option --{name} is required unless --vary includes {name}")
+            values[name] = start if start is not None else 0.5 * sum(getattr(bounds, name))
+    try:
+        return model.params(**values)
+    except ParameterError as exc:
+        raise OptionError(f"option {model.params_type.parameter(exc.name).cli_option}: {exc}") from None
+
+
+def check_band(objective: str, band) -> tuple:
+    """The band for ``objective``: A:B with A < B, or one frequency for the harmonic objective."""
+    if objective != "harmonic" and band[0] == band[1]:
+        raise OptionError(f"option --band: invalid value '{band[0]:g}': the {objective} objective needs a band A:B with "
+                          "A < B")
+    if objective == "harmonic" and band[0] != band[1]:
+        raise OptionError("option --band: the harmonic objective takes one frequency, e.g. --band "
+                          f"{0.5 * (band[0] + band[1]):g}")
+    return tuple(band)
+
+
+def check_tuning(stroke_max=None, Q_range=None, kappa_range=None) -> None:
+    """A stroke limit must be > 0, the lower bounds of Q and κ too."""
+    if stroke_max is not None and not stroke_max > 0:
+        raise OptionError(f"option --stroke-max: invalid value {stroke_max:g}: the stroke limit must be > 0")
+    for option, rng in (("--Q-range", Q_range), ("--kappa-range", kappa_range)):
+        if rng is not None and not rng[0] > 0:
+            raise OptionError(f"option {option}: invalid value '{rng[0]:g}:{rng[1]:g}': the lower bound must be > 0")
+
+
+def check_criterion(criterion) -> None:
+    """An RMS roll criterion: a NORDFORSK class or degrees > 0."""
+    from ..waves.statistics import criterion_value
+
+    try:
+        criterion_value(criterion)
+    except ValueError as exc:
+        raise OptionError(f"option --criterion: {exc}") from None
+
+
+def sea_options_given(hs=None, tp=None, t1=None, tz=None, scatter=None) -> list[str]:
+    """The sea-state options given besides the spectrum."""
+    values = {"--hs": hs, "--tp": tp, "--t1": t1, "--tz": tz, "--scatter": scatter}
+    return [option for option, value in values.items() if value is not None]
+
+
+def sea_state(spectrum=None, hs=None, tp=None, t1=None, tz=None, gamma=3.3, scatter=None):
+    """A sea state from options: a :class:`~stabilizer.waves.spectra.Seaway` (Hs and one of Tp, T1,
+    Tz), a :class:`~stabilizer.waves.spectra.ScatterDiagram` (a scatter file), white noise
+    (``spectrum="white"``), or None (no spectrum).
+
+    Raises
+    ------
+    OptionError
+        For missing or invalid options; InputError for a bad scatter file.
+    """
+    from ..waves import Excitation, ScatterDiagram, Seaway
+    from ..waves.spectra import check_gamma
+
+    if spectrum is None or spectrum == "white":
+        return None if spectrum is None else Excitation(white=1.0, label="white noise, S = 1")
+    periods = {"tp": tp, "t1": t1, "tz": tz}
+    if scatter is not None:
+        if hs is not None or any(v is not None for v in periods.values()):
+            raise OptionError("option --scatter: the scatter diagram replaces --hs and --tp/--t1/--tz")
+        from ..io.scatter import read_scatter
+
+        return ScatterDiagram.from_table(spectrum, *read_scatter(scatter), gamma=gamma)
+    if hs is None:
+        raise OptionError(f"option --hs is required with --spectrum {spectrum}")
+    kind = next((k for k, v in periods.items() if v is not None), None)
+    if kind is None:
+        raise OptionError("one of the options --tp, --t1, --tz is required")
+    for option, value in (("--hs", hs), (f"--{kind}", periods[kind])):
+        if not value > 0:
+            raise OptionError(f"option {option}: invalid value {value:g}: must be > 0")
+    if spectrum == "jonswap" and check_gamma(gamma):
+        raise OptionError(f"option --gamma: invalid value {gamma:g}: {check_gamma(gamma).replace('γ ', '')}")
+    return Seaway.from_period(spectrum, hs, periods[kind], kind=kind, gamma=gamma)
+
+
+def own_sea_states(mappings, loaded, source: str) -> list:
+    """Each row's own sea state (its Hs and Tp columns); rows without one are an OptionError
+    naming them (their rows in ``loaded``, the file read)."""
+    row_of = dict(zip((v.name for v in loaded.vessels), loaded.rows))
+    missing = [f"row {row_of[m.vessel.name]} ({m.vessel.name!r})" for m in mappings if m.row.sea_state is None]
+    if missing:
+        names = ", ".join(missing[:5]) + (" …" if len(missing) > 5 else "")
+        raise OptionError(f"{source}: no sea state for {names}: give --spectrum, --hs and --tp for every row, or fill "
+                          "the rows' Hs and Tp columns (and spectrum, gamma)")
+    return [m.row.sea_state for m in mappings]
+
+
+# -- values as the user writes them (command-line text) -------------------------------------
+def _bad(text, valid):
+    return ValueError(f"invalid value {text!r}: {valid}")
+
+
+def _numbers(text, sep, valid, count=None):
+    try:
+        values = [float(v) for v in text.split(sep)]
+    except ValueError:
+        raise _bad(text, valid) from None
+    if not all(math.isfinite(v) for v in values) or (count is not None and len(values) not in count):
+        raise _bad(text, valid)
+    return values
+
+
+def parse_finite(text: str) -> float:
+    return _numbers(text, "\0", "expected a finite number")[0]
+
+
+def parse_eta_range(text: str):
+    """``START:STOP:N`` → (start, stop, n)."""
+    valid = "expected START:STOP:N with finite START, STOP ≥ 0 and a whole N from 1 to 10000000, e.g. 0.5:1.5:201"
+    parts = text.split(":")
+    start, stop = _numbers(":".join(parts[:2]), ":", valid, (2,)) if len(parts) == 3 else (None, None)
+    if start is None or not parts[2].strip().isdigit() or start < 0 or stop < 0 or not 1 <= int(parts[2]) <= 10**7:
+        raise _bad(text, valid)
+    return start, stop, int(parts[2])
+
+
+def parse_range(text: str):
+    """``A:B`` → (a, b) with a ≤ b, finite."""
+    a, b = _numbers(text, ":", "expected A:B with finite A ≤ B, e.g. 0.8:1.2", (2,))
+    if a > b:
+        raise _bad(text, "expected A:B with finite A ≤ B, e.g. 0.8:1.2")
+    return a, b
+
+
+def parse_band(text: str):
+    """``A:B`` with 0 < A < B, or a single frequency ``A`` > 0 (the harmonic objective)."""
+    valid = "expected A:B with 0 < A < B (e.g. 0.8:1.2), or one frequency A > 0 for --objective harmonic"
+    values = _numbers(text, ":", valid, (1, 2))
+    values = values * 2 if len(values) == 1 else values
+    if values[0] <= 0 or values[0] > values[1]:
+        raise _bad(text, valid)
+    return tuple(values)
+
+
+def parse_vary(text: str):
+    names = {"q": "Q", "kappa": "kappa", "κ": "kappa", "alpha": "alpha", "α": "alpha"}
+    out = []
+    for item in (t.strip() for t in text.split(",") if t.strip()):
+        if item.lower() not in names:
+            raise _bad(item, "valid are Q, kappa, alpha (comma-separated)")
+        out.append(names[item.lower()])
+    if not out:
+        raise ValueError("invalid value '': name at least one of Q, kappa, alpha")
+    return tuple(dict.fromkeys(out))
+
+
+def parse_float_list(text: str):
+    valid = "expected numbers > 0 separated by commas"
+    values = _numbers(",".join(v for v in text.split(",") if v.strip()), ",", valid) if text.strip(", ") else []
+    if not values or not all(v > 0 for v in values):
+        raise _bad(text, valid)
+    return values
+
+
+def parse_objectives(text: str):
+    valid = ("minimax", "mean", "h2", "rms")
+    out = [t.strip().lower() for t in text.split(",") if t.strip()]
+    if not out or any(t not in valid for t in out):
+        raise _bad(text, f"valid objectives are {', '.join(valid)} (comma-separated)")
+    return tuple(dict.fromkeys(out))
+
+
+def parse_sea_state(text: str):
+    """``SPECTRUM:HS:TP[:GAMMA]`` → (spectrum, hs, tp, gamma)."""
+    from ..waves.spectra import check_gamma
+
+    valid = "expected SPECTRUM:HS:TP[:GAMMA] with SPECTRUM pm, ittc or jonswap, HS > 0 m, TP > 0 s, e.g. jonswap:2:8.63"
+    parts = text.split(":")
+    spectrum = parts[0].strip().lower()
+    if len(parts) not in (3, 4) or spectrum not in ("pm", "ittc", "jonswap"):
+        raise _bad(text, valid)
+    hs, tp, *rest = _numbers(":".join(parts[1:]), ":", valid)
+    gamma = rest[0] if rest else 3.3
+    if not (hs > 0 and tp > 0):
+        raise _bad(text, valid)
+    if check_gamma(gamma) or (rest and spectrum != "jonswap"):
+        raise _bad(text, "γ is the JONSWAP peak factor, in [1, 10]")
+    return spectrum, hs, tp, gamma
+
+
+def parse_positive_int(text: str) -> int:
+    if not text.strip().isdigit() or int(text) < 1:
+        raise _bad(text, "expected a whole number ≥ 1")
+    return int(text)
+
+
+# -- combinations of options ------------------------------------------------------------------
+def choose_vessel(rows, name: str | None, source: str):
+    """The one row of a vessel file that a parameter-mode command uses (``--name``)."""
+    names = ", ".join(repr(v.name) for v in rows)
+    chosen = [v for v in rows if name is None or v.name == name]
+    if not chosen:
+        raise OptionError(f"option --name: no vessel {name!r} in {source}; valid names are {names}")
+    if len(chosen) > 1:
+        raise OptionError(f"option --name is required: {source} has {len(rows)} vessels ({names})")
+    return chosen[0]
+
+
+def frequencies(eta, model, *, positive: bool = False, min_points: int = 1):
+    """The frequencies of ``START:STOP:N`` for ``model`` (> 0 for the full equations)."""
+    import numpy as np
+
+    start, stop, n = eta
+    value = f"option --eta: invalid value '{start:g}:{stop:g}:{n}'"
+    if (positive or not model.eta_zero) and min(start, stop) <= 0.0:
+        raise OptionError(value + (": the full equations are simulated at η > 0" if positive else
+                                   f": {model.label} needs η > 0 (its harmonic balance degenerates at η = 0)"))
+    if n < min_points or (min_points > 1 and start == stop):
+        raise OptionError(f"{value}: need at least {min_points} distinct frequencies")
+    return np.linspace(start, stop, n)
+
+
+def check_seaway(*, spectrum, given, linearity, scatter, duration, criterion) -> None:
+    """The sea-state options of an assessment fit together."""
+    if linearity and scatter is not None:
+        raise OptionError("option --linearity: the linearity table is for one sea state (--tp), not a scatter diagram "
+                          "(--scatter)")
+    if given and spectrum is None:
+        raise OptionError(f"option --spectrum is required with {given[0]} (pm, ittc or jonswap)")
+    if not given and spectrum is not None:
+        raise OptionError(f"option --spectrum {spectrum}: give --hs and --tp (or --scatter) with it; without sea-state "
+                          "options each row's own sea state is used")
+    check_criterion(criterion)
+    if not duration > 0:
+        raise OptionError(f"option --duration: invalid value {duration:g}: must be > 0 hours")
+
+
+def check_tune(*, objective, band, spectrum, given, scatter, file, robust, name, system, stroke_max, Q_range,
+               kappa_range) -> tuple:
+    """The options of a tuning fit together; returns the band."""
+    band = check_band(objective, band)
+    check_tuning(stroke_max, Q_range, kappa_range)
+    rms = get_objective(objective).spectral
+    if scatter is not None and not rms:
+        raise OptionError(f"option --scatter: a scatter diagram is used by --objective rms only, not --objective "
+                          f"{objective}")
+    if rms and spectrum is None and (given or file is None):
+        raise OptionError(f"option --spectrum is required with {given[0] if given else '--objective rms'}")
+    if file is None:
+        if robust or name:
+            raise OptionError("options --robust and --name need a VESSEL_FILE")
+        if system is None:
+            raise OptionError(f"option --system is required ({', '.join(registry.systems())}) without a VESSEL_FILE")
+        if rms and spectrum != "white":
+            raise OptionError(f"option --spectrum: {spectrum} is a physical wave spectrum and needs a VESSEL_FILE for "
+                              "the scales; without one, use --spectrum white")
+    elif robust and rms:
+        raise OptionError(f"option --robust is not available with --objective {objective}")
+    elif scatter is not None and spectrum == "white":
+        raise OptionError("option --scatter: a scatter diagram needs a wave spectrum (--spectrum pm, ittc or jonswap), "
+                          "not white")
+    return band
+
+
+def check_study(settings, *, workers, scheduler, loaded, directory) -> None:
+    """A study's settings, executor and output directory fit together."""
+    settings.check()
+    if workers is not None and scheduler is not None:
+        raise OptionError("option --workers: the dask cluster's workers do the work with --scheduler; give one of the "
+                          "two")
+    if any(get_objective(o).spectral for o in settings.objectives) and not settings.sea_states \
+            and not any(v.sea_state for v in loaded.vessels):
+        raise OptionError("option --objective rms: no sea state: give --sea-state SPECTRUM:HS:TP or Hs and Tp columns "
+                          "in the file")
+    if os.path.exists(directory) and not os.path.isdir(directory):
+        raise OptionError(f"option --out: {directory} exists and is not a directory")

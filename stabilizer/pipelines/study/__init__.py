@@ -1,0 +1,167 @@
+"""Fleet studies: tune every vessel row and variant, in parallel, resumably.
+
+    from stabilizer.pipelines.study import StudySettings, run_study
+    result = run_study("fleet.xlsx", "studies/fleet", StudySettings(mass_ratios=(0.01, 0.02, 0.03)))
+    result.to_frame()      # the tidy results table (pandas)
+    result.plot()          # roll reduction against mass ratio per vessel
+
+The results table has one row per case and sea state (see
+:data:`~stabilizer.study.compute.COLUMNS`), plus one row per invalid input row when the
+file was read with ``skip_invalid``. Checkpoints live in ``DIR/cases``; ``DIR/study.json``
+records the settings and the input's hash.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .cases import OBJECTIVES, Case, StudySettings, plan_cases
+from .compute import COLUMNS, run_case
+from .runner import StudyInterrupted, make_executor, run_cases
+
+__all__ = ["run_study", "plan_study", "StudyResult", "StudySettings", "Case", "StudyInterrupted", "COLUMNS",
+           "OBJECTIVES", "run_case", "make_executor"]
+
+
+@dataclass
+class StudyResult:
+    """A finished study: the table's records in order, how the run went, and its inputs."""
+
+    records: list
+    settings: StudySettings
+    source: str
+    sha256: str
+    sheet: str | None
+    directory: str
+    run: dict = field(default_factory=dict)
+    invalid: list = field(default_factory=list)
+
+    @property
+    def counts(self) -> dict:
+        out = {}
+        for rec in self.records:
+            out[rec["status"]] = out.get(rec["status"], 0) + 1
+        return out
+
+    @property
+    def failures(self) -> list[str]:
+        """One line per case that did not end optimal (skipped and invalid rows excluded)."""
+        return [f"{r['vessel']} (row {r['row']}, μ = {r['mass_ratio']:.4g}, {r['objective']}): {r['status']}"
+                + (f": {r['message']}" if r["message"] else "")
+                for r in self.records if r["status"] not in ("optimal", "skipped", "invalid")]
+
+    def to_frame(self):
+        """The tidy results table as a pandas DataFrame (columns in :data:`COLUMNS` order)."""
+        import pandas as pd
+
+        frame = pd.DataFrame(self.records, columns=list(COLUMNS))
+        for name in ("case", "row", "iterations"):  # whole numbers, with gaps for skipped/invalid rows
+            frame[name] = frame[name].astype("Int64")
+        for name in ("pass_bare", "pass_tuned"):
+            frame[name] = frame[name].astype("boolean")
+        return frame
+
+    def plot(self, ax=None, **kwargs):
+        """Roll reduction against mass ratio per vessel; see :func:`stabilizer.plotting.plot_study`."""
+        from ...output.plotting import plot_study
+
+        return plot_study(self.to_frame(), ax=ax, **kwargs)
+
+    def to_dict(self) -> dict:
+        return {"source": self.source, "sha256": self.sha256, "sheet": self.sheet, "directory": self.directory,
+                "settings": self.settings.to_dict(), "run": self.run, "counts": self.counts,
+                "failures": self.failures, "invalid": self.invalid}
+
+
+def _sha256(path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def plan_study(path, settings: StudySettings, *, sheet=None, skip_invalid=False):
+    """(VesselFile, cases) of a study: read and validate the file, then plan every case.
+
+    Raises
+    ------
+    InputError
+        For a bad file (unless ``skip_invalid`` leaves valid rows).
+    """
+    from ... import __version__
+    from ...io import load_vessels
+
+    loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid)
+    return loaded, plan_cases(loaded.vessels, loaded.rows, settings, __version__)
+
+
+def _invalid_records(loaded) -> list[dict]:
+    out = []
+    for bad in loaded.rejected:
+        rec = dict.fromkeys(COLUMNS)
+        rec.update(row=bad.row, vessel=bad.name, status="invalid", message="; ".join(str(p) for p in bad.problems))
+        out.append(rec)
+    return out
+
+
+def run_study(path, directory, settings: StudySettings | None = None, *, sheet=None, skip_invalid=False,
+              workers: int | None = None, scheduler: str | None = None, progress=None, planned=None) -> StudyResult:
+    """Run (or resume) a study of the vessel file ``path`` into ``directory`` (the study pipeline).
+
+    Parameters
+    ----------
+    path : str or Path
+        The vessel file.
+    directory : str or Path
+        The study directory: ``study.json`` and the checkpoints ``cases/<key>.json``.
+    settings : StudySettings, optional
+        The variants (default: each row's own absorber, minimax).
+    sheet, skip_invalid :
+        As for :func:`stabilizer.io.load_vessels`.
+    workers : int, optional
+        Worker processes; 1 without a scheduler computes in this process.
+    scheduler : str, optional
+        A dask.distributed scheduler address (``tcp://HOST:PORT``) instead of a process pool.
+    progress : callable, optional
+        Called as ``progress(done, total, reused)`` as cases finish.
+    planned : (VesselFile, list of Case), optional
+        The result of :func:`plan_study`, if already computed.
+
+    Returns
+    -------
+    StudyResult
+
+    Raises
+    ------
+    InputError
+        For a bad input file.
+    StudyInterrupted
+        On Ctrl-C; the finished cases are checkpointed and a rerun resumes.
+    """
+    from ... import __version__
+    from ...io.atomic import atomic_write_text
+
+    settings = settings or StudySettings()
+    loaded, cases = planned if planned is not None else plan_study(path, settings, sheet=sheet,
+                                                                  skip_invalid=skip_invalid)
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    sha = _sha256(path)
+    manifest = {"tool": "stabilizer study", "version": __version__, "source": str(path), "sha256": sha,
+                "sheet": loaded.sheet, "settings": settings.to_dict(), "cases": len(cases),
+                "keys": [c.key for c in cases], "invalid": loaded.rejected_dicts()}
+    atomic_write_text(directory / "study.json", json.dumps(manifest, indent=1) + "\n")
+    if workers == 1 and scheduler is None:
+        executor, n, name = None, 1, "this process"
+    else:  # started only if some case is left to compute
+        executor, n, name = (lambda: make_executor(workers, scheduler)), 1, "no executor (all cases resumed)"
+    results, stats = run_cases(cases, directory, executor=executor, workers=n, executor_name=name,
+                               progress=progress)
+    records = [rec for case in cases for rec in results[case.key]]
+    records += _invalid_records(loaded)
+    return StudyResult(records=records, settings=settings, source=str(path), sha256=sha, sheet=loaded.sheet,
+                       directory=str(directory), run=stats.to_dict(), invalid=loaded.rejected_dicts())

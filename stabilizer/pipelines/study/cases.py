@@ -1,0 +1,137 @@
+"""The cases of a fleet study: every vessel row × mass ratio × objective × sea state.
+
+A case is a frozen, picklable description of one tuning job. Its ``key`` is a hash of
+everything that determines the result (the row's data in SI, the variant, the settings,
+the tool version), so a rerun recognises finished cases and never reuses a stale one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from dataclasses import dataclass
+
+from ...vessel.data import VesselRow
+
+__all__ = ["Case", "StudySettings", "plan_cases", "OBJECTIVES"]
+
+OBJECTIVES = ("minimax", "mean", "h2", "rms")
+
+
+@dataclass(frozen=True)
+class StudySettings:
+    """What every case of a study shares.
+
+    Attributes
+    ----------
+    objectives : tuple of str
+        Tuning objectives (each is a variant): minimax, mean, h2, rms.
+    mass_ratios : tuple of float, or None
+        μ variants (absorber mass = μ × displacement); None keeps each row's own absorber mass.
+    sea_states : tuple of (spectrum, Hs, Tp, γ)
+        Sea states applied to every row, besides a row's own (its Hs/Tp columns).
+    band : (float, float)
+        Frequency band of the minimax and mean objectives.
+    vary : tuple of str
+        The tuned variables.
+    criterion : str
+        RMS roll criterion for the sea-state statistics.
+    """
+
+    objectives: tuple = ("minimax",)
+    mass_ratios: tuple | None = None
+    sea_states: tuple = ()
+    band: tuple = (0.8, 1.2)
+    vary: tuple = ("Q", "kappa")
+    criterion: str = "merchant ship"
+
+    def check(self) -> "StudySettings":
+        """These settings, or :class:`~stabilizer.errors.OptionError` for settings a study cannot use."""
+        from ...errors import OptionError
+        from ...waves.statistics import criterion_value
+
+        try:
+            criterion_value(self.criterion)
+        except ValueError as exc:
+            raise OptionError(f"option --criterion: {exc}") from None
+        if self.band[0] == self.band[1]:
+            raise OptionError(f"option --band: invalid value '{self.band[0]:g}': a study needs a band A:B with A < B")
+        if self.mass_ratios and not all(m < 1.0 for m in self.mass_ratios):
+            raise OptionError(f"option --mass-ratios: invalid value {','.join(f'{m:g}' for m in self.mass_ratios)}: "
+                              "each μ must be in (0, 1)")
+        return self
+
+    def to_dict(self) -> dict:
+        return {"objectives": list(self.objectives),
+                "mass_ratios": None if self.mass_ratios is None else list(self.mass_ratios),
+                "sea_states": [list(s) for s in self.sea_states], "band": list(self.band), "vary": list(self.vary),
+                "criterion": self.criterion}
+
+
+@dataclass(frozen=True)
+class Case:
+    """One tuning job of a study.
+
+    Attributes
+    ----------
+    index : int
+        Position in the results table (the plan's order).
+    row : int
+        The vessel's row in the input file.
+    vessel : VesselRow
+        The row, with the absorber mass of the mass-ratio variant.
+    mass_ratio : float
+        μ of this case.
+    objective : str
+    sea_states : tuple of (spectrum, Hs, Tp, γ)
+        For rms, the one sea state tuned for; for the other objectives, the sea states in
+        which the tuned absorber's roll statistics are computed (one result row each).
+    band, vary, criterion :
+        As in :class:`StudySettings`.
+    key : str
+        Hash of everything that determines the result.
+    """
+
+    index: int
+    row: int
+    vessel: VesselRow
+    mass_ratio: float
+    objective: str
+    sea_states: tuple
+    band: tuple
+    vary: tuple
+    criterion: str
+    key: str = ""
+
+
+def _key(case: Case, version: str) -> str:
+    data = {"version": version, "vessel": dataclasses.asdict(case.vessel), "mass_ratio": case.mass_ratio,
+            "objective": case.objective, "sea_states": [list(x) for x in case.sea_states], "band": list(case.band),
+            "vary": list(case.vary), "criterion": case.criterion}
+    text = json.dumps(data, sort_keys=True, default=repr)
+    return hashlib.sha256(text.encode()).hexdigest()[:24]
+
+
+def plan_cases(vessels, rows, settings: StudySettings, version: str) -> list[Case]:
+    """Every case, in table order: rows, then mass ratios, then objectives (rms: one case per
+    sea state).
+
+    A row's sea states are its own (its Hs/Tp columns) first, then the study's. An rms case
+    of a row without any sea state is still planned: its result says why it was skipped.
+    """
+    cases = []
+    for vessel, row in zip(vessels, rows):
+        hull = vessel.vessel
+        ratios = settings.mass_ratios or (hull.absorber_mass / hull.displacement,)
+        own = vessel.sea_state
+        seas = tuple(tuple(x) for x in ([own.as_tuple()] if own is not None else []) + list(settings.sea_states))
+        for mu in ratios:
+            v = vessel if settings.mass_ratios is None else vessel.replace(absorber_mass=mu * hull.displacement)
+            for objective in settings.objectives:
+                groups = [seas] if objective != "rms" else ([(x,) for x in seas] or [()])
+                for group in groups:
+                    case = Case(len(cases), row, v, float(mu), objective, group, tuple(settings.band),
+                                tuple(settings.vary), settings.criterion)
+                    cases.append(dataclasses.replace(case, key=_key(case, version)))
+    return cases

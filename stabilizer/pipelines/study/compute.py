@@ -1,0 +1,116 @@
+"""Compute one study case (the study-case pipeline): tune, express in physical terms, and judge
+in the sea states.
+
+Runs in worker processes (ProcessPoolExecutor or dask); everything here is picklable and
+free of I/O. Each case gives one result record per sea state (or one without), flat and
+JSON-ready: the rows of the study's tidy table, in :data:`COLUMNS` order.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+from .cases import Case
+
+__all__ = ["run_case", "run_batch", "COLUMNS"]
+
+#: the tidy table's columns, in order (units in the names)
+COLUMNS = (
+    "case", "row", "vessel", "system", "mass_ratio", "objective", "band_low", "band_high",
+    "spectrum", "Hs_m", "Tp_s", "gamma",
+    "status", "message",
+    "Q", "kappa", "alpha", "T_a_s", "damping_kNs_per_m", "zeta_a", "KG_B_m",
+    "roll_deg", "bare_roll_deg", "reduction_pct", "reduction_reference_pct", "stroke_m", "worst_period_s",
+    "objective_value", "iterations",
+    "sigma_bare_deg", "sigma_tuned_deg", "sigma_reduction_pct", "criterion_deg", "pass_bare", "pass_tuned",
+)
+
+
+def _blank(case: Case, sea) -> dict:
+    v = case.vessel
+    rec = dict.fromkeys(COLUMNS)
+    rec.update(case=case.index, row=case.row, vessel=v.name, system=v.system, mass_ratio=case.mass_ratio,
+               objective=case.objective, band_low=case.band[0], band_high=case.band[1])
+    if sea is not None:
+        rec.update(spectrum=sea[0], Hs_m=sea[1], Tp_s=sea[2], gamma=sea[3] if sea[0] == "jonswap" else None)
+    return rec
+
+
+def run_case(case: Case) -> list[dict]:
+    """The result records of one case (never raises for a bad case: the record says why)."""
+    from ...analysis.irregular import linear_variance
+    from ...analysis.tuning import get_objective
+    from ...vessel.mapping import map_vessel, vessel_excitation
+    from ...waves.spectra import Seaway
+    from ...waves.statistics import criterion_value, roll_statistics
+    from ..design import design_vessel
+
+    seas = list(case.sea_states) or [None]
+    records = [_blank(case, sea) for sea in seas]
+
+    def all_records(**values):
+        for rec in records:
+            rec.update(values)
+        return records
+
+    objective = get_objective(case.objective)
+    if objective.spectral and not case.sea_states:
+        return all_records(status="skipped", message="the rms objective needs a sea state: give the row Hs and "
+                                                       "Tp columns or the study --sea-state")
+    try:
+        mapping = map_vessel(case.vessel)
+    except (ValueError, RuntimeError, ArithmeticError) as exc:
+        return all_records(status="failed", message=f"{type(exc).__name__}: {exc}")
+    model = mapping.model
+    if objective.linear_only and not model.linear:
+        return all_records(status="skipped", message=f"the {case.objective} objective needs a linear model; "
+                                                       f"{model.label} has none")
+    try:
+        seaways = [None if sea is None else Seaway(sea[0], sea[1], sea[2], sea[3]) for sea in seas]
+        design = design_vessel(mapping, objective=case.objective, band=case.band, vary=case.vary,
+                               sea=seaways[0] if objective.spectral else None, detune=False)
+    except (ValueError, RuntimeError, ArithmeticError) as exc:
+        return all_records(status="failed", message=f"{type(exc).__name__}: {exc}")
+    result, physical = design.result, design.physical
+    p = result.params
+    all_records(status=result.status, message=result.message if result.status != "optimal" else "",
+                Q=p.Q, kappa=p.kappa, alpha=p.alpha, T_a_s=physical.T_a, damping_kNs_per_m=physical.damping,
+                zeta_a=physical.zeta_a, KG_B_m=physical.KG_B, roll_deg=physical.roll_deg,
+                bare_roll_deg=physical.bare_roll_deg, reduction_pct=physical.reduction_bare,
+                reduction_reference_pct=physical.reduction_reference, stroke_m=physical.stroke,
+                worst_period_s=physical.worst_period, objective_value=float(result.value),
+                iterations=int(result.iterations))
+    if not model.linear:
+        for rec, sea in zip(records, seas):
+            if sea is not None:
+                rec["message"] = (rec["message"] + "; " if rec["message"] else "") + \
+                    f"no sea-state statistics: {model.label} has no linear statistics (use stabilizer seaway)"
+        return records
+    _, limit = criterion_value(case.criterion)
+    for rec, seaway in zip(records, seaways):
+        if seaway is None:
+            continue
+        try:
+            ex = vessel_excitation(mapping, seaway)
+            stats = {}
+            for label, params in (("bare", model.bare(p)), ("tuned", p)):
+                sigma = math.sqrt(linear_variance(model, params, ex))
+                stats[label] = roll_statistics(sigma, criterion_deg=limit)
+        except (ValueError, RuntimeError, ArithmeticError) as exc:
+            rec["message"] = (rec["message"] + "; " if rec["message"] else "") + f"sea-state statistics: {exc}"
+            continue
+        bare, tuned = stats["bare"].sigma_roll_deg, stats["tuned"].sigma_roll_deg
+        rec.update(sigma_bare_deg=bare, sigma_tuned_deg=tuned, sigma_reduction_pct=100.0 * (1.0 - tuned / bare),
+                   criterion_deg=limit, pass_bare=bool(stats["bare"].passed), pass_tuned=bool(stats["tuned"].passed))
+    return records
+
+
+def run_batch(cases: list[Case]) -> list[tuple[str, list[dict], float]]:
+    """(key, records, seconds) of each case of a batch, in order: the unit of parallel work."""
+    out = []
+    for case in cases:
+        start = time.perf_counter()
+        records = run_case(case)
+        out.append((case.key, records, time.perf_counter() - start))
+    return out

@@ -1,0 +1,265 @@
+"""Run a fleet study in parallel, resumably, with nothing lost.
+
+Parallelism goes through the :class:`concurrent.futures.Executor` interface: a
+:class:`~concurrent.futures.ProcessPoolExecutor` by default, or a dask.distributed
+cluster's executor when a scheduler address is given. Small cases are batched into tasks
+of at least :data:`MIN_TASK_SECONDS`, sized from the measured cost of the cases so far.
+
+Every finished case is checkpointed at once as ``DIR/cases/<key>.json``, written atomically
+(temporary file, then rename). The parent process writes all files; workers only compute.
+A study interrupted by Ctrl-C or ``kill -9`` and rerun with the same command skips the cases
+whose checkpoint exists and produces the same table as an uninterrupted run.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+from collections import deque
+from concurrent.futures import FIRST_COMPLETED, wait
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .cases import Case
+from .compute import run_batch
+
+__all__ = ["run_cases", "make_executor", "load_checkpoint", "StudyInterrupted", "MIN_TASK_SECONDS"]
+
+#: batch cases into tasks of at least this many seconds (the issue's 0.1 s, with margin)
+MIN_TASK_SECONDS = 0.15
+#: no task is planned smaller than this (the issue's 0.1 s), even near the end of a study
+FLOOR_TASK_SECONDS = 0.1
+#: tasks kept in flight per worker (enough to hide the parent's checkpoint writes)
+IN_FLIGHT_PER_WORKER = 3
+
+
+class StudyInterrupted(Exception):
+    """The study stopped early (Ctrl-C); the finished cases are checkpointed."""
+
+    def __init__(self, done: int, total: int):
+        self.done, self.total = done, total
+        super().__init__(f"interrupted after {done} of {total} cases")
+
+
+@dataclass
+class RunStats:
+    """What a run did: cases computed now, reused from checkpoints, time, workers, tasks."""
+
+    total: int = 0
+    reused: int = 0
+    computed: int = 0
+    tasks: int = 0
+    seconds: float = 0.0
+    case_seconds: float = 0.0
+    workers: int = 1
+    executor: str = ""
+    batch_sizes: list = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        sizes = self.batch_sizes or [0]
+        return {"total": self.total, "reused": self.reused, "computed": self.computed, "tasks": self.tasks,
+                "seconds": self.seconds, "case_seconds": self.case_seconds, "workers": self.workers,
+                "executor": self.executor, "batch_size_min": min(sizes), "batch_size_max": max(sizes)}
+
+
+def make_executor(workers: int | None = None, scheduler: str | None = None):
+    """(executor, number of workers, description) for a study.
+
+    ``scheduler`` (``tcp://HOST:PORT``) connects to a dask.distributed scheduler (the
+    ``cluster`` extra); otherwise a local process pool of ``workers`` processes (default:
+    the CPU count).
+
+    Raises
+    ------
+    RuntimeError
+        If dask.distributed is not installed or the scheduler cannot be reached.
+    """
+    if scheduler is not None:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise RuntimeError("--scheduler needs dask.distributed: pip install 'stabilizer[cluster]'") from None
+        try:
+            client = Client(scheduler, timeout="10s")
+        except (OSError, TimeoutError) as exc:
+            raise RuntimeError(f"cannot connect to the dask scheduler {scheduler}: {exc}") from None
+        n = max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()))
+        executor = client.get_executor()
+        executor._stabilizer_client = client  # closed with the executor (see _shutdown)
+        return executor, n, f"dask scheduler {scheduler} ({n} worker threads)"
+    from concurrent.futures import ProcessPoolExecutor
+
+    n = workers or os.cpu_count() or 1
+    return ProcessPoolExecutor(max_workers=n, initializer=_worker_setup, initargs=(os.getpid(),)), n, \
+        f"process pool ({n} workers)"
+
+
+def _worker_setup(parent: int) -> None:
+    """Workers leave Ctrl-C to the parent, which cancels the study cleanly (no worker
+    tracebacks; every finished case is already checkpointed by the parent), and end when
+    the parent dies (``kill -9``), instead of lingering as orphans."""
+    import signal
+    import threading
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:  # Linux: the kernel kills this worker when its parent dies
+        import ctypes
+
+        PR_SET_PDEATHSIG = 1
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):
+        pass
+
+    def watch():  # elsewhere (and as a second line of defence): poll the parent
+        while True:
+            time.sleep(1.0)
+            if os.getppid() != parent:
+                os._exit(1)
+
+    if os.getppid() != parent:  # the parent died before the death signal was set
+        os._exit(1)
+    threading.Thread(target=watch, name="stabilizer-parent-watch", daemon=True).start()
+
+
+def _first_guess(case: Case) -> float:
+    """A case's cost before any is measured [s]: the model's hint (spectral objectives cost about
+    three times as much)."""
+    from ...analysis.tuning import get_objective
+    from ...models.registry import resolve
+
+    hint = resolve(case.vessel.system).cost_hint
+    return hint * (3 if get_objective(case.objective).spectral else 1)
+
+
+def _shutdown(executor, cancel: bool) -> None:
+    try:
+        executor.shutdown(wait=not cancel, cancel_futures=cancel)
+    except TypeError:  # executors without cancel_futures
+        executor.shutdown(wait=not cancel)
+    client = getattr(executor, "_stabilizer_client", None)
+    if client is not None:
+        client.close()
+
+
+def checkpoint_path(directory: Path, key: str) -> Path:
+    return Path(directory) / "cases" / f"{key}.json"
+
+
+def load_checkpoint(directory: Path, case: Case) -> list[dict] | None:
+    """The records of a finished case, or None if it has no (readable, matching) checkpoint."""
+    path = checkpoint_path(directory, case.key)
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if doc.get("key") != case.key or not isinstance(doc.get("records"), list):
+        return None
+    return doc["records"]
+
+
+def _write_checkpoint(directory: Path, key: str, records: list[dict], seconds: float) -> str:
+    from ...io.atomic import atomic_write_text
+
+    text = json.dumps({"key": key, "seconds": seconds, "records": records}, allow_nan=True)
+    atomic_write_text(checkpoint_path(directory, key), text)
+    return text
+
+
+def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, executor_name: str = "",
+              progress=None) -> tuple[dict, RunStats]:
+    """Compute every case not yet checkpointed in ``directory``; returns ({key: records}, stats).
+
+    ``executor`` None runs in this process (no pool); a callable returning (executor,
+    workers, name) is called only if there is work left. ``progress(done, total, reused)``
+    is called as cases finish. On KeyboardInterrupt the pending tasks are cancelled and
+    :class:`StudyInterrupted` is raised; every finished case is already on disk.
+    """
+    directory = Path(directory)
+    (directory / "cases").mkdir(parents=True, exist_ok=True)
+    for stale in (directory / "cases").glob(".*.part-*"):  # a write cut short by kill -9: never renamed
+        stale.unlink(missing_ok=True)
+    stats = RunStats(total=len(cases), workers=workers, executor=executor_name or "this process")
+    results: dict[str, list[dict]] = {}
+    todo = deque()
+    for case in cases:
+        found = load_checkpoint(directory, case)
+        if found is not None:
+            results[case.key] = found
+        else:
+            todo.append(case)
+    stats.reused = len(results)
+    started = time.perf_counter()
+    say = progress or (lambda done, total, reused: None)
+    say(len(results), len(cases), stats.reused)
+    cost = {}  # system/objective -> measured median seconds per case
+
+    def take_batch():
+        first = todo[0]
+        group = (first.vessel.system, first.objective)
+        per_case = cost.get(group, _first_guess(first))
+        per_case = max(per_case, 1e-6)
+        size = max(1, math.ceil(MIN_TASK_SECONDS / per_case))
+        # near the end of the study, smaller tasks keep every worker busy, but never below
+        # the floor of 0.1 s of work per task (only the study's last cases can be fewer)
+        floor = max(1, math.ceil(FLOOR_TASK_SECONDS / per_case))
+        size = max(floor, min(size, math.ceil(len(todo) / (2 * workers))))
+        batch = []
+        while todo and len(batch) < size and (todo[0].vessel.system, todo[0].objective) == group:
+            batch.append(todo.popleft())
+        stats.batch_sizes.append(len(batch))
+        return batch
+
+    def finish(batch_out):
+        for key, records, seconds in batch_out:
+            # keep what the checkpoint holds (JSON round trip: exact for floats), so a resumed
+            # study's table equals an uninterrupted one's
+            records = json.loads(_write_checkpoint(directory, key, records, seconds))["records"]
+            results[key] = records
+            stats.computed += 1
+            stats.case_seconds += seconds
+        say(len(results), len(cases), stats.reused)
+
+    seen = {}  # group -> the last case times measured
+
+    def learn(batch, batch_out):
+        # the median is robust to a worker's first case, which also builds the NLPs (~0.4 s)
+        group = (batch[0].vessel.system, batch[0].objective)
+        times = (seen.get(group, []) + [t for _, _, t in batch_out])[-64:]
+        seen[group] = times
+        cost[group] = sorted(times)[len(times) // 2]
+
+    if callable(executor) and not hasattr(executor, "submit"):
+        executor, workers, executor_name = executor() if todo else (None, workers, executor_name)
+        stats.workers, stats.executor = workers, executor_name or stats.executor
+    try:
+        if executor is None:
+            while todo:
+                batch = take_batch()
+                out = run_batch(batch)
+                learn(batch, out)
+                finish(out)
+                stats.tasks += 1
+        else:
+            running = {}
+            while todo or running:
+                while todo and len(running) < IN_FLIGHT_PER_WORKER * workers:
+                    batch = take_batch()
+                    running[executor.submit(run_batch, batch)] = batch
+                    stats.tasks += 1
+                done, _ = wait(list(running), return_when=FIRST_COMPLETED)
+                for future in done:
+                    batch = running.pop(future)
+                    out = future.result()
+                    learn(batch, out)
+                    finish(out)
+    except KeyboardInterrupt:
+        if executor is not None:
+            _shutdown(executor, cancel=True)
+        stats.seconds = time.perf_counter() - started
+        raise StudyInterrupted(len(results), len(cases)) from None
+    if executor is not None:
+        _shutdown(executor, cancel=False)
+    stats.seconds = time.perf_counter() - started
+    return results, stats

@@ -1,0 +1,470 @@
+"""Vessel data in SI units: the hull with its absorber, the tuning limits, and a file's row.
+
+Everything here is SI (kg, m, s, N·m, rad) and pure: no files, units or pandas.
+
+* :class:`Vessel` — one vessel or loading condition: hull, roll data and the absorber;
+* :class:`TuningBounds` — the limits a designer puts on the tuning (``Q_min`` … ``alpha_max``,
+  ``stroke_max``);
+* :class:`VesselRow` — one row of a vessel file: a vessel with its tuning bounds, its own sea
+  state (:class:`~stabilizer.waves.spectra.Seaway`) and its tabulated roll moment
+  (:class:`~stabilizer.waves.spectra.MomentTable`).
+
+Every impossible value is reported at once as an :class:`~stabilizer.errors.InputError`
+whose problems name the field (the file's column), the value and what is valid; the I/O
+layer adds the file, row and cell.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+from ..errors import InputError, Problem
+from ..waves.spectra import SPECTRA, MomentTable, Seaway, check_gamma
+
+__all__ = ["Vessel", "TuningBounds", "VesselRow", "G", "BOUND_FIELDS", "GM_SOURCES", "PLAUSIBLE_LIMITS",
+           "PLAUSIBLE_DAMPING"]
+
+#: standard gravity [m/s²]
+G = 9.80665
+
+GM_SOURCES = ("hydrostatic", "period")
+
+#: damping ratios at or above these are data errors (a percentage without [%], usually): ζ0 ≥ 1 is a
+#: vessel that does not roll; an absorber at twice critical damping is locked
+PLAUSIBLE_DAMPING = {"roll_damping_ratio": 1.0, "absorber_damping_ratio": 2.0}
+
+#: upper limits beyond which a value is a unit mistake, not a vessel (SI units)
+PLAUSIBLE_LIMITS = {
+    "displacement": (1e10, "kg (10 million t)"),
+    "KG": (500.0, "m"), "KM": (500.0, "m"), "absorber_KG": (500.0, "m"), "depth": (500.0, "m"),
+    "wave_height": (40.0, "m wave height"), "Hs": (25.0, "m significant wave height"),
+    "roll_period": (600.0, "s roll period"), "absorber_period": (600.0, "s absorber period"),
+    "Tp": (40.0, "s peak period"), "stroke_max": (500.0, "m"), "beam": (200.0, "m beam"),
+}
+
+#: tuning-bound columns: field -> (design variable, 0 for the lower and 1 for the upper bound)
+BOUND_FIELDS = {"Q_min": ("Q", 0), "Q_max": ("Q", 1), "kappa_min": ("kappa", 0), "kappa_max": ("kappa", 1),
+                "alpha_min": ("alpha", 0), "alpha_max": ("alpha", 1)}
+
+#: the sea-state columns of a row
+SEA_FIELDS = ("spectrum", "Hs", "Tp", "gamma")
+
+
+def _numeric_fields(cls) -> list[tuple[str, bool]]:
+    """(name, required) of the numeric fields of a dataclass (annotated float)."""
+    out = []
+    for f in dataclasses.fields(cls):
+        if str(f.type).startswith("float"):
+            required = f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+            out.append((f.name, required))
+    return out
+
+
+def _numbers(obj, bad) -> None:
+    """Check every numeric field is a finite number (or absent when optional); floats after."""
+    for name, required in _numeric_fields(type(obj)):
+        value = getattr(obj, name)
+        if value is None:
+            if required:
+                bad(name, "a value is required")
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            bad(name, "must be a finite number")
+            continue
+        object.__setattr__(obj, name, float(value))  # whole numbers must not change the arithmetic
+
+
+def _collector(obj):
+    problems: list[Problem] = []
+
+    def bad(name, message):
+        problems.append(Problem(message, column=name, value=getattr(obj, name)))
+
+    return problems, bad
+
+
+def _plausible(obj, bad) -> None:
+    for name, (limit, what) in PLAUSIBLE_LIMITS.items():
+        value = getattr(obj, name, None)
+        if value is not None and isinstance(value, float) and math.isfinite(value) and value > limit:
+            bad(name, f"{value:g} {what} is not plausible for a floating body (valid: up to {limit:g}); check "
+                      "the unit in the header (mm written as m, kg as t?)")
+
+
+@dataclass(frozen=True)
+class Vessel:
+    """One vessel or loading condition with its absorber, in SI units.
+
+    Parameters mirror the template columns: masses in kg, lengths in m, inertia in kg·m²,
+    periods in s, ``wave_moment`` in N·m per metre of wave height, damping ratios as
+    fractions of critical. ``system`` names the absorber system (a registered model's
+    system: I, II, tmd).
+
+    Raises
+    ------
+    InputError
+        Listing every impossible value, each naming the field, the value and what is
+        valid. (The I/O layer adds the file, row and column.)
+    """
+
+    name: str
+    system: str
+    displacement: float
+    KG: float
+    KM: float
+    roll_inertia: float
+    roll_period: float
+    wave_moment: float
+    absorber_mass: float
+    absorber_KG: float
+    roll_damping_ratio: float
+    wave_height: float = 1.0
+    absorber_damping_ratio: float | None = None
+    absorber_period: float | None = None
+    depth: float | None = None
+    beam: float | None = None
+    gm_source: str = "hydrostatic"
+    notes: str = ""
+
+    def __post_init__(self) -> None:
+        from ..models import registry
+
+        problems, bad = _collector(self)
+        if not str(self.name).strip():
+            bad("name", "a vessel needs a non-empty name")
+        try:
+            object.__setattr__(self, "system", registry.resolve(self.system).system)
+        except ValueError:
+            valid = registry.systems()
+            bad("system", f"valid systems are {', '.join(valid[:-1])} and {valid[-1]}")
+        source = str(self.gm_source).strip().lower() or "hydrostatic"
+        if source not in GM_SOURCES:
+            bad("gm_source", "valid are 'hydrostatic' (GM = KM − KG) and 'period' (GM = I ω0²/(M g))")
+        else:
+            object.__setattr__(self, "gm_source", source)
+        if self.wave_height is None:
+            object.__setattr__(self, "wave_height", 1.0)
+        _numbers(self, bad)
+        if problems:
+            raise InputError(problems)
+
+        positive = {
+            "displacement": "the displacement must be > 0",
+            "roll_inertia": "the roll inertia must be > 0",
+            "roll_period": "the roll period must be > 0",
+            "absorber_mass": "the absorber mass must be > 0",
+            "wave_height": "the wave height must be > 0",
+            "absorber_period": "the absorber period must be > 0",
+            "depth": "the depth must be > 0",
+            "beam": "the beam must be > 0",
+        }
+        for name, message in positive.items():
+            value = getattr(self, name)
+            if value is not None and not value > 0.0:
+                bad(name, message)
+        for name in ("roll_damping_ratio", "absorber_damping_ratio"):
+            value = getattr(self, name)
+            if value is not None and value < 0.0:
+                bad(name, "a damping ratio must be ≥ 0 (fraction of critical, e.g. 0.05 or 5 %)")
+            elif value is not None and value >= PLAUSIBLE_DAMPING[name]:
+                bad(name, f"a damping ratio of {value:g} times critical is not plausible (valid: below "
+                          f"{PLAUSIBLE_DAMPING[name]:g}); a percentage needs the unit [%], e.g. "
+                          f"'{name} [%]' with 5")
+        _plausible(self, bad)
+        if self.absorber_mass >= self.displacement > 0:
+            bad("absorber_mass", f"the absorber ({self.absorber_mass / 1e3:g} t) is not lighter than the vessel "
+                                 f"({self.displacement / 1e3:g} t): the absorber mass must be below the displacement")
+        if self.wave_moment < 0.0:
+            bad("wave_moment", "the wave moment is an amplitude and must be ≥ 0")
+        if self.KG < 0.0:
+            bad("KG", "KG must be ≥ 0 (the centre of gravity cannot be below the keel)")
+        if self.absorber_KG < 0.0:
+            bad("absorber_KG", "absorber_KG must be ≥ 0: the absorber cannot sit below the keel")
+        if self.KM <= self.KG:
+            bad("KM", f"KM must exceed KG = {self.KG:g} m: KM ≤ KG means no positive metacentric height GM")
+        if self.depth is not None and self.depth > 0 and self.absorber_KG > self.depth:
+            bad("absorber_KG", f"the absorber is outside the hull: absorber_KG must not exceed the depth "
+                               f"{self.depth:g} m")
+        if problems:
+            raise InputError(problems)
+
+        # the locked system must have a positive restoring moment: 1 + μ(1+α) > 0
+        m = self.mapping_inputs()
+        if 1.0 + m["mu"] * (1.0 + m["alpha"]) <= 0.0:
+            bad("absorber_KG", "the absorber is so high and heavy that the vessel with the absorber locked "
+                               "has no positive restoring moment (1 + μ(1+α) ≤ 0)")
+            raise InputError(problems)
+
+    # -- derived quantities ----------------------------------------------------------
+    @property
+    def omega0(self) -> float:
+        """Roll natural frequency ω0 = 2π/T0 [rad/s]."""
+        return 2.0 * math.pi / self.roll_period
+
+    @property
+    def GM_hydrostatic(self) -> float:
+        """GM = KM − KG [m]."""
+        return self.KM - self.KG
+
+    @property
+    def GM_period(self) -> float:
+        """GM implied by inertia and period, I ω0² / (M g) [m]."""
+        return self.roll_inertia * self.omega0**2 / (self.displacement * G)
+
+    @property
+    def GM(self) -> float:
+        """The metacentric height used as pendulum length l [m], per ``gm_source``."""
+        return self.GM_hydrostatic if self.gm_source == "hydrostatic" else self.GM_period
+
+    def alpha_range(self) -> tuple[float, float]:
+        """The α an absorber inside the hull can have: KG_B from the keel (0) up to the
+        depth, or up to the metacentre KM when no depth is given; α = (KG − KG_B)/GM."""
+        top = self.depth if self.depth is not None else self.KM
+        return (self.KG - top) / self.GM, self.KG / self.GM
+
+    def mapping_inputs(self) -> dict[str, float]:
+        """μ, α, ε, κ0 of Section 3 and the inertia ratio j = I/(M GM²)
+        (see :mod:`stabilizer.vessel.mapping`)."""
+        return {
+            "mu": self.absorber_mass / self.displacement,
+            "alpha": (self.KG - self.absorber_KG) / self.GM,
+            "eps": self.wave_moment * self.wave_height / (self.roll_inertia * self.omega0**2),
+            "kappa0": 2.0 * self.roll_damping_ratio,
+            "inertia_ratio": self.roll_inertia / (self.displacement * self.GM**2),
+        }
+
+
+@dataclass(frozen=True)
+class TuningBounds:
+    """Limits on the tuning of one row: bounds on Q, κ and α and the stroke limit [m].
+
+    Raises
+    ------
+    InputError
+        Naming each bound that is not valid.
+    """
+
+    Q_min: float | None = None
+    Q_max: float | None = None
+    kappa_min: float | None = None
+    kappa_max: float | None = None
+    alpha_min: float | None = None
+    alpha_max: float | None = None
+    stroke_max: float | None = None
+
+    def __post_init__(self) -> None:
+        problems, bad = _collector(self)
+        _numbers(self, bad)
+        if problems:
+            raise InputError(problems)
+        if self.stroke_max is not None and not self.stroke_max > 0.0:
+            bad("stroke_max", "the stroke limit must be > 0")
+        _plausible(self, bad)
+        for low, high, what in (("Q_min", "Q_max", "Q"), ("kappa_min", "kappa_max", "κ"),
+                                ("alpha_min", "alpha_max", "α")):
+            lo, hi = getattr(self, low), getattr(self, high)
+            if what == "Q":
+                for name in (low, high):
+                    if getattr(self, name) is not None and not getattr(self, name) > 0:
+                        bad(name, "a frequency ratio bound must be > 0")
+            if what == "κ":
+                for name in (low, high):
+                    if getattr(self, name) is not None and getattr(self, name) < 0:
+                        bad(name, "a damping bound must be ≥ 0")
+            if lo is not None and hi is not None and not lo < hi:
+                bad(high, f"{high} must exceed {low} = {lo:g}")
+        if problems:
+            raise InputError(problems)
+
+    def hull_problems(self, vessel: Vessel) -> list[Problem]:
+        """The α bounds that put the absorber outside ``vessel``'s hull."""
+        problems, bad = _collector(self)
+        if self.alpha_min is not None or self.alpha_max is not None:
+            a, b = vessel.alpha_range()
+            if self.alpha_max is not None and self.alpha_max > b:
+                bad("alpha_max", f"α = {self.alpha_max:g} puts the absorber below the keel (outside the hull): "
+                                 f"α ≤ KG/GM = {b:.4g} here")
+            if self.alpha_min is not None and self.alpha_min < a:
+                top = "the depth" if vessel.depth is not None else "KM (no depth given)"
+                bad("alpha_min", f"α = {self.alpha_min:g} puts the absorber above {top} (outside the hull): "
+                                 f"α ≥ {a:.4g} here")
+        return problems
+
+    def given(self) -> dict:
+        """The bound columns that are set, field → value (stroke_max excluded)."""
+        return {name: getattr(self, name) for name in BOUND_FIELDS if getattr(self, name) is not None}
+
+
+def _sea_state(values: dict) -> tuple[Seaway | None, list[Problem]]:
+    """The row's sea state from its spectrum, Hs, Tp and gamma columns, or the problems."""
+    problems: list[Problem] = []
+
+    def bad(name, message):
+        problems.append(Problem(message, column=name, value=values.get(name)))
+
+    spectrum = values.get("spectrum")
+    spectrum = None if spectrum is None else str(spectrum).strip().lower() or None
+    numbers = {}
+    for name in ("Hs", "Tp", "gamma"):
+        value = values.get(name)
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            bad(name, "must be a finite number")
+        else:
+            numbers[name] = float(value)
+    if problems:
+        return None, problems
+    given = [n for n in ("Hs", "Tp") if n in numbers]
+    if spectrum is not None and spectrum not in SPECTRA:
+        bad("spectrum", "valid spectra are pm, ittc and jonswap")
+    for name in given:
+        if not numbers[name] > 0:
+            bad(name, f"{name} must be > 0")
+    for name in given:
+        limit, what = PLAUSIBLE_LIMITS[name]
+        if numbers[name] > limit:
+            bad(name, f"{numbers[name]:g} {what} is not plausible for a floating body (valid: up to {limit:g}); "
+                      "check the unit in the header (mm written as m, kg as t?)")
+    if len(given) == 1:
+        other = "Tp" if given == ["Hs"] else "Hs"
+        bad(given[0], f"a sea state needs both Hs and Tp: {other} is missing")
+    if not given and spectrum is not None:
+        bad("spectrum", "a spectrum needs a sea state: give Hs and Tp too")
+    gamma = numbers.get("gamma")
+    if gamma is not None:
+        problem = check_gamma(gamma)
+        if problem is not None:
+            bad("gamma", problem)
+        elif (spectrum or "jonswap") != "jonswap":
+            bad("gamma", f"γ is the JONSWAP peak factor; the {spectrum} spectrum has none")
+    if problems or len(given) < 2:
+        return None, problems
+    return Seaway(spectrum or "jonswap", numbers["Hs"], numbers["Tp"], 3.3 if gamma is None else gamma), []
+
+
+@dataclass(frozen=True)
+class VesselRow:
+    """One row of a vessel file: the vessel, its tuning bounds, its sea state and its roll moment.
+
+    The vessel's and the bounds' fields read through the row (``row.KG``, ``row.Q_min``).
+
+    Attributes
+    ----------
+    vessel : Vessel
+    bounds : TuningBounds
+    sea_state : Seaway or None
+        The row's own sea state (its spectrum, Hs, Tp, gamma columns).
+    moment_table : MomentTable or None
+        The tabulated roll moment M(ω) its ``moment_table`` column names; None: scaled from
+        ``wave_moment`` by wave slope.
+
+    Raises
+    ------
+    InputError
+        When the bounds put the absorber outside the hull.
+    """
+
+    vessel: Vessel
+    bounds: TuningBounds = field(default_factory=TuningBounds)
+    sea_state: Seaway | None = None
+    moment_table: MomentTable | None = None
+
+    def __post_init__(self) -> None:
+        problems = self.bounds.hull_problems(self.vessel)
+        if problems:
+            raise InputError(problems)
+
+    def __getattr__(self, name):
+        """The vessel's fields and properties (``row.KG``, ``row.GM``), then the bounds' (``row.Q_min``)."""
+        if name.startswith("__") or name in ("vessel", "bounds", "sea_state", "moment_table"):
+            raise AttributeError(name)
+        for part in (self.vessel, self.bounds):
+            try:
+                return getattr(part, name)
+            except AttributeError:
+                pass
+        raise AttributeError(f"{type(self).__name__!r} has no attribute {name!r}")
+
+    @property
+    def moment_source(self) -> str:
+        """Where the irregular-sea roll moment M(ω) comes from, in words."""
+        if self.moment_table is None:
+            return "scaled from wave_moment by wave slope, M(ω) = 2·wave_moment·(ω/ω0)² per metre of wave amplitude"
+        return self.moment_table.source
+
+    @classmethod
+    def from_fields(cls, **values) -> "VesselRow":
+        """A row from the flat template fields (the file's columns, SI values).
+
+        ``moment_table`` is the reference text of the column, ``moment_curve`` the (ω, M) table
+        it names as read by the I/O layer.
+
+        Raises
+        ------
+        InputError
+            With every problem of the row, each naming its field.
+        """
+        names = {f.name for f in dataclasses.fields(Vessel)}
+        bound_names = {f.name for f in dataclasses.fields(TuningBounds)}
+        known = names | bound_names | set(SEA_FIELDS) | {"moment_table", "moment_curve"}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise TypeError(f"unknown vessel fields: {', '.join(unknown)}")
+        problems: list[Problem] = []
+        vessel = bounds = None
+        try:
+            vessel = Vessel(**{k: v for k, v in values.items() if k in names})
+        except InputError as exc:
+            problems.extend(exc.problems)
+        try:
+            bounds = TuningBounds(**{k: v for k, v in values.items() if k in bound_names})
+        except InputError as exc:
+            problems.extend(exc.problems)
+        sea, sea_problems = _sea_state(values)
+        problems.extend(sea_problems)
+        table = None
+        reference = str(values.get("moment_table") or "").strip()
+        curve = values.get("moment_curve")
+        if curve is not None:
+            try:
+                table = MomentTable(*curve, reference=reference)
+            except (TypeError, ValueError) as exc:
+                message = str(exc) if isinstance(exc, ValueError) else ("moment_curve must be two sequences of "
+                                                                        "numbers: (ω [rad/s], M [N·m/m])")
+                problems.append(Problem(message, column="moment_table", value=reference))
+        elif reference:
+            problems.append(Problem("the table this refers to was not read (read vessel files with "
+                                    "stabilizer.io.read_vessels, or pass moment_curve)", column="moment_table",
+                                    value=reference))
+        if vessel is not None and bounds is not None and not problems:
+            problems.extend(bounds.hull_problems(vessel))
+        if problems:
+            raise InputError(problems)
+        return cls(vessel, bounds, sea, table)
+
+    def fields(self) -> dict:
+        """The row as flat template fields (SI values; ``moment_table`` its reference text)."""
+        out = dataclasses.asdict(self.vessel)
+        out.update(dataclasses.asdict(self.bounds))
+        s = self.sea_state
+        out.update(spectrum=None if s is None else s.spectrum, Hs=None if s is None else s.hs,
+                   Tp=None if s is None else s.tp, gamma=None if s is None or s.spectrum != "jonswap" else s.gamma)
+        out["moment_table"] = "" if self.moment_table is None else self.moment_table.reference
+        return out
+
+    def replace(self, **changes) -> "VesselRow":
+        """A copy with flat template fields changed (``absorber_mass=…``, ``Q_min=…``, ``Hs=…``,
+        ``moment_curve=(ω, M)``), validated again.
+
+        Raises
+        ------
+        InputError
+            For an invalid value, naming its field.
+        """
+        fields = self.fields()
+        if self.moment_table is not None and "moment_table" not in changes:
+            fields["moment_curve"] = self.moment_table.curve
+        return VesselRow.from_fields(**{**fields, **changes})

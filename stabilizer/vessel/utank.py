@@ -1,0 +1,99 @@
+"""A U-tube anti-roll tank that realises a tuned System I absorber (Lloyd, *Seakeeping*, 1989).
+
+Two wing reservoirs of width w_r (athwartships) with liquid height h_r, their centres a
+distance w apart, joined by a duct of height h_d; the tank is x_t long (fore and aft). For a
+reservoir level change z, continuity gives the duct velocity ż·w_r/h_d; with the duct length
+taken as w (Lloyd's idealisation) the liquid's kinetic and potential energies per unit tank
+length are
+
+    T = ½ρ ż² (2 w_r h_r + w w_r²/h_d),   U = ρ g w_r z²,
+
+so the tank's natural frequency is (``tests/validation/test_utank.py`` re-derives it)
+
+    ω_t² = g / (h_r + w·w_r/(2 h_d)).
+
+Moving the volume x_t w_r z from one reservoir to the other shifts the liquid's centre of mass
+athwartships by u = ρ x_t w_r z w / m: the absorber stroke u of the paper's System I is a level
+change z = u m / (ρ x_t w_r w), which must stay below h_r (a reservoir would run dry) — the
+"cannot move more water than it holds" limit in geometric form.
+
+:func:`size_u_tube` proposes a geometry for a tuned absorber period T_a and liquid mass m in a
+hull of beam B, from proportions stated in :data:`PROPORTIONS`: the reservoirs' outer walls at
+0.95·B/2, w_r = h_r = 0.15·B; then h_d follows from the period and x_t from the mass. It is a
+first sizing for the period and the stroke, not a model of the tank's own dynamics (the
+Section 3 analogy treats the liquid as a point mass; see docs/theory.md §5). The liquid mass
+counts the duct between the reservoirs' inner walls, w − w_r; the frequency uses Lloyd's duct
+length w.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .data import G
+
+__all__ = ["UTube", "lloyd_frequency", "size_u_tube", "PROPORTIONS", "SEAWATER"]
+
+#: density of sea water [kg/m³]
+SEAWATER = 1025.0
+
+#: the sizing rule's proportions of the beam B
+PROPORTIONS = {"outer": 0.95, "reservoir_width": 0.15, "reservoir_height": 0.15}
+
+
+def lloyd_frequency(w: float, w_r: float, h_r: float, h_d: float, g: float = G) -> float:
+    """ω_t = sqrt(g / (h_r + w·w_r/(2 h_d))) [rad/s] of a U-tube tank (lengths in m)."""
+    return math.sqrt(g / (h_r + w * w_r / (2.0 * h_d)))
+
+
+@dataclass(frozen=True)
+class UTube:
+    """A U-tube geometry [m, kg] and what it gives: period [s], liquid mass, level change."""
+
+    w: float
+    w_r: float
+    h_r: float
+    h_d: float
+    x_t: float
+    density: float
+    mass: float
+    period: float
+    level_per_stroke: float  # reservoir level change z per metre of absorber stroke u [m/m]
+
+    def level(self, stroke: float) -> float:
+        """Reservoir level change z [m] for an absorber stroke u [m]."""
+        return stroke * self.level_per_stroke
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def size_u_tube(period: float, mass: float, beam: float, *, density: float = SEAWATER,
+                proportions: dict | None = None) -> UTube:
+    """A U-tube tank of natural period ``period`` [s] holding ``mass`` [kg] in a hull of ``beam`` [m].
+
+    Raises
+    ------
+    ValueError
+        When no duct gives the period with these reservoirs (the period is too short for
+        reservoirs that tall), naming the values.
+    """
+    p = {**PROPORTIONS, **(proportions or {})}
+    for name, value in (("period", period), ("mass", mass), ("beam", beam), ("density", density)):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"U-tube sizing: {name} must be a positive number, not {value!r}")
+    w_r = p["reservoir_width"] * beam
+    h_r = p["reservoir_height"] * beam
+    w = p["outer"] * beam - w_r
+    length = G * period**2 / (4.0 * math.pi**2)  # g/ω², the tank's equivalent pendulum length
+    if length <= h_r:
+        raise ValueError(f"U-tube sizing: a period of {period:.4g} s needs g/ω² = {length:.3g} m above the "
+                         f"reservoir liquid height h_r = {h_r:.3g} m; no duct gives so short a period (a free-surface "
+                         "tank would)")
+    h_d = w * w_r / (2.0 * (length - h_r))
+    area = 2.0 * w_r * h_r + (w - w_r) * h_d  # liquid cross-section: two reservoirs and the duct between
+    x_t = mass / (density * area)
+    return UTube(w=w, w_r=w_r, h_r=h_r, h_d=h_d, x_t=x_t, density=density, mass=mass,
+                 period=2.0 * math.pi / lloyd_frequency(w, w_r, h_r, h_d),
+                 level_per_stroke=mass / (density * x_t * w_r * w))
