@@ -42,7 +42,10 @@ def linear_variance(model, params, excitation: Excitation, *, moment: int = 0):
                          "the Monte Carlo of the full equations")
     if excitation.white is not None and moment == 0:
         return excitation.white * float(model.h2(params))
-    f = lambda e: float(e**moment * _amplitude2(model, params, np.array([e]))[0] * excitation(np.array([e]))[0])  # noqa
+    H = model.transfer(params.replace(eps=1.0))
+
+    def f(e):
+        return e**moment * abs(H(e)[0]) ** 2 * float(excitation(np.array([e]))[0])
     breaks = sorted({0.0, *[b for b in _breakpoints(model, params, excitation) if b > 0]})
     total = 0.0
     for a, b in zip(breaks[:-1], breaks[1:]):

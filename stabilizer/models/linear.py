@@ -31,6 +31,25 @@ from .base import Branches, Model, NLPResponse, routh_hurwitz_quartic
 __all__ = ["LinearModel", "quartic_h2"]
 
 
+def _const(x, v) -> bool:
+    """Whether ``x`` is the Python number ``v`` (a constant entry; arrays and symbols are not)."""
+    return isinstance(x, (int, float)) and x == v
+
+
+def _mul(a, b):
+    if _const(a, 0.0) or _const(b, 0.0):
+        return 0.0
+    return b if _const(a, 1.0) else a if _const(b, 1.0) else a * b
+
+
+def _add(a, b):
+    return b if _const(a, 0.0) else a if _const(b, 0.0) else a + b
+
+
+def _sub(a, b):
+    return a if _const(b, 0.0) else -b if _const(a, 0.0) else a - b
+
+
 def quartic_h2(a, n):
     """∫₀^∞ |H(iη)|² dη of H(s) = (n2 s² + n1 s + n0) / (a0 s⁴ + a1 s³ + a2 s² + a3 s + a4).
 
@@ -72,27 +91,66 @@ class LinearModel(Model):
         return (m11 * f1 - m01 * f2) / det, (m00 * f2 - m10 * f1) / det
 
     # -- steady state --------------------------------------------------------------------
+    def transfer(self, params):
+        """The steady-state phasors as a function ``H(eta) -> (Φ, W)`` with the matrices evaluated
+        once: for a scalar η it uses Python complex arithmetic (fast inside quadratures), for an
+        array numpy, skipping the terms whose coefficients vanish. See :meth:`phasors`."""
+        *square, vector = self.matrices(params)
+        M, C, K = (tuple(tuple(float(v) for v in row) for row in X) for X in square)
+        b = tuple(float(v) for v in vector)
+        eps = float(params.eps)
+
+        def entry(i, j, e, e2, scalar):
+            m, c, k = M[i][j], C[i][j], K[i][j]
+            re = (k - e2 if m == 1.0 else k - e2 * m) if m else k
+            if not c:
+                return re
+            if scalar:
+                return complex(re, c * e)
+            out = np.empty(e.shape, dtype=complex)
+            out.real, out.imag = re, c * e
+            return out
+
+        def combine(x, a, y, c):  # a·x − c·y, skipping zero and unit coefficients
+            ax = (x if a == 1.0 else x * a) if a else None
+            if not c:
+                return ax if ax is not None else 0.0
+            cy = y if c == 1.0 else y * c
+            return ax - cy if ax is not None else -cy
+
+        def H(eta):
+            scalar = np.ndim(eta) == 0
+            e = float(eta) if scalar else np.asarray(eta, dtype=float)
+            e2 = e * e
+            z00, z01, z10, z11 = (entry(i, j, e, e2, scalar) for i, j in ((0, 0), (0, 1), (1, 0), (1, 1)))
+            det = z00 * z11 - z01 * z10
+            n_phi, n_w = combine(z11, b[0], z01, b[1]), combine(z00, b[1], z10, b[0])
+            if scalar:
+                if det == 0:
+                    return (complex(np.inf), complex(np.inf)) if eps > 0 else (0j, 0j)
+                return eps * n_phi / det + 0j, eps * n_w / det + 0j
+            with np.errstate(divide="ignore", invalid="ignore"):
+                scale = eps / det
+                phi, w = n_phi * scale, n_w * scale
+            if eps > 0:
+                unbounded = det == 0
+                if unbounded.any():
+                    phi, w = np.where(unbounded, np.inf, phi), np.where(unbounded, np.inf, w)
+            phi, w = np.asarray(phi, dtype=complex), np.asarray(w, dtype=complex)
+            if phi.shape != e.shape or w.shape != e.shape:
+                phi, w = (np.broadcast_to(x, e.shape).copy() for x in (phi, w))
+            return phi, w
+
+        return H
+
     def phasors(self, params, eta):
         """Steady-state phasors (Φ, W) at ``eta`` (shape ``(N,)``): φ = Re(Φ e^{iητ}).
 
-        Solves (K − η²M + iηC)(Φ, W) = ε b. An undamped resonance of the coupled system
-        (determinant exactly zero) gives an unbounded response (inf), also where 0/0 would
-        give NaN (e.g. μ = 0 and η = Q = 1 without damping).
+        Solves (K − η²M + iηC)(Φ, W) = ε b by Cramer's rule. An undamped resonance of the
+        coupled system (determinant exactly zero) gives an unbounded response (inf), also where
+        0/0 would give NaN (e.g. μ = 0 and η = Q = 1 without damping).
         """
-        eta = np.asarray(eta, dtype=float)
-        M, C, K, b = self.matrices(params)
-        e2 = eta * eta
-
-        def z(i, j):
-            return K[i][j] - e2 * M[i][j] + 1j * eta * C[i][j]
-
-        z00, z01, z10, z11 = z(0, 0), z(0, 1), z(1, 0), z(1, 1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            det = z00 * z11 - z01 * z10
-            phi = params.eps * (z11 * b[0] - z01 * b[1]) / det
-            w = params.eps * (z00 * b[1] - z10 * b[0]) / det
-        unbounded = (det == 0) & (params.eps > 0)
-        return np.where(unbounded, np.inf, phi), np.where(unbounded, np.inf, w)
+        return self.transfer(params)(np.asarray(eta, dtype=float))
 
     def characteristic(self, params):
         """(a0, a1, a2, a3, a4) of det(M s² + C s + K) (plain arithmetic)."""
@@ -117,12 +175,20 @@ class LinearModel(Model):
         return bool(routh_hurwitz_quartic(a1 / a0, a2 / a0, a3 / a0, a4 / a0))
 
     def harmonic_balance(self, params, eta) -> Branches:
-        """R(η) = |Φ| and r(η) = |W| (System I: eqs. 8 and 7), vectorised over ``eta``."""
+        """R(η) = |Φ| and r(η) = |W| (System I: eqs. 8 and 7), vectorised over ``eta``.
+
+        Computed from :meth:`response_squared` (real arithmetic); an undamped resonance of the
+        coupled system gives an unbounded amplitude (inf).
+        """
         eta = np.atleast_1d(np.asarray(eta, dtype=float))
-        phi, w = self.phasors(params, eta)
-        R = np.abs(phi)[:, None]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            A2, r2 = self.response_squared(params, eta)
+            R, r = params.eps * np.sqrt(A2), params.eps * np.sqrt(r2)
+        if params.eps > 0 and not (np.isfinite(R).all() and np.isfinite(r).all()):
+            R, r = np.where(np.isfinite(A2), R, np.inf), np.where(np.isfinite(A2), r, np.inf)
+        R, r = np.broadcast_to(R, eta.shape)[:, None], np.broadcast_to(r, eta.shape)[:, None]
         stable = np.full(R.shape, self.stable(params))
-        return Branches(R=R, r=np.abs(w)[:, None], w0=np.zeros_like(R), stable=stable)
+        return Branches(R=R, r=r, w0=np.zeros_like(R), stable=stable)
 
     def state_space(self, params):
         """(A, B, C) of x' = A x + B u, y = C x with x = (φ, w, φ', w'), u = ε cos ητ and
@@ -135,24 +201,26 @@ class LinearModel(Model):
 
     # -- symbolic forms (floats, arrays or CasADi expressions) ---------------------------
     def response_squared(self, params, eta):
-        """((R/ε)², (r/ε)²) at ``eta`` in real arithmetic (the optimiser's model).
+        """((R/ε)², (r/ε)²) at ``eta`` in real arithmetic (the optimiser's model, and the fast
+        numeric route of :meth:`harmonic_balance`).
 
         The same quantities as :meth:`phasors`, with +, −, ×, ÷ only, so that floats, numpy
-        arrays and CasADi expressions all work.
+        arrays and CasADi expressions all work; terms with a constant zero coefficient are left
+        out (smaller expressions, fewer array operations).
         """
         M, C, K, b = self.matrices(params)
         e2 = eta * eta
 
         def z(i, j):
-            return K[i][j] - e2 * M[i][j], eta * C[i][j]
+            return _sub(K[i][j], _mul(e2, M[i][j])), _mul(eta, C[i][j])
 
         (ar, ai), (br, bi), (cr, ci), (dr, di) = z(0, 0), z(0, 1), z(1, 0), z(1, 1)
-        det_r = ar * dr - ai * di - (br * cr - bi * ci)
-        det_i = ar * di + ai * dr - (br * ci + bi * cr)
-        phi_r, phi_i = dr * b[0] - br * b[1], di * b[0] - bi * b[1]
-        w_r, w_i = ar * b[1] - cr * b[0], ai * b[1] - ci * b[0]
-        D = det_r * det_r + det_i * det_i
-        return (phi_r * phi_r + phi_i * phi_i) / D, (w_r * w_r + w_i * w_i) / D
+        det_r = _sub(_sub(_mul(ar, dr), _mul(ai, di)), _sub(_mul(br, cr), _mul(bi, ci)))
+        det_i = _sub(_add(_mul(ar, di), _mul(ai, dr)), _add(_mul(br, ci), _mul(bi, cr)))
+        phi_r, phi_i = _sub(_mul(dr, b[0]), _mul(br, b[1])), _sub(_mul(di, b[0]), _mul(bi, b[1]))
+        w_r, w_i = _sub(_mul(ar, b[1]), _mul(cr, b[0])), _sub(_mul(ai, b[1]), _mul(ci, b[0]))
+        D = _add(_mul(det_r, det_r), _mul(det_i, det_i))
+        return _add(_mul(phi_r, phi_r), _mul(phi_i, phi_i)) / D, _add(_mul(w_r, w_r), _mul(w_i, w_i)) / D
 
     def numerator(self, params):
         """(n2, n1, n0) of the roll numerator (M₁₁s² + C₁₁s + K₁₁)b₀ − (M₀₁s² + C₀₁s + K₀₁)b₁."""

@@ -1,6 +1,6 @@
 """Unit tests of the wave spectra, excitation spectra and linear roll statistics.
 
-Closed forms (../shared/REFERENCES.md): for S = A ω⁻⁵ exp(−B ω⁻⁴) the moments are
+Closed forms (Pierson & Moskowitz 1964; ITTC 1978; docs/references.md): for S = A ω⁻⁵ exp(−B ω⁻⁴) the moments are
 m_n = (A/4) B^((n−4)/4) Γ(1 − n/4); Pierson–Moskowitz has A = (5/16) Hs² ωp⁴,
 B = 1.25 ωp⁴ (so m0 = Hs²/16, T1 = 0.7718 Tp, Tz = 0.7104 Tp); ITTC has A = 173 Hs² T1⁻⁴,
 B = 691 T1⁻⁴.

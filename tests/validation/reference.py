@@ -1,6 +1,6 @@
 """Published closed forms for the classical tuned mass damper (undamped primary).
 
-Notation of the classical results (see ../shared/REFERENCES.md): mass ratio μ = m2/m1,
+Notation of the classical results (docs/references.md): mass ratio μ = m2/m1,
 tuning f = ω2/ω1, absorber damping ratio ζ = c2/(2 m2 ω2), response x1/x_st. Use
 :func:`stabilizer.models.tmd.from_den_hartog` to turn them into the paper's (Q, κ, μ, α).
 """

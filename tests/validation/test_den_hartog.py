@@ -1,7 +1,7 @@
 """The ``tmd`` limit against Den Hartog's fixed-point theory.
 
 Source: Den Hartog, *Mechanical Vibrations* (1956), §3.3; Ormondroyd & Den Hartog
-(1928); Brock (1946). Closed forms in ../shared/REFERENCES.md. Undamped primary.
+(1928); Brock (1946). Closed forms in docs/references.md. Undamped primary.
 For a mass ratio μ and tuning f the response curves for all absorber damping ζ
 pass through two fixed points, at the roots g² of
 

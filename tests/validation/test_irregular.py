@@ -1,7 +1,7 @@
 """Irregular seas: Monte Carlo against the spectral (linear) answer, and the H2 optimum.
 
 Sources: the linear spectral variance σ² = ∫|H|²S dη (any text on random vibration, e.g.
-Crandall & Mark 1963); Crandall & Mark / Warburton's H2 optimum (../shared/REFERENCES.md);
+Crandall & Mark 1963); Crandall & Mark / Warburton's H2 optimum (docs/references.md);
 Parseval's identity for the random-phase realisations.
 """
 

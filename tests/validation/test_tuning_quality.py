@@ -4,7 +4,7 @@ Sources: Nishihara & Asami (2002), J. Vib. Acoust. 124:576 (exact H∞ optimum, 
 primary); Crandall & Mark (1963) and Warburton (1982) (H2 optimum for white noise);
 Den Hartog, *Mechanical Vibrations* (fixed points); Asami, Nishihara & Baz (2002)
 (damped primary: the optimum beats Den Hartog's setting by about 7 % at μ = 0.05,
-ζ1 = 0.05). Closed forms in ../shared/REFERENCES.md and tests.validation.reference.
+ζ1 = 0.05). Closed forms in tests.validation.reference (docs/references.md).
 """
 
 import math

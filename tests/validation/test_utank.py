@@ -1,7 +1,7 @@
 """The U-tube tank sizing (stabilizer.vessel.utank) against Lloyd's relation, re-derived.
 
 Source: Lloyd, *Seakeeping* (1989), and Holden, Perez & Fossen (2011), as quoted in
-../shared/REFERENCES.md: ω_t² = g / (h_r + w·w_r/(2·h_d)).
+Lloyd (1989), docs/references.md: ω_t² = g / (h_r + w·w_r/(2·h_d)).
 """
 
 import dataclasses
