@@ -5,15 +5,19 @@ The problem (issue 4): System I, 3-variable minimax of R over the band 0.8–1.2
 μ = 0.01, κ0 = 0.05.
 
   ours       stabilizer.analysis.tuning.tune: IPOPT from 4 starts, local reduction / exchange,
-             certification (exact peak by polynomial roots, plus a second route);
+             certification (the band peak bracketed and proven: Hamiltonian test, Boyd–Balakrishnan);
   baseline   scipy.optimize.differential_evolution on the grid objective
              max_j R(η_j) over the same 400 points, vectorised over η, tol=1e-8,
              polish on (the issue's fair baseline).
 
-Both answers are certified by the same exact-peak routine; the comparison is of the
-certified objectives. Goals: ours ≥ 5× faster at an equal or better certified
+Both answers are certified by the same routine (the proven bracket's lower bound, closed to
+1e-9); the comparison is of the certified objectives. Goals: ours ≥ 5× faster at an equal or better certified
 objective, and ≤ 0.3 s median.
-Run:  python benchmarks/bench_tuning.py [repeats]
+Cold start (issue 13): one `stabilizer tune` process (the same 3-variable problem from the
+command line) against one `stabilizer curve` process on the same parameters (400 band
+points), medians of alternating runs; goal: tune within 0.35 s of curve. The warm solve (the
+first figure) must stay at or under the 28 ms it took when the issue was filed.
+Run:  python benchmarks/bench_tuning.py [repeats] [cold-repeats]
 """
 
 from __future__ import annotations
@@ -27,7 +31,6 @@ import numpy as np
 from stabilizer.models.parameters import Params
 from stabilizer.models import SYSTEM_I
 from stabilizer.analysis.tuning import Bounds, tune
-from stabilizer.models.certificate import exact_linear_peaks
 
 BASE = Params(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.05, kappa=0.1, Q=1.0)
 BAND = (0.8, 1.2)
@@ -42,7 +45,7 @@ def grid_objective(z):
 
 
 def certified(z) -> float:
-    return exact_linear_peaks(SYSTEM_I, BASE.replace(Q=z[0], kappa=z[1], alpha=z[2]), BAND)[0]
+    return SYSTEM_I.certify(BASE.replace(Q=z[0], kappa=z[1], alpha=z[2]), BAND).peak_R
 
 
 def ours():
@@ -58,7 +61,27 @@ def baseline(seed):
     return res, res.x
 
 
-def main(repeats: int = 5) -> dict:
+CLI = ["--system", "I", "--eps", "0.02", "--mu", "0.01", "--alpha", "1", "--kappa0", "0.05", "--kappa", "0.1",
+       "--Q", "1", "--json"]
+
+
+def cold_start(repeats: int = 5) -> tuple[float, float]:
+    """Median wall times (s) of fresh `stabilizer curve` and `stabilizer tune` processes."""
+    import subprocess
+
+    def run(*args):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "stabilizer.cli", *args], stdout=subprocess.DEVNULL, check=True)
+        return time.perf_counter() - t0
+
+    curve, tuned = [], []
+    for _ in range(repeats):
+        curve.append(run("curve", *CLI, "--eta", "0.8:1.2:400"))
+        tuned.append(run("tune", *CLI))
+    return statistics.median(curve), statistics.median(tuned)
+
+
+def main(repeats: int = 5, cold_repeats: int = 5) -> dict:
     ours()  # build the NLPs once (cached for every later solve), import scipy & casadi
     t_ours, t_base = [], []
     for i in range(repeats):
@@ -83,16 +106,28 @@ def main(repeats: int = 5) -> dict:
     print("designs (Q, κ, α)")
     print(f"  ours      {z_ours.round(6).tolist()}   grid peak {grid_objective(z_ours):.9f}")
     print(f"  baseline  {z_base.round(6).tolist()}   grid peak {grid_objective(z_base):.9f}")
-    print("certified peak R over the continuous band (same exact routine for both)")
+    print("certified peak R over the continuous band (the same proven bracket for both)")
     print(f"  ours      {c_ours:.9f}")
     print(f"  baseline  {c_base:.9f}   ({100 * (c_base / c_ours - 1):+.4f} % against ours)")
+    if cold_repeats:
+        t_curve, t_tune = cold_start(cold_repeats)
+        print(f"cold start, one process each, median of {cold_repeats}")
+        print(f"  stabilizer curve          {1e3 * t_curve:8.1f} ms")
+        print(f"  stabilizer tune           {1e3 * t_tune:8.1f} ms   (tune − curve {1e3 * (t_tune - t_curve):.0f} ms)")
     print("ratios (same run)")
     print(f"  baseline / ours time        {m_base / m_ours:6.1f}×   goal ≥ 5×: {'met' if m_base >= 5 * m_ours else 'MISSED'}")
     print(f"  ours median                 {1e3 * m_ours:6.1f} ms  goal ≤ 300 ms: {'met' if m_ours <= 0.3 else 'MISSED'}")
     print(f"  certified objective         {'equal or better' if c_ours <= c_base * (1 + 1e-9) else 'WORSE'}")
-    return {"ours": m_ours, "baseline": m_base, "certified_ours": c_ours, "certified_baseline": c_base,
+    print(f"  warm solve                  {1e3 * m_ours:6.1f} ms  goal ≤ 28 ms (issue 13): "
+          f"{'met' if m_ours <= 0.028 else 'MISSED'}")
+    figures = {}
+    if cold_repeats:
+        figures = {"cold_curve": t_curve, "cold_tune": t_tune}
+        print(f"  cold tune − cold curve      {1e3 * (t_tune - t_curve):6.0f} ms  goal ≤ 350 ms: "
+              f"{'met' if t_tune - t_curve <= 0.35 else 'MISSED'}")
+    return {**figures, "ours": m_ours, "baseline": m_base, "certified_ours": c_ours, "certified_baseline": c_base,
             "status": result.status}
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 5)
+    main(*(int(a) for a in sys.argv[1:3]))

@@ -24,7 +24,8 @@ FIELDS = {
     "roll_damping_ratio": ("dimensionless", True, "roll damping, fraction of critical ζ0; κ0 = 2ζ0"),
     "absorber_damping_ratio": ("dimensionless", False, "absorber damping, fraction of critical ζ_a; κ = 2ζ_a Q"),
     "absorber_period": ("time", False, "absorber natural period T_a; Q = T0/T_a"),
-    "depth": ("length", False, "moulded depth, keel to deck: the highest an absorber can sit (default KM)"),
+    "depth": ("length", False, "moulded depth, keel to deck: the highest an absorber can sit (default: the higher of KM and "
+                                  "absorber_KG)"),
     "stroke_max": ("length", False, "largest absorber stroke amplitude the absorber allows (tuning limit)"),
     "beam": ("length", False, "moulded beam B: with it, System I designs get a U-tube tank geometry (Lloyd)"),
     "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),

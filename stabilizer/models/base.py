@@ -224,9 +224,10 @@ class Model(ABC):
         return self.harmonic_balance(params, np.atleast_1d(np.asarray(eta, dtype=float))).largest()
 
     @abstractmethod
-    def certify(self, params, band):
+    def certify(self, params, band, *, check: bool = True):
         """The certified maxima of R and r over the band
-        (:class:`~stabilizer.models.certificate.Certificate`)."""
+        (:class:`~stabilizer.models.certificate.Certificate`); ``check`` false: the quick form used
+        inside the tuner's refinement loop (no second route)."""
 
     # -- tuning ------------------------------------------------------------------------
     @abstractmethod

@@ -1,29 +1,59 @@
-"""The true maximum of a response over a continuous frequency band.
+"""The true maximum of a response over a continuous frequency band, bracketed and proven.
 
-Two independent routes:
+A certificate gives, for the roll R and the stroke r, a **lower bound** — the largest value the
+tool evaluated (band ends, dense sampling refined by Brent, the critical points of the
+polynomial route, the test points of the proof) — and an **upper bound** proven by a route that
+does not sample. The peak is *certified* when the bracket is closed to :data:`TOLERANCE`
+relative.
 
-* **exact** (linear models): with u = η², the amplitudes are rational in u. From the
-  model's matrices (:meth:`~stabilizer.models.linear.LinearModel.linear_polynomials`),
+Linear models: the Hamiltonian test (Boyd & Balakrishnan 1990; Bruinsma & Steinbuch 1990),
+restricted to the band. With x' = Ax + Bu, y = Cx the frequency response G(iη) = C(iηI − A)⁻¹B
+(SISO, D = 0) has |G(iη)| = γ exactly where iη is an eigenvalue of
 
-      (R/ε)² = N(u)/M(u),   (r/ε)² = F(u)/M(u),
+    H_γ = [[A, BBᵀ/γ²], [−CᵀC, −Aᵀ]].
 
-  with N, F the squared moduli of the numerators of Cramer's rule and M that of the
-  determinant of K − uM + i√u C (System I: eqs. 7–8). The interior maxima are among the
-  real roots of N'M − NM' (degree ≤ 5 in u); with the band ends they give the maximum exactly
-  (up to rounding).
-* **refined** (any model): dense sampling, then bounded Brent maximisation around every
-  local maximum of the samples. For a model with several solutions the function maximised
-  is the largest one (what the tuner bounds), and its stroke r.
+So when H_γ has no eigenvalue iη with η in the band, and |G| < γ at a band point, |G| < γ on
+the whole band (continuity). The iteration starts at γ = L(1 + δ) with L the best evaluated
+value; where H_γ shows crossings it evaluates the midpoints of the crossing intervals and
+maximises around each crossing (Brent), raises L and tries again (quadratic convergence). An
+eigenvalue is flagged as on the axis when |Re λ| ≤ 10⁻⁶ max(1, |λ|) — generous, because near a
+tangency (two crossings about to merge at the peak) the computed real part of a genuine crossing
+is of order √(machine ε), not ε — and a flagged one whose neighbourhood holds no value above γ
+(maximised directly) is no crossing; so the decision never rests on the sign of a rounding-sized
+real part. H_γ is formed with its off-diagonal blocks balanced (BBᵀ/γ and CᵀC/γ, a similar
+matrix), which keeps the eigenvalues accurate when the response is large (a stroke of 10⁵).
+
+System II: the largest real root x(η) = R² of eq. (19), P(x; η) = c3x³ + c2x² + c1x − ε². For
+a level X, if for every η in the band P(X) > 0, P'(X) ≥ 0 and 3c3X + c2 ≥ 0, then P(X + s) has
+only non-negative coefficients in s (c3 ≥ 0) and, by Descartes' rule of signs, no positive root:
+no root of eq. (19) reaches X anywhere in the band. Multiplied by |d2|⁴ these three are
+polynomials in u = η²; their positivity on the band is proven by their Bernstein coefficients,
+with subdivision. The stroke r of System II is sampled and refined (a lower bound, not proven).
+
+The polynomial route of earlier versions (the real roots of N'M − NM') is kept to propose
+candidate peaks (:func:`exact_linear_peaks`); it loses roots where N and M share a factor (μ = 0)
+or at near-double roots, so it is never trusted alone.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.polynomial import polynomial as P
 
-__all__ = ["Certificate", "certify", "certify_linear", "certify_refined", "exact_linear_peaks", "refined_peaks"]
+__all__ = ["Certificate", "certify", "certify_linear", "certify_refined", "exact_linear_peaks", "refined_peaks",
+           "hamiltonian_bracket", "positive_on", "TOLERANCE", "DELTA"]
+
+#: the relative width at which a bracket counts as closed
+TOLERANCE = 1e-9
+#: the proof's level above the best evaluated value: γ = L(1 + DELTA)
+DELTA = 5e-10
+#: |Re λ| ≤ AXIS·max(1, |λ|): an eigenvalue of H_γ flagged as on the imaginary axis (generous:
+#: near a tangency the computed real part of a genuine crossing is ~√(machine ε); every flagged
+#: one is confirmed or dismissed by maximising g around it)
+AXIS = 1e-6
 
 
 @dataclass(frozen=True)
@@ -33,17 +63,21 @@ class Certificate:
     Attributes
     ----------
     peak_R, peak_eta : float
-        max R over [η1, η2] and where it is.
+        The largest R evaluated over [η1, η2] (the bracket's lower bound) and where it is.
     stroke_r, stroke_eta : float
-        max r (absorber amplitude, units of l) over the band and where it is.
-    local_maxima : tuple of float
-        η of every interior local maximum of R (used to place refinement points).
-    stroke_maxima : tuple of float
-        η of every interior local maximum of r.
+        The same for the absorber amplitude r (units of l).
+    local_maxima, stroke_maxima : tuple of float
+        η of every interior local maximum found of R and of r (they place refinement points).
     method : str
-        "exact" (polynomial route) or "refined" (sampling + Brent).
+        "hamiltonian" (linear models), "descartes" (System II) or "refined" (sampling only).
     check_R : float or None
-        The other route's max R, for linear models (independent confirmation).
+        The largest R of dense sampling refined by Brent (the second route).
+    upper_R, upper_r : float
+        Proven upper bounds of R and r over the band (inf where none is proven).
+    certified : bool
+        Whether the R bracket (and, where proven, the r bracket) is closed to :data:`TOLERANCE`.
+    guarantee : str
+        What the certificate proves, in words.
     """
 
     peak_R: float
@@ -52,12 +86,27 @@ class Certificate:
     stroke_eta: float
     local_maxima: tuple = field(default=())
     stroke_maxima: tuple = field(default=())
-    method: str = "exact"
+    method: str = "hamiltonian"
     check_R: float | None = None
+    upper_R: float = math.inf
+    upper_r: float = math.inf
+    certified: bool = False
+    guarantee: str = ""
+
+    def bracket(self) -> dict:
+        """``{"R": [lower, upper], "r": [lower, upper], "certified", "method", "guarantee"}`` (JSON)."""
+        return {"R": [self.peak_R, self.upper_R], "r": [self.stroke_r, self.upper_r], "certified": self.certified,
+                "method": self.method, "guarantee": self.guarantee}
 
 
+def _closed(lower, upper) -> bool:
+    return math.isfinite(upper) and upper <= lower * (1.0 + TOLERANCE) + 1e-300 or lower == upper
+
+
+# -- candidates -------------------------------------------------------------------------------
 def _critical_points(num, den, u1, u2):
-    """Real roots in (u1, u2) of d/du (num/den) = 0, i.e. of num' den − num den'."""
+    """Real roots in (u1, u2) of d/du (num/den) = 0, i.e. of d = num' den − num den', each polished
+    by up to three Newton steps on d (kept only where they reduce |d|)."""
     poly = P.polysub(P.polymul(P.polyder(num), den), P.polymul(num, P.polyder(den)))
     poly = np.trim_zeros(poly, "b")
     if poly.size <= 1:
@@ -65,35 +114,87 @@ def _critical_points(num, den, u1, u2):
     roots = P.polyroots(poly)
     scale = max(1.0, u2)
     real = roots[np.abs(roots.imag) <= 1e-8 * scale].real
-    return np.sort(real[(real > u1) & (real < u2)])
+    slope = P.polyder(poly)
+    u = real.copy()
+    for _ in range(3):
+        d, dd = P.polyval(u, poly), P.polyval(u, slope)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            v = u - d / dd
+        better = np.isfinite(v) & (np.abs(P.polyval(v, poly)) < np.abs(d))
+        u = np.where(better, v, u)
+    out = u
+    return np.sort(out[(out > u1) & (out < u2)])
+
+
+def _maximise(f, lo, hi, xtol=1e-13):
+    """(η, f) of the bounded Brent maximum of f on [lo, hi], never below f at the midpoint."""
+    from scipy.optimize import minimize_scalar
+
+    # Brent's tolerance is sqrt(machine ε)·|x| + xatol/3: searched in the offset t = x − mid, it
+    # resolves the maximum to ~1e-8 of the half-width, not of η (a sharp peak needs that)
+    mid = 0.5 * (lo + hi)
+    res = minimize_scalar(lambda t: -f(mid + t), bounds=(lo - mid, hi - mid), method="bounded",
+                          options={"xatol": xtol * max(1.0, abs(mid))})
+    best = (mid + float(res.x), -float(res.fun))
+    value = f(mid)
+    return (mid, value) if value > best[1] else best
+
+
+def _parabolic_polish(g, x0, f0, lo, hi, *, max_iter=12):
+    """(x, g(x)) near the local maximum of g next to x0 (g(x0) = f0), by successive parabolic
+    interpolation on three points x0 ± h (h from 10⁻⁶x0 down to the last step), walking uphill
+    where the maximum lies outside. Returns a point no lower than x0; stops when a step no
+    longer raises g."""
+    h = 1e-6 * max(x0, 1e-3)
+    for _ in range(max_iter):
+        a, b = max(lo, x0 - h), min(hi, x0 + h)
+        if not a < x0 < b:
+            break
+        fa, fb = g(a), g(b)
+        if fa > f0 or fb > f0:  # the maximum is beyond a or b: walk there, with a longer step
+            x0, f0 = (a, fa) if fa > fb else (b, fb)
+            h *= 2.0
+            continue
+        da, db = f0 - fa, f0 - fb
+        denom = (x0 - a) * db + (b - x0) * da
+        if denom <= 0.0:
+            break
+        x = x0 - 0.5 * ((x0 - a) ** 2 * db - (b - x0) ** 2 * da) / denom
+        x = min(max(x, a), b)
+        fx = g(x)
+        if not fx > f0:
+            break
+        step = abs(x - x0)
+        x0, f0 = x, fx
+        if step <= 1e-15 * x0:
+            break
+        h = max(step, 1e-12 * x0)
+    return f0, x0
 
 
 def exact_linear_peaks(model, params, band):
-    """Band maxima of R and r for a linear model by the algebraic route.
+    """Band maxima of R and r for a linear model by the polynomial route (candidates only).
 
-    Every critical point in the band is a real root of N'M − NM' (or of the stroke's
-    analogue); that finds all local maxima, however narrow. Near a sharp resonance the
-    expanded polynomials cancel heavily (M ≈ 1e-5 from O(1) coefficients), so each
-    critical point is then polished by a bounded Brent step on the phasor form, which is
-    accurate to rounding.
+    The critical points are the real roots of N'M − NM' (or of the stroke's analogue), polished by
+    Newton's method on that polynomial and evaluated on the phasor form. This route can lose roots (see the
+    module docstring): :func:`certify_linear` proves the peak independently.
 
     Returns
     -------
     (peak_R, peak_eta, R_maxima, peak_r, r_eta, r_maxima)
         ``R_maxima`` and ``r_maxima`` are the η of interior local maxima.
     """
-    from scipy.optimize import minimize_scalar
-
     eta1, eta2 = float(band[0]), float(band[1])
     u1, u2 = eta1**2, eta2**2
     N, M, F2 = model.linear_polynomials(params)
+    H = model.transfer(params)
 
-    def amplitudes(eta):
-        phi, w = model.phasors(params, np.atleast_1d(eta))
-        return np.abs(phi), np.abs(w)
+    def amplitude(index):
+        return lambda e: abs(H(float(e))[index])
 
     out = []
     for index, num in enumerate((N, F2)):
+        f = amplitude(index)
         maxima, values = [], []
         for u in _critical_points(num, M, u1, u2):
             h = 1e-6 * max(u, 1e-6)
@@ -101,16 +202,10 @@ def exact_linear_peaks(model, params, band):
             if not (mid >= lo and mid >= hi):
                 continue  # a minimum or an inflection
             e = float(np.sqrt(u))
-            res = minimize_scalar(lambda x: -amplitudes(x)[index][0], bounds=(max(eta1, e * (1 - 1e-4)),
-                                  min(eta2, e * (1 + 1e-4))), method="bounded", options={"xatol": 1e-13})
-            best_e, best_v = (float(res.x), -float(res.fun))
-            if amplitudes(e)[index][0] > best_v:
-                best_e, best_v = e, float(amplitudes(e)[index][0])
-            maxima.append(best_e)
-            values.append(best_v)
-        ends = amplitudes(np.array([eta1, eta2]))[index]
+            maxima.append(e)
+            values.append(f(e))
         cand_eta = [eta1, eta2] + maxima
-        cand_val = list(ends) + values
+        cand_val = [f(eta1), f(eta2)] + values
         best = int(np.argmax(cand_val))
         out += [float(cand_val[best]), float(cand_eta[best]), tuple(maxima)]
     return tuple(out)
@@ -125,8 +220,6 @@ def refined_peaks(model, params, band, n: int = 2001, xtol: float = 1e-12):
     -------
     (peak_R, peak_eta, R_maxima, peak_r, r_eta, r_maxima)
     """
-    from scipy.optimize import minimize_scalar
-
     eta1, eta2 = float(band[0]), float(band[1])
     grid = np.linspace(eta1, eta2, n)
 
@@ -143,41 +236,224 @@ def refined_peaks(model, params, band, n: int = 2001, xtol: float = 1e-12):
         ends = [k for k, nb in ((0, 1), (n - 1, n - 2)) if values[k] >= values[nb]]
         for i in candidates + ends:
             lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, n - 1)]
-            res = minimize_scalar(lambda e: -curves(e)[index][0], bounds=(lo, hi), method="bounded",
-                                  options={"xatol": xtol})
-            value = -float(res.fun)
-            interior = lo < float(res.x) < hi or i in candidates
-            if interior and eta1 < float(res.x) < eta2:
-                maxima.append(float(res.x))
+            x, value = _maximise(lambda e: float(curves(e)[index][0]), lo, hi, xtol)
+            interior = lo < x < hi or i in candidates
+            if interior and eta1 < x < eta2:
+                maxima.append(x)
             if value > best:
-                best, best_eta = value, float(res.x)
+                best, best_eta = value, x
         out += [best, float(best_eta), tuple(maxima)]
     return tuple(out)
 
 
-def _single_frequency(model, params, eta) -> Certificate:
-    R, r = model.largest_response(params, [eta])
-    return Certificate(float(R[0]), float(eta), float(r[0]), float(eta), (), (), "exact", None)
+# -- the Hamiltonian proof (linear models) ---------------------------------------------------
+def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60):
+    """Bracket of max over the band of g(η) = |C(iηI − A)⁻¹B| (see the module docstring).
+
+    Parameters
+    ----------
+    A, B, C : ndarray
+        A state-space realisation: (n × n), (n × 1), (1 × n).
+    band : (float, float)
+    g : callable
+        g(η) for a float η: the accurate pointwise value of |G(iη)|.
+    candidates : iterable of float
+        Frequencies to evaluate first (known or suspected maxima).
+
+    Returns
+    -------
+    (lower, η of lower, upper, list of the η evaluated near maxima)
+        ``upper`` is inf when the iteration did not close the bracket.
+    """
+    eta1, eta2 = float(band[0]), float(band[1])
+    points = sorted({eta1, eta2, *(float(e) for e in candidates if eta1 <= e <= eta2)})
+    values = [g(e) for e in points]
+    k = int(np.argmax(values))
+    lower, at = values[k], points[k]
+    if not math.isfinite(lower):
+        return lower, at, lower, [at]
+    if lower == 0.0:
+        return 0.0, at, 0.0, []
+
+    def polish(lower, at):
+        """The local maximum next to the best point so far, so that the lower bound is the maximum
+        itself and not merely within DELTA of it (the best candidate may be the root of an
+        ill-conditioned polynomial, or the midpoint of a crossing interval)."""
+        if eta1 < at < eta2:
+            return _parabolic_polish(g, at, lower, eta1, eta2)
+        return lower, at
+
+    lower, at = polish(lower, at)
+    polished = at
+    BBt, CtC = B @ B.T, C.T @ C
+    found = []
+    for _ in range(max_iter):
+        gamma = lower * (1.0 + DELTA)
+        # [[A, BBᵀ/γ], [−CᵀC/γ, −Aᵀ]] is similar to H_γ (diag(I, γI)), its off-diagonal blocks balanced
+        lam = np.linalg.eigvals(np.block([[A, BBt / gamma], [-CtC / gamma, -A.T]]))
+        axis = np.abs(lam.real) <= AXIS * np.maximum(1.0, np.abs(lam))
+        flagged = {float(w): abs(float(x)) for w, x in zip(lam[axis].imag, lam[axis].real) if eta1 < w < eta2}
+        crossings = sorted(flagged)
+        if not crossings:
+            if at != polished:  # the last iteration moved the best point: polish it, and prove again
+                lower, at = polish(lower, at)
+                polished = at
+                continue
+            return lower, at, gamma, found
+        previous = lower
+        edges = [eta1, *crossings, eta2]
+        tests = [(a, b, 0.5 * (a + b)) for a, b in zip(edges[:-1], edges[1:])]
+        for a, b, mid in tests:  # the midpoints of the intervals between crossings (Boyd–Balakrishnan)
+            value = g(mid)
+            if value > lower:
+                lower, at = value, mid
+            if b - a < 1e-3 * max(1.0, b):  # a narrow one: maximise over it
+                x, value = _maximise(g, a, b)
+                found.append(x)
+                if value > lower:
+                    lower, at = value, x
+        for w in crossings:  # and directly around each flagged crossing
+            h = max(1e-6 * w, 10 * flagged[w], 1e-9)
+            x, value = _maximise(g, max(eta1, w - h), min(eta2, w + h))
+            found.append(x)
+            if value > lower:
+                lower, at = value, x
+        if lower <= previous * (1.0 + DELTA / 4):
+            # H_γ flagged crossings, but nothing near them exceeds γ (maximised directly): a
+            # genuine crossing would have g = γ there, so there is none and g < γ on the band
+            if at != polished:
+                lower, at = polish(lower, at)
+            return lower, at, gamma, found
+    return lower, at, math.inf, found
 
 
-def certify_linear(model, params, band) -> Certificate:
-    """Certified band maxima of a linear model: the exact route, confirmed by the refined one.
+def _linear_bracket(model, params, band, candidates, index):
+    """(lower, η, upper, maxima found) of R (index 0) or r (index 1) of a linear model."""
+    A, B, C = model.state_space(params)
+    H = model.transfer(params.replace(eps=1.0))
+    eps = float(params.eps)
 
-    A band (η*, η*) of zero width is the single frequency η*.
+    def g(e):
+        return abs(H(float(e))[index])
+
+    lower, at, upper, found = hamiltonian_bracket(A, B, C[index:index + 1], band, g, candidates)
+    return eps * lower, at, eps * upper, found
+
+
+def certify_linear(model, params, band, *, check: bool = True) -> Certificate:
+    """Certified band maxima of a linear model (the Hamiltonian proof; see the module docstring).
+
+    Candidates come from the polynomial route and, with ``check``, from dense sampling refined by
+    Brent (the second route, also reported as ``check_R``). A band (η*, η*) of zero width is the
+    single frequency η*.
     """
     if band[0] == band[1]:
         return _single_frequency(model, params, band[0])
-    R, eta, maxima, r, r_eta, r_maxima = exact_linear_peaks(model, params, band)
-    check = refined_peaks(model, params, band)[0]
-    return Certificate(R, eta, r, r_eta, maxima, r_maxima, "exact", check)
+    R0, eta0, maxima, r0, r_eta0, r_maxima = exact_linear_peaks(model, params, band)
+    cand_R, cand_r = [eta0, *maxima], [r_eta0, *r_maxima]
+    check_R = None
+    if check:
+        sR, seta, smax, sr, sreta, srmax = refined_peaks(model, params, band)
+        cand_R += [seta, *smax]
+        cand_r += [sreta, *srmax]
+        maxima, r_maxima, check_R = tuple(_merge(maxima, smax)), tuple(_merge(r_maxima, srmax)), sR
+    R, eta, upper_R, found_R = _linear_bracket(model, params, band, cand_R, 0)
+    r, r_eta, upper_r, found_r = _linear_bracket(model, params, band, cand_r, 1)
+    maxima = tuple(_merge(maxima, [e for e in found_R + [eta] if band[0] < e < band[1]]))
+    r_maxima = tuple(_merge(r_maxima, [e for e in found_r + [r_eta] if band[0] < e < band[1]]))
+    closed = _closed(R, upper_R) and _closed(r, upper_r)
+    return Certificate(R, eta, r, r_eta, maxima, r_maxima, "hamiltonian", check_R, upper_R, upper_r, closed,
+                       "R and r over the whole band lie in [lower, upper]: the upper bounds are proven by the "
+                       "imaginary-axis eigenvalues of the Hamiltonian at that level (Boyd–Balakrishnan)")
+
+
+def _merge(a, b, tol=1e-7):
+    out = []
+    for v in sorted(float(x) for x in (*a, *b)):
+        if not out or abs(v - out[-1]) > tol * max(1.0, abs(v)):
+            out.append(v)
+    return out
+
+
+def _single_frequency(model, params, eta) -> Certificate:
+    R, r = model.largest_response(params, [eta])
+    return Certificate(float(R[0]), float(eta), float(r[0]), float(eta), (), (), "exact", None, float(R[0]),
+                       float(r[0]), True, "the response at the one frequency, evaluated directly")
 
 
 def certify_refined(model, params, band) -> Certificate:
-    """Certified band maxima by the refined route (sampling + Brent), for any model."""
+    """Band maxima by dense sampling and Brent refinement only (any model): lower bounds, no proof."""
     if band[0] == band[1]:
         return _single_frequency(model, params, band[0])
     R, eta, maxima, r, r_eta, r_maxima = refined_peaks(model, params, band)
-    return Certificate(R, eta, r, r_eta, maxima, r_maxima, "refined", None)
+    return Certificate(R, eta, r, r_eta, maxima, r_maxima, "refined", R, math.inf, math.inf, False,
+                       "sampled and refined values (lower bounds); no upper bound is proven")
+
+
+# -- positivity on an interval: Bernstein coefficients (System II's proof) -----------------------
+def _shift_scale(coeffs, lo, hi):
+    """Power coefficients in t of p(lo + (hi − lo)t) from those in u (low → high)."""
+    out = np.zeros(1)
+    for c in coeffs[::-1]:  # Horner in polynomials of t
+        out = P.polyadd(P.polymul(out, [lo, hi - lo]), [c])
+    return out
+
+
+def _bernstein(coeffs_t):
+    """Bernstein coefficients on [0, 1] of a polynomial with power coefficients in t."""
+    n = len(coeffs_t) - 1
+    return np.array([sum(math.comb(i, k) / math.comb(n, k) * coeffs_t[k] for k in range(i + 1)) for i in range(n + 1)])
+
+
+def _de_casteljau(b):
+    """Bernstein coefficients of the halves [0, ½] and [½, 1]."""
+    left, right, work = [b[0]], [b[-1]], np.array(b, dtype=float)
+    for _ in range(len(b) - 1):
+        work = 0.5 * (work[:-1] + work[1:])
+        left.append(work[0])
+        right.append(work[-1])
+    return np.array(left), np.array(right[::-1])
+
+
+def positive_on(coeffs, lo, hi, *, strict=True, max_depth=48) -> bool:
+    """True when the polynomial (power coefficients in u, low → high) is > 0 (``strict``) or ≥ 0 on
+    [lo, hi], proven by its Bernstein coefficients (all positive ⇒ positive), subdividing where
+    they are not; False when not proven (or a value is not positive)."""
+    coeffs = np.trim_zeros(np.asarray(coeffs, dtype=float), "b")
+    if coeffs.size == 0:
+        return not strict
+    scale = float(np.max(np.abs(coeffs))) * max(1.0, abs(lo), abs(hi)) ** (coeffs.size - 1)
+    margin = 64 * np.finfo(float).eps * scale * coeffs.size  # rounding of the coefficients' arithmetic
+    stack = [(_bernstein(_shift_scale(coeffs, lo, hi)), 0)]
+    while stack:
+        b, depth = stack.pop()
+        if b[0] <= margin if strict else b[0] < -margin:
+            return False  # an endpoint value is not (provably) positive
+        if b[-1] <= margin if strict else b[-1] < -margin:
+            return False
+        if np.all(b > margin) or (not strict and np.all(b >= -margin)):
+            continue
+        if depth >= max_depth:
+            return False
+        left, right = _de_casteljau(b)
+        stack += [(left, depth + 1), (right, depth + 1)]
+    return True
+
+
+def cases_cover(conditions, lo, hi, *, max_depth=16) -> bool:
+    """True when every point of [lo, hi] satisfies one of ``conditions`` (each a list of
+    polynomials, power coefficients in u, all proven positive by :func:`positive_on`), proven on
+    pieces of a subdivision; False when not proven."""
+    stack = [(lo, hi, 0)]
+    while stack:
+        a, b, depth = stack.pop()
+        if any(all(positive_on(c, a, b, max_depth=6) for c in case) for case in conditions):
+            continue
+        if depth >= max_depth:
+            return False
+        mid = 0.5 * (a + b)
+        stack += [(a, mid, depth + 1), (mid, b, depth + 1)]
+    return True
 
 
 def certify(model, params, band) -> Certificate:

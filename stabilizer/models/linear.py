@@ -22,6 +22,7 @@ K = [[1, μ̄q²], [q², Q²]], b = (1, 0).
 
 from __future__ import annotations
 
+import functools
 from abc import abstractmethod
 
 import numpy as np
@@ -190,6 +191,16 @@ class LinearModel(Model):
         stable = np.full(R.shape, self.stable(params))
         return Branches(R=R, r=r, w0=np.zeros_like(R), stable=stable)
 
+    def largest_response(self, params, eta):
+        """(R, r) at each η (one solution per η): for a scalar η from the model's cached transfer
+        closure (Python arithmetic, fast inside Brent's iterations), for arrays from
+        :meth:`harmonic_balance`."""
+        if np.ndim(eta) == 0:
+            phi, w = _cached_transfer(self, params)(float(eta))
+            return np.array([abs(phi)]), np.array([abs(w)])
+        branches = self.harmonic_balance(params, eta)
+        return branches.R[:, 0], branches.r[:, 0]
+
     def state_space(self, params):
         """(A, B, C) of x' = A x + B u, y = C x with x = (φ, w, φ', w'), u = ε cos ητ and
         y = (φ, w): A = [[0, I], [−M⁻¹K, −M⁻¹C]], B = [0; M⁻¹b]."""
@@ -244,11 +255,12 @@ class LinearModel(Model):
         eps2 = params.eps * params.eps
         return NLPResponse(R2=eps2 * A2, r2=eps2 * r2)
 
-    def certify(self, params, band):
-        """Certified band maxima of R and r: the exact route, confirmed by the refined one."""
+    def certify(self, params, band, *, check: bool = True):
+        """Certified band maxima of R and r: the Hamiltonian proof (with the dense-sampling check
+        route unless ``check`` is false); see :mod:`stabilizer.models.certificate`."""
         from .certificate import certify_linear
 
-        return certify_linear(self, params, band)
+        return certify_linear(self, params, band, check=check)
 
     def linear_polynomials(self, params):
         """(N, Mden, F2): |roll numerator|², |determinant|² and |stroke numerator|² as
@@ -270,3 +282,9 @@ class LinearModel(Model):
                           P.polysub(P.polymul(re(0, 1), re(1, 0)), [0.0, C[0, 1] * C[1, 0]]))
         det_i = (C[0, 0] * re(1, 1) + C[1, 1] * re(0, 0) - C[0, 1] * re(1, 0) - C[1, 0] * re(0, 1))
         return num_phi, mag2(det_r, det_i), num_w
+
+
+@functools.lru_cache(maxsize=256)
+def _cached_transfer(model, params):
+    """The transfer closure of (model, params), built once (parameter sets are frozen and hashable)."""
+    return model.transfer(params)

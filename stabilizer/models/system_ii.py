@@ -19,6 +19,7 @@ criterion on the cubic (dP/dx < 0 is unstable) is available as a second route,
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,7 +29,7 @@ from .cubic import real_cubic_roots
 from .parameters import Params
 
 __all__ = ["SystemII", "SYSTEM_II", "Coefficients", "coefficients", "cubic_coefficients", "slow_flow",
-           "slow_flow_jacobian", "characteristic_quartic"]
+           "slow_flow_jacobian", "characteristic_quartic", "level_polynomials"]
 
 
 @dataclass(frozen=True)
@@ -244,12 +245,33 @@ class SystemII(Model):
         ddw = -p.kappa * dw - p.Q**2 * w + (a1 + w) * dphi**2 - q2 * (1.0 - np.cos(phi))
         return ddphi, ddw
 
-    def certify(self, params, band):
-        """Certified band maxima of the largest root of eq. (19) and its stroke (refined route:
-        dense sampling and Brent refinement)."""
-        from .certificate import certify_refined
+    def certify(self, params, band, *, check: bool = True):
+        """Band maxima of the largest root of eq. (19) and its stroke: the largest R found by dense
+        sampling and Brent refinement, and (with ``check``) an upper bound proven by Descartes'
+        rule on the band (:func:`level_polynomials`; see :mod:`stabilizer.models.certificate`),
+        at the tightest of the levels 1 + 5e-10, 1e-6, 1e-3 times the peak that float arithmetic
+        can prove. The stroke is sampled and refined (a lower bound, not proven)."""
+        import dataclasses
 
-        return certify_refined(self, params, band)
+        from .certificate import DELTA, _closed, certify_refined, positive_on
+
+        cert = certify_refined(self, params, band)
+        if not check or band[0] == band[1] or not cert.peak_R > 0 or not math.isfinite(cert.peak_R):
+            return cert
+        u1, u2 = float(band[0]) ** 2, float(band[1]) ** 2
+        proven, upper = False, math.inf
+        if not (params.kappa == 0 and u1 <= params.Q**2 / 4 <= u2):  # an undamped resonance: no proof
+            for delta in (DELTA, 1e-6, 1e-3):  # the tightest level that can be proven
+                if _no_root_above(params, (cert.peak_R * (1.0 + delta)) ** 2, u1, u2):
+                    proven, upper = True, cert.peak_R * (1.0 + delta)
+                    break
+        return dataclasses.replace(
+            cert, method="descartes", upper_R=upper, certified=proven and _closed(cert.peak_R, upper),
+            guarantee="R over the whole band lies in [lower, upper]: no root of eq. (19) reaches upper² (Descartes' "
+                      "rule on P(upper² + s), its coefficients proven positive on the band by Bernstein "
+                      "coefficients); the stroke r is sampled and refined (a lower bound)" if proven else
+                      "the largest R found by sampling and Brent refinement (a lower bound); no upper bound is "
+                      "proven here (a fold of eq. (19) near the peak, or an undamped absorber resonance)")
 
     def nlp_response(self, nlp, params, eta) -> NLPResponse:
         """The largest root x = R² of eq. (19) as NLP variables, held to be the largest.
@@ -330,6 +352,52 @@ class SystemII(Model):
         ev = np.linalg.eigvals(J)
         ev[~ok] = np.nan
         return ev
+
+
+def _no_root_above(params, X, u1, u2) -> bool:
+    """Proof that eq. (19) has no root ≥ X for any u = η² in [u1, u2]: with
+    P(X + s) = c3s³ + bs² + cs + d, d = P(X) > 0, and on every piece of the band either b, c ≥ 0 or
+    4c3c − b² > 0 (then c3s² + bs + c > 0 for s > 0, so P(X + s) > d > 0)."""
+    from numpy.polynomial import polynomial as P
+
+    from .certificate import cases_cover, positive_on
+
+    value, slope, curve, c3 = level_polynomials(params, X, with_c3=True)
+    if not positive_on(value, u1, u2, max_depth=24):
+        return False
+    separated = P.polysub(4.0 * P.polymul(c3, slope), P.polymul(curve, curve))
+    return cases_cover([[curve, slope], [separated]], u1, u2)
+
+
+def level_polynomials(params, X, with_c3=False):
+    """The coefficients (in u = η², low → high) of P(X)·|d2|⁴, P'(X)·|d2|⁴ and (3c3X + c2)·|d2|⁴ of
+    eq. (19) at the level X = R², for the proof that no root reaches X (Descartes' rule on
+    P(X + s) = c3s³ + (3c3X + c2)s² + P'(X)s + P(X)).
+
+    With u = η², h∓ = q² ∓ 2(1+α)u, d_r = Q² − 4u, |d2|² = d_r² + 4κ²u, a·|d2|² = −h₋²|d2|²/(4Q²)
+    − h₊²d_r/8 and (b·|d2|²)² = h₊⁴κ²u/16 (eq. 20):
+    c3|d2|⁴ = μ̄²[(a|d2|²)² + (b|d2|²)²], c2|d2|² = 2μ̄[(1 − u)a|d2|² + κ0κ u h₊²/4],
+    c1 = (1 − u)² + κ0²u, c0 = −ε².
+    """
+    from numpy.polynomial import polynomial as P
+
+    p = params
+    mb, q2, arm, Q, kappa, kappa0, eps = p.mu_bar, p.q2, p.arm, p.Q, p.kappa, p.kappa0, p.eps
+    hm, hp = np.array([q2, -2.0 * arm]), np.array([q2, 2.0 * arm])
+    dr = np.array([Q * Q, -4.0])
+    den = P.polyadd(P.polymul(dr, dr), [0.0, 4.0 * kappa * kappa])
+    hp2 = P.polymul(hp, hp)
+    Ad = P.polysub(-P.polymul(P.polymul(hm, hm), den) / (4.0 * Q * Q), P.polymul(hp2, dr) / 8.0)
+    Bd2 = P.polymul(P.polymul(hp2, hp2), [0.0, kappa * kappa / 16.0])
+    c3 = mb * mb * P.polyadd(P.polymul(Ad, Ad), Bd2)
+    c2 = 2.0 * mb * P.polyadd(P.polymul([1.0, -1.0], Ad), kappa0 * kappa / 4.0 * P.polymul([0.0, 1.0], hp2))
+    c1 = P.polyadd(P.polymul([1.0, -1.0], [1.0, -1.0]), [0.0, kappa0 * kappa0])
+    den2 = P.polymul(den, den)
+    c2d, c1d = P.polymul(c2, den), P.polymul(c1, den2)
+    value = P.polysub(P.polyadd(P.polyadd(X**3 * c3, X**2 * c2d), X * c1d), eps * eps * den2)
+    slope = P.polyadd(P.polyadd(3.0 * X**2 * c3, 2.0 * X * c2d), c1d)
+    curve = P.polyadd(3.0 * X * c3, c2d)
+    return (value, slope, curve, c3) if with_c3 else (value, slope, curve)
 
 
 def _largest_roots(model, params, eta):

@@ -46,8 +46,9 @@ def reference_params(mapping: VesselMapping, kappa: float | None = None):
 
 
 def hull_alpha(mapping: VesselMapping) -> tuple[float, float]:
-    """The α range of an absorber inside the hull (keel to depth, or to KM without a depth),
-    with the locked system's restoring moment kept positive, 1 + μ(1+α) > 0."""
+    """The α range of an absorber inside the hull (:meth:`~stabilizer.vessel.data.Vessel.alpha_range`:
+    keel to depth, or without a depth to the higher of KM and the absorber's own height), with the
+    locked system's restoring moment kept positive, 1 + μ(1+α) > 0."""
     lo, hi = mapping.vessel.alpha_range()
     if mapping.mu > 0:
         lo = max(lo, -1.0 - 0.99 / mapping.mu)
@@ -160,7 +161,7 @@ def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8
     # α of the first row such that every row's absorber is inside its hull
     lo, hi = bounds.alpha
     for m, c in zip(mappings, conditions):
-        a, b = m.vessel.alpha_range()
+        a, b = hull_alpha(m)  # the single-row hull rule, each row mapped onto the shared absorber
         aA, bA = c.offset.get("alpha", 0.0), c.scale.get("alpha", 1.0)
         lo, hi = max(lo, (a - aA) / bA), min(hi, (b - aA) / bA)
     if lo > hi:
@@ -267,9 +268,9 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
     cert = model.certify(params, band)
     _, r_worst = model.largest_response(params, [cert.peak_eta])
     stroke = float(r_worst[0]) * mapping.GM
-    bare = model.certify(model.bare(params), band).peak_R
+    bare = model.certify(model.bare(params), band, check=False).peak_R
     ref = reference_params(mapping, kappa=params.kappa)
-    ref_peak = model.certify(ref, band).peak_R
+    ref_peak = model.certify(ref, band, check=False).peak_R
     H = v.wave_height
     linear = model.linear
     return PhysicalDesign(
@@ -310,11 +311,11 @@ def detuning(model, params, band) -> list[dict]:
     from ..models.registry import get_model
 
     model = get_model(model)
-    tuned = model.certify(params, band).peak_R
+    tuned = model.certify(params, band, check=False).peak_R
     rows = []
     for label, fq, fk in DETUNING:
         p = params.replace(Q=params.Q * fq, kappa=params.kappa * fk)
-        cert = model.certify(p, band)
+        cert = model.certify(p, band, check=False)
         rows.append({"case": label, "Q": p.Q, "kappa": p.kappa, "peak_R": cert.peak_R, "peak_eta": cert.peak_eta,
                      "change_pct": 100.0 * (cert.peak_R / tuned - 1.0)})
     return rows

@@ -218,11 +218,17 @@ class Vessel:
         """The metacentric height used as pendulum length l [m], per ``gm_source``."""
         return self.GM_hydrostatic if self.gm_source == "hydrostatic" else self.GM_period
 
+    @property
+    def hull_top(self) -> float:
+        """The highest an absorber can sit [m above the keel] (the hull rule, docs/vessel-template.md):
+        the depth; without a depth, the higher of KM and the absorber's own KG_B (the data place
+        the absorber there, so the hull reaches it; KM is no limit of the hull)."""
+        return self.depth if self.depth is not None else max(self.KM, self.absorber_KG)
+
     def alpha_range(self) -> tuple[float, float]:
-        """The α an absorber inside the hull can have: KG_B from the keel (0) up to the
-        depth, or up to the metacentre KM when no depth is given; α = (KG − KG_B)/GM."""
-        top = self.depth if self.depth is not None else self.KM
-        return (self.KG - top) / self.GM, self.KG / self.GM
+        """The α an absorber inside the hull can have: KG_B from the keel (0) up to
+        :attr:`hull_top`; α = (KG − KG_B)/GM. The single-row and the robust tuning use this rule."""
+        return (self.KG - self.hull_top) / self.GM, self.KG / self.GM
 
     def mapping_inputs(self) -> dict[str, float]:
         """μ, α, ε, κ0 of Section 3 and the inertia ratio j = I/(M GM²)
@@ -287,7 +293,8 @@ class TuningBounds:
                 bad("alpha_max", f"α = {self.alpha_max:g} puts the absorber below the keel (outside the hull): "
                                  f"α ≤ KG/GM = {b:.4g} here")
             if self.alpha_min is not None and self.alpha_min < a:
-                top = "the depth" if vessel.depth is not None else "KM (no depth given)"
+                top = "the depth" if vessel.depth is not None else \
+                    "the hull's top (no depth given: the higher of KM and absorber_KG)"
                 bad("alpha_min", f"α = {self.alpha_min:g} puts the absorber above {top} (outside the hull): "
                                  f"α ≥ {a:.4g} here")
         return problems

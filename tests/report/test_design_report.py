@@ -207,3 +207,23 @@ def test_rows_own_sea_states_without_options(tmp_path):
     html = words(out.with_suffix(".html").read_text())
     assert "each row in its own sea state" in html and "rows without one are not listed" in html
     assert "PM H<sub>s</sub> 3 m, T<sub>p</sub> 10 s" in html
+
+
+FERRY = ("name,system,displacement [t],KG [m],KM [m],roll_inertia [t*m^2],roll_period [s],wave_moment [kN*m],"
+         "absorber_mass [t],absorber_KG [m],roll_damping_ratio [-],gm_source\n"
+         "ferry full,I,12000,8.5,9.3,768000,17.9,1900,240,11.5,0.04,period\n"
+         "ferry light,I,10500,8.7,9.3,660000,19.0,1700,240,11.5,0.04,period\n")
+
+
+def test_two_condition_ferry_with_its_tank_above_KM_designs(tmp_path):
+    """One hull rule for the single-row and the robust design: without a depth the hull reaches
+    at least the absorber's own height, so a tank 11.5 m above the keel (above KM = 9.3 m) fits
+    both loading conditions, and the robust design over them succeeds (exit 0)."""
+    path = tmp_path / "ferry.csv"
+    path.write_text(FERRY)
+    code = main(["design", str(path), "--out", str(tmp_path / "ferry"), "--no-pdf", "--no-nonlinear", "--quiet"])
+    report = json.loads((tmp_path / "ferry.json").read_text())
+    assert code == 0, report["failures"]
+    assert report["robust"]["status"] == "optimal"
+    for row in report["robust"]["rows"]:
+        assert row["physical"]["KG_B"] == pytest.approx(11.5, abs=1e-9)

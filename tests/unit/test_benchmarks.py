@@ -20,10 +20,11 @@ def test_harmonic_balance_benchmark_routes_agree(capsys):
 
 
 def test_tuning_benchmark_runs_and_ours_is_certified_no_worse(capsys):
-    figures = load("bench_tuning").main(repeats=1)
-    assert figures["status"] == "optimal"
+    figures = load("bench_tuning").main(repeats=1, cold_repeats=1)
+    assert figures["status"] == "optimal" and figures["cold_tune"] > 0 and figures["cold_curve"] > 0
     assert figures["certified_ours"] <= figures["certified_baseline"] * (1 + 1e-9)
-    assert "baseline / ours time" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "baseline / ours time" in out and "cold tune − cold curve" in out
 
 
 def test_simulation_benchmark_runs(capsys):

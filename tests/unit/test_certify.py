@@ -39,7 +39,8 @@ def test_certificate_exceeds_grid_and_matches_fine_sampling():
     fine = SYSTEM_I.harmonic_balance(p, fine_eta).R.max()
     assert cert.peak_R > 1.05 * coarse
     assert cert.peak_R >= fine * (1 - 1e-12) and cert.peak_R == pytest.approx(fine, rel=1e-5)
-    assert cert.check_R == pytest.approx(cert.peak_R, rel=1e-9) and cert.method == "exact"
+    assert cert.check_R == pytest.approx(cert.peak_R, rel=1e-9) and cert.method == "hamiltonian"
+    assert cert.certified and cert.peak_R <= cert.upper_R <= cert.peak_R * (1 + 1e-9)
     assert len(cert.local_maxima) == 2
 
 
@@ -49,7 +50,7 @@ def test_system_ii_certificate_bounds_the_largest_root():
     cert = certify(SYSTEM_II, p, band)
     eta = np.linspace(*band, 200_001)
     R = np.nanmax(SYSTEM_II.harmonic_balance(p, eta).R, axis=1)
-    assert cert.method == "refined"
+    assert cert.method == "descartes"
     assert cert.peak_R == pytest.approx(R.max(), rel=1e-7) and cert.peak_R >= R.max() * (1 - 1e-12)
 
 

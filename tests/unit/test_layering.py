@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-HEAVY = ["pandas", "matplotlib", "pint", "scipy", "casadi", "cvxpy"]
+HEAVY = ["pandas", "matplotlib", "pint", "scipy", "casadi"]
 ROOT = Path(__file__).resolve().parents[2] / "stabilizer"
 
 #: each layer and the layers it may import (besides itself); ``errors`` is the standard-library base

@@ -168,3 +168,14 @@ def test_robust_tuning_minimises_the_worst_condition():
         worst = max(certify(SYSTEM_I, c.params(SYSTEM_I, {"Q": Q0, "kappa": k0, "alpha": robust.alpha}),
                             robust.band).peak_R for c in conditions)
         assert worst_robust <= worst * (1 + 1e-9)
+
+
+def test_halton_starts_equal_scipy_qmc():
+    """The tuner's own Halton sequence (no scipy.stats import at a cold start) against
+    scipy.stats.qmc.Halton(scramble=False): the same points to rounding."""
+    from scipy.stats import qmc
+
+    from stabilizer.analysis.tuning.optimise import halton
+
+    for d in (1, 2, 3, 6):
+        np.testing.assert_allclose(halton(64, d), qmc.Halton(d=d, scramble=False).random(64), rtol=0, atol=1e-15)

@@ -98,6 +98,7 @@ class TuningResult(OptimizeResult):
                 "status", "iterations", "message")
         out = {k: _jsonable(self[k]) for k in keys}
         out.update(certified_peak_eta=self.certified_peak_eta, certified_value=self.certified_value,
+                   certificate=_jsonable_dict(self.certificate),
                    stroke_r=_jsonable(self.stroke_r), vary=list(self.vary), band=list(self.band),
                    ipopt_status=self.ipopt_status, refinements=self.refinements, starts=len(self.starts))
         return out
@@ -132,6 +133,14 @@ def _jsonable(value):
     if isinstance(value, (float, np.floating)):
         return float(value) if math.isfinite(value) else None
     return value
+
+
+def _jsonable_dict(value):
+    if isinstance(value, dict):
+        return {k: _jsonable_dict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable_dict(v) for v in value]
+    return _jsonable(value)
 
 
 class _Problem:
@@ -214,6 +223,28 @@ class _Problem:
         return cps, certs, value
 
 
+_PRIMES = (2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79, 83, 89, 97)
+
+
+def halton(n: int, d: int) -> np.ndarray:
+    """The first ``n`` points (n × d) of the unscrambled Halton sequence in [0, 1)^d, from 0: the
+    radical inverse of the index in the first d prime bases (Halton 1960). Equal to
+    ``scipy.stats.qmc.Halton(d, scramble=False).random(n)``, without importing scipy.stats
+    (a quarter of a second of a cold start)."""
+    if d > len(_PRIMES):
+        raise ValueError(f"halton: at most {len(_PRIMES)} dimensions, got {d}")
+    out = np.zeros((n, d))
+    for j, base in enumerate(_PRIMES[:d]):
+        for i in range(n):
+            f, k, x = 1.0, i, 0.0
+            while k:
+                f /= base
+                x += f * (k % base)
+                k //= base
+            out[i, j] = x
+    return out
+
+
 def _starts(model, params, design, free, lo, hi, n_starts):
     """Start points: the model's own start (the paper's or Den Hartog's tuning) first, then a
     Halton sample of the free variables (κ on a log scale: its useful range spans decades)."""
@@ -226,10 +257,8 @@ def _starts(model, params, design, free, lo, hi, n_starts):
     first = np.where(free, np.clip(first, lo, hi), z_fixed)
     starts = [first]
     if n_starts > 1 and free.any():
-        from scipy.stats import qmc
-
         idx = np.flatnonzero(free)
-        for u in qmc.Halton(d=idx.size, scramble=False).random(n_starts)[1:]:
+        for u in halton(n_starts, idx.size)[1:]:
             z = z_fixed.copy()
             for j, var in enumerate(idx):
                 if design[var] == "kappa":
@@ -256,13 +285,9 @@ def _peak_points(certs):
 
 
 def _quick_certificate(model, p, band):
-    """The certificate used inside the refinement loop (the linear models' exact route only)."""
-    if model.linear:
-        from ...models.certificate import Certificate, exact_linear_peaks
-
-        R, eta, maxima, r, r_eta, r_maxima = exact_linear_peaks(model, p, band)
-        return Certificate(R, eta, r, r_eta, maxima, r_maxima, "exact", None)
-    return model.certify(p, band)
+    """The certificate used inside the refinement loop (linear models: the proof without the
+    dense-sampling check route)."""
+    return model.certify(p, band, check=False)
 
 
 def _refine(problem: _Problem, z, rtol, max_refine):
@@ -428,15 +453,17 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
     grid_R = max(grid_peaks)
     worst = int(np.argmax([c.peak_R for c in certs]))
     stroke_ok = all(c.stroke_r <= cond.stroke * (1 + rtol) for c, cond in zip(certs, conditions))
-    check_ok = all(c.check_R is None or abs(c.check_R - c.peak_R) <= 1e-7 * c.peak_R for c in certs)
-    status, message = _status(best["status"], matched, stroke_ok, check_ok, obj.name, value, certified_value,
+    # a linear model's peak is certified only with its bracket closed; System II's proof is reported
+    proven = all(c.certified for c in certs) or not model.linear
+    status, message = _status(best["status"], matched, stroke_ok, proven, obj.name, value, certified_value,
                               conditions, band, certs)
     values = dict(zip(design, (float(v) for v in z)))
     return TuningResult(
         system=model.system, model=model.family, model_object=model, objective=obj.name, vary=tuple(vary),
         band=band, params=cps[0], condition_params=cps, design=values, **values, value=value,
-        peak_R=grid_R[0], peak_eta=grid_R[1], certified_peak_R=certs[worst].peak_R,
-        certified_peak_eta=certs[worst].peak_eta, certified_value=certified_value,
+        peak_R=grid_R[0], peak_eta=grid_R[1], certified_peak_R=max(certs[worst].peak_R, grid_R[0]),
+        certified_peak_eta=certs[worst].peak_eta if certs[worst].peak_R >= grid_R[0] else grid_R[1],
+        certified_value=certified_value, certificate=certs[worst].bracket(),
         stroke_r=max(c.stroke_r for c in certs), status=status, success=status == "optimal",
         iterations=iterations, message=message, ipopt_status=best["status"],
         starts=[{k: r[k] for k in ("z0", "value", "status", "refinements")} for r in runs],
@@ -468,7 +495,9 @@ def _status(ipopt, matched, stroke_ok, check_ok, objective, value, certified, co
         return "not certified", (f"the certified stroke r = {worst:.6g} exceeds the limit between grid points; "
                                  "increase n_band or max_refine")
     if not check_ok:
-        return "not certified", "the two certification routes disagree on the peak"
+        lo, hi = max(((c.peak_R, c.upper_R) for c in certs if not c.certified), default=(math.nan, math.nan))
+        return "not certified", (f"the bracket of the band peak [{lo:.12g}, {hi:.12g}] is not closed to 1e-9 relative "
+                                 "(the Hamiltonian test found no proof)")
     if not matched:
         return "not certified", (f"the certified {objective} value {certified:.8g} differs from the grid "
                                  f"objective {value:.8g}; increase n_band or max_refine")

@@ -25,8 +25,9 @@ HEADER = ("name,system,displacement [t],KG [m],KM [m],roll_inertia [t*m^2],roll_
           "absorber_mass [t],absorber_KG [m],depth [m],roll_damping_ratio [-],gm_source")
 
 
-def synthetic_fleet(n: int, seed: int = 0) -> list[dict]:
-    """``n`` System I vessels as template rows (dicts of the template's units)."""
+def synthetic_fleet(n: int, seed: int = 0, damping=(0.03, 0.08)) -> list[dict]:
+    """``n`` System I vessels as template rows (dicts of the template's units); roll damping
+    ratios uniform in ``damping``."""
     rng = np.random.default_rng(seed)
     rows = []
     for i in range(n):
@@ -42,15 +43,15 @@ def synthetic_fleet(n: int, seed: int = 0) -> list[dict]:
         rows.append(dict(name=f"ship {i + 1:04d}", system="I", displacement=M, KG=KG, KM=KG + GM, roll_inertia=I,
                          roll_period=T0, wave_moment=BASE["wave_moment"] * lam**3 * float(rng.uniform(0.8, 1.2)),
                          absorber_mass=mu * M, absorber_KG=BASE["absorber_KG"] * lam * float(rng.uniform(0.8, 1.2)),
-                         depth=BASE["depth"] * lam, roll_damping_ratio=float(rng.uniform(0.03, 0.08)),
+                         depth=BASE["depth"] * lam, roll_damping_ratio=float(rng.uniform(*damping)),
                          gm_source="period"))
     return rows
 
 
-def fleet_csv(n: int, seed: int = 0) -> str:
+def fleet_csv(n: int, seed: int = 0, damping=(0.03, 0.08)) -> str:
     """The synthetic fleet as the text of a vessel CSV file."""
     lines = [HEADER]
-    for r in synthetic_fleet(n, seed):
+    for r in synthetic_fleet(n, seed, damping):
         lines.append(",".join([r["name"], r["system"]] + [f"{r[k]:.6g}" for k in (
             "displacement", "KG", "KM", "roll_inertia", "roll_period", "wave_moment", "absorber_mass", "absorber_KG",
             "depth", "roll_damping_ratio")] + [r["gm_source"]]))
