@@ -31,10 +31,10 @@ def timed(fn):
 
 
 def main(heights=(2.0, 4.0, 8.0), realisations: int = 32, duration: float = 8000.0) -> dict:
-    mapping = map_vessel(read_vessels(SHIP)[0])
+    mapping = map_vessel(read_vessels(SHIP)[0], "paper")  # the paper model: its tank (docs/irregular.md)
     tank = mapping.params(Q=0.8532, kappa=0.3646)
     quadrature_nodes()  # built once per process (cached)
-    monte_carlo("I", tank, vessel_excitation(mapping, Seaway("jonswap", 1.0, 8.63)), realisations=2,
+    monte_carlo(mapping.model, tank, vessel_excitation(mapping, Seaway("jonswap", 1.0, 8.63)), realisations=2,
                 duration=300.0)  # load the compiled integrator
     rows = []
     print(f"{'Hs':>4} {'case':<6} {'σ lin':>7} {'σ eq.':>7} {'σ MC':>7}  {'lin−MC':>7} {'eq.−MC':>7}   "
@@ -42,9 +42,9 @@ def main(heights=(2.0, 4.0, 8.0), realisations: int = 32, duration: float = 8000
     for hs in heights:
         ex = vessel_excitation(mapping, Seaway("jonswap", hs, 8.63))
         for case, p in (("bare", tank.replace(mu=0.0)), ("tank", tank)):
-            lin, t_lin = timed(lambda: math.sqrt(linear_variance("I", p, ex)))
-            el, t_eq = timed(lambda: equivalent_linearisation("I", p, ex))
-            mc, t_mc = timed(lambda: monte_carlo("I", p, ex, realisations=realisations, duration=duration, seed=1))
+            lin, t_lin = timed(lambda: math.sqrt(linear_variance(mapping.model, p, ex)))
+            el, t_eq = timed(lambda: equivalent_linearisation(mapping.model, p, ex))
+            mc, t_mc = timed(lambda: monte_carlo(mapping.model, p, ex, realisations=realisations, duration=duration, seed=1))
             d = [math.degrees(x) for x in (lin, el.sigma_phi, mc.sigma_phi)]
             row = dict(hs=hs, case=case, lin=d[0], eq=d[1], mc=d[2], se=math.degrees(mc.standard_error),
                        t_lin=t_lin, t_eq=t_eq, t_mc=t_mc, converged=el.converged and el.stable)

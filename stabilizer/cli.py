@@ -88,14 +88,21 @@ INPUT = (("--sheet", "workbook sheet to read (XLSX/ODS; default the first)", {"m
          ("--skip-invalid", "process the valid rows and list the invalid ones (default: any invalid row is an error)",
           {**T, "dest": "skip_invalid"}))
 JSON, QUIET = ("--json", "print JSON to stdout", T), ("--quiet", "no progress on stderr", T)
+FAMILY = ("--model", "dynamics: ship (the hull rolls about G with its own inertia; default for vessel files) or paper "
+                     "(the paper's pendulum analogy; default for parameters)", {"metavar": "ship|paper"})
+INPUT += (FAMILY,)
+LIMITS = (("--gm-loss-max", "accepted free-surface GM loss ΔGM/GM = μj/Q² (ship model), e.g. 0.15",
+           {**F, "metavar": "F", "dest": "gm_loss_max"}),
+          ("--roll-max", "with --vary ...,mass: the least mass whose peak roll meets this [deg]",
+           {**F, "metavar": "DEG", "dest": "roll_max"}))
 CSV = ("--csv", "also write the table to this CSV file", {"metavar": "FILE"})
 BAND_VARY = (("--band", "frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η",
               {"type": _band, "default": (0.8, 1.2), "metavar": "A:B"}),
-             ("--vary", "the variables to tune (default Q,kappa)",
-              {"type": _vary, "default": ("Q", "kappa"), "metavar": "Q,kappa,alpha"}))
+             ("--vary", "the variables to tune (default Q,kappa; mass: the ship model's effective mass)",
+              {"type": _vary, "default": ("Q", "kappa"), "metavar": "Q,kappa,alpha,mass"}))
 CRITERION = "RMS roll limit: a NORDFORSK class (merchant ship 6°, naval vessel 4°, cruise liner 2°, ...) or degrees"
 RULE = {"default": "merchant ship", "metavar": "NAME|DEG"}
-MODEL = (("--system", f"{SYSTEMS_HELP} (default: the vessel's)"), _parameters,
+MODEL = (("--system", f"{SYSTEMS_HELP} (default: the vessel's)"), FAMILY, _parameters,
          ("--eta", "frequency ratios η = ω/ω0: N points from START to STOP",
           {"type": _eta_range, "required": True, "metavar": "START:STOP:N"}),
          ("--vessel", "take ε, μ, α, κ0 (and Q, κ if given) from this vessel file", {"metavar": "FILE"}),
@@ -143,7 +150,7 @@ COMMANDS = {
                    ("--objective", "what the tuning minimises (default minimax)",
                     {"default": "minimax", "choices": ["minimax", "mean", "harmonic", "h2"]}), *BAND_VARY,
                    ("--robust", "also one absorber for all rows (default when all rows share a system)",
-                    {**T, "dest": "robust", "default": None}),
+                    {**T, "dest": "robust", "default": None}), *LIMITS,
                    ("--no-robust", "no robust design", {"dest": "robust", "action": "store_false"}),
                    ("--no-nonlinear", "skip the exact response of the full equations",
                     {"dest": "nonlinear", "action": "store_false"}),
@@ -166,7 +173,7 @@ COMMANDS = {
                    {"type": _objectives, "default": ("minimax",), "metavar": "NAME[,NAME...]"}),
                   ("--sea-state", "a sea state for every row (repeatable), e.g. jonswap:2:8.63",
                    {"dest": "sea_states", "action": "append", "type": _sea_state, "default": [],
-                    "metavar": "SPECTRUM:HS:TP[:GAMMA]"}), *BAND_VARY,
+                    "metavar": "SPECTRUM:HS:TP[:GAMMA]"}), *BAND_VARY, LIMITS[0],
                   ("--criterion", CRITERION + " (default merchant ship)", RULE), *INPUT, QUIET, JSON)),
     "template": ("write an empty vessel template (CSV, XLSX, ODS, JSON or YAML)", (
         ("file", "output file: .csv, .xlsx, .ods, .json or .yaml", {"metavar": "FILE"}),
@@ -180,7 +187,7 @@ COMMANDS = {
                  *((f"--{n}-range", f"bounds on {n}", {"type": _range, "metavar": "A:B", "dest": f"{n}_range"})
                    for n in ("Q", "kappa", "alpha")),
                  ("--stroke-max", "stroke limit: in units of l (parameters) or metres (vessel file)",
-                  {**F, "metavar": "X", "dest": "stroke_max"}),
+                  {**F, "metavar": "X", "dest": "stroke_max"}), *LIMITS,
                  ("--starts", "multi-start count (default 4)", {"type": _positive_int, "default": 4, "metavar": "N"}),
                  *_sea(), ("--robust", "one absorber for every row of the vessel file", T),
                  ("--name", "tune only this vessel row"), *INPUT, JSON)),

@@ -25,12 +25,10 @@ def _load(args, path, loaded=None):
 
 
 def _mappings(args):
-    from .vessel.mapping import map_vessel
-
     rows = [v for v in _load(args, args.file) if getattr(args, "name", None) in (None, v.name)]
     if not rows:
         raise OptionError(f"option --name: no vessel {args.name!r} in {args.file}")
-    return [map_vessel(v) for v in rows]
+    return [inputs.map_row(v, args.model) for v in rows]
 
 
 def _invalid(args) -> dict:
@@ -71,14 +69,13 @@ def cmd_map(args) -> int:
 def _inputs(args, positive=False, min_points=1):
     """(model, params, mapping, η) from the options (a vessel row fills what is not given)."""
     from .io.paths import output_file
-    from .vessel.mapping import map_vessel
 
     if args.name is not None and args.vessel is None:
         raise OptionError("option --name needs --vessel FILE")
     row = None if args.vessel is None else inputs.choose_vessel(_load(args, args.vessel), args.name, args.vessel)
     given = {par.name: getattr(args, dest(par)) for par in parameter_options()}
-    model, params, mapping = inputs.model_inputs(args.system, given, mapping=row and map_vessel(row),
-                                                 source=args.vessel)
+    model, params, mapping = inputs.model_inputs(args.system, given, mapping=row and inputs.map_row(row, args.model),
+                                                 source=args.vessel, family=args.model)
     eta = inputs.frequencies(args.eta, model, positive=positive, min_points=min_points)
     if getattr(args, "csv", None) is not None:
         output_file(args.csv, "--csv")
@@ -152,9 +149,7 @@ def cmd_seaway(args) -> int:
                       monte_carlo=args.monte_carlo, seed=args.seed, equivalent=args.equivalent,
                       linearity=args.linearity, scatter_file=args.scatter, source=args.file,
                       progress=_say("seaway", args.json and not sys.stderr.isatty()))
-    for m in run.skipped:
-        print(f"stabilizer seaway: warning: vessel {m.vessel.name!r} skipped: {m.model.label} has no linear "
-              "statistics for a scatter diagram (assess it with --hs and --tp)", file=sys.stderr)
+    print("\n".join(text.seaway_skipped(run)), file=sys.stderr) if run.skipped else None
     return _out(args, run.to_dict() | ({} if run.linearity else _invalid(args)), lambda: text.seaway(run, args.angle))
 
 
@@ -167,10 +162,11 @@ def cmd_tune(args) -> int:
                              name=args.name, system=args.system, stroke_max=args.stroke_max, Q_range=args.Q_range,
                              kappa_range=args.kappa_range)
     ranges = {"Q": args.Q_range, "kappa": args.kappa_range, "alpha": args.alpha_range}
-    common = dict(objective=args.objective, band=band, vary=args.vary, starts=args.starts)
+    common = dict(objective=args.objective, band=band, vary=args.vary, starts=args.starts, gm_loss_max=args.gm_loss_max,
+                  roll_max=args.roll_max)
     if args.file is None:
         given = {par.name: getattr(args, dest(par)) for par in parameter_options()}
-        done = tune_parameters(inputs.resolve_model(args.system), given, stroke_max=args.stroke_max, ranges=ranges,
+        done = tune_parameters(inputs.resolve_model(args.system, args.model), given, stroke_max=args.stroke_max, ranges=ranges,
                                excitation=_sea(args), **common)
         _out(args, done.to_dict(), lambda: text.tuning(done.result) + "\n" + text.detuning(done.detuning))
     else:
@@ -181,8 +177,7 @@ def cmd_tune(args) -> int:
                            source=args.file, progress=_say("tune", always=False),
                            **{f"{k}_range": v for k, v in ranges.items()}, **common)
         _out(args, done.to_dict() | _invalid(args), lambda: text.vessel_designs(done.designs, done.robust))
-    failed = [f"stabilizer tune: {name + ': ' if name else ''}{r.status}: {r.message}" for name, r in done.results()
-              if r.status != "optimal"]
+    failed = text.failures("tune", done.results())
     print("\n".join(failed), file=sys.stderr) if failed else None
     return 1 if failed else 0
 
@@ -192,11 +187,8 @@ def cmd_design(args) -> int:
 
     band = inputs.check_band(args.objective, args.band)
     stem = output_stem(args.out, os.path.join("reports", os.path.splitext(os.path.basename(args.file))[0]))
-    if args.spectrum == "white":
-        raise OptionError("option --spectrum: the report needs a wave spectrum (pm, ittc or jonswap)")
+    inputs.check_design(args.spectrum, args.criterion)
     seaway = _sea(args)
-    if args.criterion is not None:
-        inputs.check_criterion(args.criterion)
     _load(args, args.file)  # bad input: exit 2 before any work
     from .output import text
     from .output.report.render import write_report
@@ -206,7 +198,8 @@ def cmd_design(args) -> int:
     report = build_design(args.file, objective=args.objective, band=band, vary=args.vary, robust=args.robust,
                           nonlinear=args.nonlinear, command=_command_line(args),
                           progress=say, seaway=seaway, criterion=args.criterion, sheet=args.sheet,
-                          skip_invalid=args.skip_invalid)
+                          skip_invalid=args.skip_invalid, family=args.model, gm_loss_max=args.gm_loss_max,
+                          roll_max=args.roll_max)
     say("writing the report")
     files = write_report(report, stem, pdf=args.pdf)
     _out(args, report.summary(files), lambda: text.design_summary(report, files))
@@ -223,7 +216,7 @@ def cmd_study(args) -> int:
 
     settings = StudySettings(objectives=args.objective, mass_ratios=tuple(args.mass_ratios or ()) or None,
                              sea_states=tuple(args.sea_states), band=tuple(args.band), vary=tuple(args.vary),
-                             criterion=args.criterion).check()
+                             criterion=args.criterion, model=args.model, gm_loss_max=args.gm_loss_max).check()
     loaded, cases = plan_study(args.file, settings, sheet=args.sheet, skip_invalid=args.skip_invalid)
     _load(args, args.file, loaded)
     directory = args.out or os.path.join("reports", f"{os.path.splitext(os.path.basename(args.file))[0]}-study")

@@ -19,7 +19,8 @@ FIELDS = {
     "roll_period": ("time", True, "natural roll period T0 in still water"),
     "wave_moment": ("moment", True, "roll exciting moment per metre of wave height, synchronous beam wave"),
     "wave_height": ("length", False, "wave height H (default 1 m)"),
-    "absorber_mass": ("mass", True, "absorber mass m (tank water, damper mass)"),
+    "absorber_mass": ("mass", True, "effective moving absorber mass m (damper mass; for a U-tube tank 30–50 % of "
+                                    "its water, see docs/theory.md §6)"),
     "absorber_KG": ("length", True, "absorber centre of gravity above keel, KG_B"),
     "roll_damping_ratio": ("dimensionless", True, "roll damping, fraction of critical ζ0; κ0 = 2ζ0"),
     "absorber_damping_ratio": ("dimensionless", False, "absorber damping, fraction of critical ζ_a; κ = 2ζ_a Q"),
@@ -27,6 +28,8 @@ FIELDS = {
     "depth": ("length", False, "moulded depth, keel to deck: the highest an absorber can sit (default: the higher of KM and "
                                   "absorber_KG)"),
     "stroke_max": ("length", False, "largest absorber stroke amplitude the absorber allows (tuning limit)"),
+    "gm_loss_max": ("dimensionless", False, "largest free-surface loss of GM the owner accepts, ΔGM/GM = μj/Q² of the "
+                                            "ship model (tuning limit)"),
     "beam": ("length", False, "moulded beam B: with it, System I designs get a U-tube tank geometry (Lloyd)"),
     "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),
     "Q_min": ("dimensionless", False, "tuning bound: smallest frequency ratio Q = T0/T_a the absorber can have"),
@@ -51,7 +54,8 @@ EXAMPLES = {
     "name": "U-tank ship", "system": "I", "displacement": "936 t", "KG": "3.69 m", "KM": "4.42 m",
     "roll_inertia": "12655 t*m^2", "roll_period": "8.63 s", "wave_moment": "163 kN*m", "wave_height": "1 m",
     "absorber_mass": "28.8 t", "absorber_KG": "1.56 m", "roll_damping_ratio": "0.05", "absorber_damping_ratio":
-    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "beam": "9 m",
+    "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "gm_loss_max": "0.15",
+    "beam": "9 m",
     "gm_source": "period",
     "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
     "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "moment_table": "#RAO",

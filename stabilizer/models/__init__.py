@@ -1,4 +1,5 @@
-"""The response models: System I, System II, the classical TMD, and any registered plug-in.
+"""The response models: System I, System II, the classical TMD, their ship-consistent forms, and any
+registered plug-in.
 
 Each model is a stateless object with the :class:`~stabilizer.models.base.Model` interface;
 look one up with :func:`get_model` (by name) or :func:`resolve` (by absorber system and
@@ -19,7 +20,8 @@ _LAZY = {
     "get_model": "registry", "resolve": "registry", "register": "registry", "unregister": "registry",
     "names": "registry", "systems": "registry",
     "SYSTEM_I": "system_i", "SystemI": "system_i", "SYSTEM_II": "system_ii", "SystemII": "system_ii",
-    "TMD": "tmd", "TunedMassDamper": "tmd",
+    "TMD": "tmd", "TunedMassDamper": "tmd", "ShipParams": "parameters",
+    "SHIP_I": "ship", "ShipSystemI": "ship", "SHIP_II": "ship", "ShipSystemII": "ship",
 }
 
 __all__ = list(_LAZY)

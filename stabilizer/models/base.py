@@ -247,7 +247,23 @@ class Model(ABC):
         :mod:`stabilizer.analysis.nonlinear.equivalent`)."""
         return None
 
+    def gm_loss(self, params):
+        """The static loss of roll stiffness with the absorber free, ΔGM/GM (plain arithmetic), or
+        None when the model has no static roll coupling to first order (default)."""
+        return None
+
     # -- vessels -----------------------------------------------------------------------
+    def vessel_quantities(self, vessel) -> dict:
+        """The dimensionless quantities of a vessel row for this model (``mu``, ``alpha``,
+        ``eps``, ``kappa0``, ``inertia_ratio``) and its moment scale ``moment`` [N·m] (the
+        exciting moment is ε·moment). Default: the paper's Section 3, ε = M_wH/(Iω0²)
+        (:meth:`~stabilizer.vessel.data.Vessel.mapping_inputs`)."""
+        return {**vessel.mapping_inputs(), "moment": vessel.roll_inertia * vessel.omega0**2}
+
+    def model_warnings(self, mapping) -> list[str]:
+        """Warnings about the data that hold for this model (default none)."""
+        return []
+
     def vessel_params(self, quantities: dict, **design):
         """This model's parameters for a vessel row.
 
@@ -260,7 +276,13 @@ class Model(ABC):
 
     def position_warnings(self, mapping) -> list[str]:
         """Warnings about the absorber's position that hold for this model at a vessel's
-        mapping (:class:`~stabilizer.vessel.mapping.VesselMapping`); default none."""
+        mapping (:class:`~stabilizer.vessel.mapping.VesselMapping`). Default (the paper's
+        pendulum analogy, pivot at the metacentre): an absorber above KM."""
+        v = mapping.vessel
+        if v.absorber_KG > v.KM:
+            return [f"{self.family} model: absorber_KG = {v.absorber_KG:.3f} m is above the metacentre KM = "
+                    f"{v.KM:.3f} m (α = {mapping.alpha:.2f} < −1): the absorber is above the pendulum's pivot, where "
+                    "absorbers do not sit"]
         return []
 
     def describe(self) -> dict:

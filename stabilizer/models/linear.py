@@ -166,6 +166,13 @@ class LinearModel(Model):
         a4 = k00 * k11 - k01 * k10
         return a0, a1, a2, a3, a4
 
+    def gm_loss(self, params):
+        """ΔGM/GM = K12·K21/(K11·K22): the roll stiffness lost when the absorber is free to take
+        its static position (the stiffness matrix's Schur complement; ship models: μj/Q²; the
+        classical TMD: 0). Plain arithmetic."""
+        (k00, k01), (k10, k11) = self.matrices(params)[2]
+        return _mul(k01, k10) / (k00 * k11)
+
     def stable(self, params) -> bool:
         """Asymptotic stability of the linearised equations (independent of η), by
         Routh–Hurwitz on the characteristic quartic; its constant term a4 = det K is the

@@ -32,8 +32,8 @@ import numbers
 from dataclasses import dataclass
 from typing import ClassVar
 
-__all__ = ["Parameter", "ParameterSet", "ParameterError", "Params", "derived_groups", "PAPER_PARAMETERS",
-           "BUILTIN_SETS"]
+__all__ = ["Parameter", "ParameterSet", "ParameterError", "Params", "ShipParams", "derived_groups",
+           "PAPER_PARAMETERS", "SHIP_PARAMETERS", "BUILTIN_SETS"]
 
 
 class ParameterError(ValueError):
@@ -311,5 +311,87 @@ class Params(CouplingGroups, ParameterSet):
         return {"mu_bar": self.mu_bar, "q2": self.q2}
 
 
+# -- the ship-consistent models (docs/theory.md §6) -----------------------------------------
+INERTIA_RATIO = Parameter("inertia_ratio", "j", "inertia ratio j = I/(M GM²) must be a finite number > 0 (ships: "
+                          "about 20–60)", 0.0, False, help="inertia ratio j = I/(M GM²) = (k_xx/GM)² (--model ship)",
+                          option="--inertia-ratio")
+
+#: the seven inputs of the ship-consistent equations, in order
+SHIP_PARAMETERS = (*PAPER_PARAMETERS, INERTIA_RATIO)
+
+
+@dataclass(frozen=True, slots=True)
+class ShipParams(CouplingGroups, ParameterSet):
+    """Dimensionless parameters of the ship-consistent models (a hull rolling about G).
+
+    Derived from T = ½Iφ̇² + ½m(u̇² + u²φ̇² + 2du̇φ̇), V = MgGM(1 − cos φ) + mgu sin φ + ½ku²
+    (``tests/validation/test_ship_derivation.py``); time scaled by ω0² = MgGM/I.
+
+    Parameters
+    ----------
+    eps : float
+        Excitation ε = M_w H/(I ω0²) = M_w H/(M g GM) ≥ 0.
+    mu : float
+        Effective mass ratio μ = m/M ≥ 0 (M includes the absorber, locked).
+    alpha : float
+        Track offset α = d/GM, positive below G.
+    kappa0 : float
+        Roll damping κ0 = 2ζ0 ≥ 0.
+    kappa : float
+        Absorber damping κ = c/(m ω0) ≥ 0.
+    Q : float
+        Absorber frequency ratio Q = ω_a/ω0 > 0.
+    inertia_ratio : float
+        j = I/(M GM²) = (k_xx/GM)² > 0; the hull's own inertia must be positive, μα² < j
+        (I includes the absorber as a locked weight, m d²).
+
+    Notes
+    -----
+    The equations have the structure of the paper's eq. (3) with the coupling groups
+    μ̄ = μ/j, q² = j and arm = α (:class:`CouplingGroups`).
+    """
+
+    eps: float
+    mu: float
+    alpha: float
+    kappa0: float
+    kappa: float
+    Q: float
+    inertia_ratio: float
+
+    SPEC: ClassVar[tuple[Parameter, ...]] = SHIP_PARAMETERS
+
+    def _validate(self) -> None:
+        if self.mu * self.alpha**2 >= self.inertia_ratio:
+            raise ParameterError(
+                "alpha", self.alpha,
+                f"μα² must be < j (here μ = {self.mu!r}, j = {self.inertia_ratio!r}): the roll inertia I includes "
+                "the absorber as a locked weight m d², so the hull's own inertia I − m d² must be positive")
+
+    @property
+    def mu_bar(self):
+        """μ̄ = μ/j: the absorber's inertial coupling m GM²/I."""
+        return self.mu / self.inertia_ratio
+
+    @property
+    def q2(self):
+        """q² = j = g/(GM ω0²): the gravity drive along the track."""
+        return self.inertia_ratio
+
+    @property
+    def arm(self):
+        """The inertial arm α = d/GM (the track's distance below the roll axis at G)."""
+        return self.alpha
+
+    @property
+    def gm_loss(self):
+        """The free-surface loss of GM, ΔGM/GM = μ j/Q² (static stiffness with the absorber free)."""
+        return self.mu * self.inertia_ratio / (self.Q * self.Q)
+
+    def derived(self) -> dict[str, float]:
+        """μ̄, q² and the GM loss μj/Q² as a plain dict."""
+        return {"mu_bar": self.mu_bar, "q2": self.q2, "gm_loss": self.gm_loss}
+
+
 #: the parameter sets of the built-in models (the command line's options come from these)
-BUILTIN_SETS = (Params,)
+BUILTIN_SETS = (Params, ShipParams)

@@ -25,6 +25,8 @@ _BUILTIN = {
     "I": ("stabilizer.models.system_i", "SYSTEM_I", "I", "paper"),
     "II": ("stabilizer.models.system_ii", "SYSTEM_II", "II", "paper"),
     "tmd": ("stabilizer.models.tmd", "TMD", "tmd", "paper"),
+    "I-ship": ("stabilizer.models.ship", "SHIP_I", "I", "ship"),
+    "II-ship": ("stabilizer.models.ship", "SHIP_II", "II", "ship"),
 }
 
 #: spellings of the built-in systems that the command line and vessel files accept
@@ -120,7 +122,7 @@ def get_model(name):
     raise ValueError(f"unknown system {name!r}: valid are {', '.join(systems())}")
 
 
-def resolve(system: str, family: str | None = None):
+def resolve(system: str, family: str | None = None, prefer: str = "paper"):
     """The model of absorber ``system`` in dynamics ``family``.
 
     Parameters
@@ -128,7 +130,10 @@ def resolve(system: str, family: str | None = None):
     system : str
         The absorber system as a vessel file's ``system`` column names it (I, II, tmd, ...).
     family : str, optional
-        The dynamics family; default the system's ``paper`` model, or its only one.
+        The dynamics family; default the system's ``prefer`` model, else its ``paper`` model,
+        else its only one.
+    prefer : str
+        The family taken when ``family`` is None (vessel rows prefer ``ship``).
 
     Raises
     ------
@@ -144,7 +149,7 @@ def resolve(system: str, family: str | None = None):
     if not found:
         raise ValueError(f"unknown system {system!r}: valid are {', '.join(systems())}")
     if family is None:
-        family = "paper" if "paper" in found else next(iter(found))
+        family = prefer if prefer in found else "paper" if "paper" in found else next(iter(found))
     if family not in found:
         raise ValueError(f"system {key} has no {family!r} model: valid are {', '.join(found)}")
     return get_model(found[family])

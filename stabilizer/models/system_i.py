@@ -100,11 +100,15 @@ class SystemI(LinearModel):
         return M, C, K
 
     def position_warnings(self, mapping) -> list[str]:
+        above = super().position_warnings(mapping)
+        if above:
+            return above
         v, alpha = mapping.vessel, mapping.alpha
         if abs(alpha) < 0.5:
-            return [f"absorber_KG = {v.absorber_KG:.3f} m is within half a GM of KG = {v.KG:.3f} m (α = "
-                    f"{alpha:.2f}): the paper's Figure 3 shows an absorber near the centre of gravity has almost "
-                    "no effect"]
+            return [f"paper model: absorber_KG = {v.absorber_KG:.3f} m is within half a GM of KG = {v.KG:.3f} m "
+                    f"(α = {alpha:.2f}): in the paper's pendulum analogy (Figure 3) an absorber near the centre of "
+                    "gravity has almost no effect; on a ship it is driven by gravity along its track and does work "
+                    "(--model ship)"]
         return []
 
 

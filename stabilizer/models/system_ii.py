@@ -300,10 +300,18 @@ class SystemII(Model):
         return NLPResponse(R2=x, r2=hp * hp * x * x / (16.0 * den),
                            stationary=lambda: ca.diag(ca.jacobian(P, eta)) / eps2)
 
+    def gm_loss(self, params):
+        """0: the axial absorber's coupling is quadratic, so to first order it takes no roll
+        stiffness (no free-surface loss of GM)."""
+        return 0.0 * params.mu
+
     def position_warnings(self, mapping) -> list[str]:
+        above = super().position_warnings(mapping)
+        if above:
+            return above
         v, alpha = mapping.vessel, mapping.alpha
         if alpha < 0.0:
-            return [f"absorber_KG = {v.absorber_KG:.3f} m is above KG = {v.KG:.3f} m (α = {alpha:.2f} < 0): "
+            return [f"paper model: absorber_KG = {v.absorber_KG:.3f} m is above KG = {v.KG:.3f} m (α = {alpha:.2f} < 0): "
                     "System II quenching diminishes for α < 0 and is least at the pivot, α = −1 (paper Section 4.2)"]
         return []
 

@@ -377,3 +377,27 @@ def plot_study(frame, ax=None, max_lines: int = 12):
         axis.set_title(f"{objective} tuning", fontsize=10)
         axis.grid(True, alpha=0.3)
     return axes
+
+
+def plot_gm_tradeoff(row):
+    """Roll reduction against the accepted free-surface GM loss (the row's ``tradeoff``), with
+    the row's own design marked: what more roll reduction costs in GM."""
+    import matplotlib.pyplot as plt
+
+    t = row.tradeoff
+    fig, ax = plt.subplots(figsize=(6.0, 3.4))
+    pairs = [(100 * g, r) for g, r in zip(t["gm_loss"], t["reduction_bare"]) if r is not None]
+    if pairs:
+        x, y = zip(*pairs)
+        ax.plot(x, y, "o-", color="C0", lw=1.5, ms=4, label="best design for the accepted GM loss")
+    if row.physical and row.physical.get("gm_loss") is not None:
+        ax.plot([100 * row.physical["gm_loss"]], [row.physical["reduction_bare"]], "*", ms=11, color="C3",
+                label="this design")
+    ax.set_xlim(0, 100 * max(t["gm_loss"]) * 1.05)
+    ax.set_xlabel("accepted free-surface GM loss ΔGM/GM = μj/Q² [%]")
+    ax.set_ylabel("peak roll reduction vs bare [%]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, frameon=False, loc="lower right")
+    ax.set_title(f"{row.name}: roll reduction against GM loss ({row.mapping.model.family} model)", fontsize=10)
+    fig.tight_layout()
+    return fig

@@ -308,3 +308,15 @@ def json_text(obj) -> str:
     from ..io.results import json_ready
 
     return json.dumps(json_ready(obj), indent=2, ensure_ascii=False, allow_nan=False)
+
+
+def failures(command: str, results) -> list[str]:
+    """One line per tuning that is not optimal: ``stabilizer tune: <name>: <status>: <why>``."""
+    return [f"stabilizer {command}: {name + ': ' if name else ''}{r.status}: {r.message}" for name, r in results
+            if r.status != "optimal"]
+
+
+def seaway_skipped(run) -> list[str]:
+    """The rows a scatter-diagram assessment left out, and why."""
+    return [f"stabilizer seaway: warning: vessel {m.vessel.name!r} skipped: {m.model.label} has no linear statistics "
+            "for a scatter diagram (assess it with --hs and --tp)" for m in run.skipped]

@@ -253,6 +253,8 @@ def assess_scatter(mapping: VesselMapping, scatter, *, criterion=None, duration_
             summary[case]["mean_sigma_deg"] += prob * st.sigma_roll_deg
             summary[case]["p_pass"] += prob * (1.0 if st.passed else 0.0)
         states.append(rec)
+    for case in summary:  # a probability: the sum of the passing states' probabilities, at most 1
+        summary[case]["p_pass"] = min(1.0, math.fsum(s["probability"] for s in states if s[case]["pass"]))
     return {"name": v.name, "system": v.system, "model": model.family, "criterion": label,
             "roll_moment": mapping.row.moment_source,
             "sea_states": states, "summary": summary,

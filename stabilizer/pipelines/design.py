@@ -107,10 +107,26 @@ def excitations_for(mapping: VesselMapping, sea=None):
 
 def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
                 Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
-                eta_star=None, starts=4, excitations=None) -> TuningResult:
-    """Tune one vessel row (see :func:`vessel_bounds`); ``excitations`` for the rms objective."""
+                eta_star=None, starts=4, excitations=None, gm_loss_max: float | None = None,
+                roll_max_deg: float | None = None) -> TuningResult:
+    """Tune one vessel row (see :func:`vessel_bounds`); ``excitations`` for the rms objective.
+
+    ``gm_loss_max`` (default the row's ``gm_loss_max`` column) limits the free-surface GM loss.
+    With the mass among the varied variables (``"mu"``), ``roll_max_deg`` asks for the least
+    effective mass whose tuned peak roll meets it (:func:`least_mass`); without it, a GM-loss
+    limit makes the tuning the best roll for that accepted loss.
+
+    Raises
+    ------
+    ValueError
+        For a varied mass with neither a roll target nor a GM-loss limit, or bounds that leave
+        nothing to choose from.
+    """
     start = reference_params(mapping)
     limit = stroke_max_m if stroke_max_m is not None else mapping.bounds.stroke_max
+    gm_limit = gm_loss_max if gm_loss_max is not None else mapping.bounds.gm_loss_max
+    if gm_limit is not None and mapping.model.gm_loss(start) is None:
+        gm_limit = None  # the model has no static roll coupling: no GM loss to limit
     bounds = vessel_bounds(mapping, Q_range, kappa_range, alpha_range)
     for name in mapping.model.design:  # a fixed value is the vessel's own, whatever the bounds
         value = getattr(start, name)
@@ -119,9 +135,99 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
             bounds = bounds.replace(**{name: (value, value)})
     if excitations is not None:
         limit = None  # the rms objective takes no stroke limit
-    return tune(mapping.model, start, objective=objective, band=band, vary=vary, bounds=bounds,
-                stroke_max=None if limit is None else limit / mapping.GM, eta_star=eta_star, starts=starts,
-                excitations=excitations)
+    kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=None if limit is None else limit / mapping.GM,
+                  eta_star=eta_star, starts=starts, excitations=excitations, gm_loss_max=gm_limit)
+    if "mu" in vary and roll_max_deg is not None:
+        return least_mass(mapping.model, start, math.radians(roll_max_deg), vary=vary, **kwargs)
+    if "mu" in vary and gm_limit is None:
+        raise ValueError("varying the absorber mass needs a roll target (--roll-max) or an accepted GM loss "
+                         "(--gm-loss-max or a gm_loss_max column): more mass always rolls less")
+    result = tune(mapping.model, start, vary=vary, **kwargs)
+    if result.status == "infeasible":
+        hints = [_stroke_estimate(mapping, limit)] if limit is not None else []
+        hints += _static_hint(mapping, start, bounds, vary)
+        result["message"] = "; ".join([result.message, *hints])
+    return result
+
+
+def _static_hint(mapping: VesselMapping, start, bounds, vary) -> list[str]:
+    """Why no Q in the bounds is statically stable (Q² > μj: the absorber's spring must beat the
+    gravity drive along its track), where that is why a tuning is infeasible."""
+    model = mapping.model
+    Q_hi = bounds.Q[1] if "Q" in vary else start.Q
+    probe = start.replace(Q=Q_hi)
+    loss = model.gm_loss(probe)
+    if loss is None or float(loss) < 1.0 - 1e-3:
+        return []
+    need = Q_hi / math.sqrt(float(loss))
+    return [f"{model.family} model: the absorber is statically unstable for every Q up to {Q_hi:g} (ΔGM/GM = μj/Q² = "
+            f"{float(loss):.3g} there): stability needs Q > {need:.4g} (T_a < {mapping.vessel.roll_period / need:.4g} s) "
+            "or a smaller effective mass (a U-tube's moving mass is 30–50 % of its water)"]
+
+
+def _stroke_estimate(mapping: VesselMapping, limit_m: float) -> str:
+    """The static moment balance behind a stroke limit: the absorber must supply the wave moment,
+    m·g·u ≈ M_w·H, so u ≈ M_w·H/(m·g), and a stroke of ``limit_m`` needs m ≈ M_w·H/(g·limit)."""
+    from ..vessel.data import G
+
+    v = mapping.vessel
+    moment = v.wave_moment * v.wave_height
+    u = moment / (v.absorber_mass * G)
+    need = moment / (G * limit_m)
+    return (f"the absorber must supply the wave moment, u ≈ M_w·H/(m·g) = {u:.3g} m for m = {v.absorber_mass / 1e3:.4g} t; "
+            f"a stroke of {limit_m:g} m needs about m ≈ M_w·H/(g·u) = {need / 1e3:.4g} t")
+
+
+def least_mass(model, start, roll_max: float, *, vary, bounds, gm_loss_max=None, rtol: float = 1e-4,
+               **kwargs) -> TuningResult:
+    """The least effective mass ratio μ whose tuned peak roll meets ``roll_max`` [rad].
+
+    The peak of the tuning of the other varied variables at fixed μ decreases with μ; it is
+    bracketed between the smallest μ of the bounds and the best design with μ free (under the
+    GM-loss limit, if any), and the least μ is found by Brent's method on the certified peak
+    (relative tolerance ``rtol`` in μ), then tuned once more just above it. The result carries
+    ``mass_search`` (target, iterations, bracket).
+
+    Raises
+    ------
+    ValueError
+        When no mass within the bounds (and the GM-loss limit) meets the target; the message
+        gives the best roll reachable.
+    """
+    from scipy.optimize import brentq
+
+    others = tuple(v for v in vary if v != "mu")
+    lo, hi = bounds.mu
+    if gm_loss_max is not None:
+        best = tune(model, start, vary=vary, bounds=bounds, gm_loss_max=gm_loss_max, **kwargs)
+    else:
+        best = tune(model, start.replace(mu=hi), vary=others, bounds=bounds.replace(mu=(hi, hi)), **kwargs)
+    if best.certified_peak_R > roll_max:
+        limit = f" and the accepted GM loss {gm_loss_max:g}" if gm_loss_max is not None else ""
+        raise ValueError(f"no absorber mass within the bounds{limit} meets the roll target {math.degrees(roll_max):.4g}°: "
+                         f"the best is {math.degrees(best.certified_peak_R):.4g}° at μ = {best.mu:.4g}")
+    calls = []
+
+    def excess(mu):
+        r = tune(model, start.replace(mu=mu), vary=others, bounds=bounds.replace(mu=(mu, mu)),
+                 gm_loss_max=gm_loss_max, **kwargs)
+        calls.append((mu, r))
+        return r.certified_peak_R / roll_max - 1.0 if r.status in ("optimal", "acceptable") else math.inf
+
+    top = best.mu
+    if excess(lo) <= 0.0:
+        mu = lo
+    else:
+        mu = brentq(excess, lo, top, rtol=rtol, xtol=1e-12) * (1.0 + rtol)
+        mu = min(mu, top)
+    found = [r for m, r in calls if m == mu]
+    result = found[0] if found else tune(model, start.replace(mu=mu), vary=others, bounds=bounds.replace(mu=(mu, mu)),
+                                         gm_loss_max=gm_loss_max, **kwargs)
+    if result.certified_peak_R > roll_max * (1.0 + 1e-9):
+        result = best  # the bracket's top meets the target by construction
+    result["vary"] = tuple(vary)
+    result["mass_search"] = {"roll_max": roll_max, "tunings": len(calls) + 1, "mu_bracket": [lo, top]}
+    return result
 
 
 def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:
@@ -137,15 +243,18 @@ def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:
             fixed=fixed,
             scale={"Q": v.roll_period / v0.roll_period,  # T_a shared: Q_i = T0_i/T_a
                    "kappa": (v0.absorber_mass * ref.omega0) / (v.absorber_mass * m.omega0),  # b shared
-                   "alpha": ref.GM / m.GM},  # KG_B shared
+                   "alpha": ref.GM / m.GM,  # KG_B shared
+                   "mu": m.mu / ref.mu if ref.mu > 0 else 1.0},  # the absorber shared: μ_i = m/M_i
             offset={"alpha": (v.KG - v0.KG) / m.GM},
             stroke=stroke,
+            gm_loss=m.bounds.gm_loss_max if m.bounds.gm_loss_max is not None else math.inf,
         ))
     return out
 
 
 def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
-                Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4) -> TuningResult:
+                Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4,
+                gm_loss_max=None) -> TuningResult:
     """One absorber for every loading condition: minimise the worst condition.
 
     The design variables are those of the first row; ``result.condition_params`` holds
@@ -171,8 +280,12 @@ def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8
     if "alpha" in mappings[0].model.design and "alpha" not in vary and not lo <= start.alpha <= hi:
         raise ValueError(f"the absorber height of row {mappings[0].vessel.name!r} is outside the hull or the "
                          "alpha bounds of another loading condition; vary alpha or move the absorber")
+    if "mu" in vary and gm_loss_max is None and not any(math.isfinite(c.gm_loss) for c in conditions):
+        raise ValueError("varying the absorber mass needs an accepted GM loss (--gm-loss-max or gm_loss_max columns)")
+    if gm_loss_max is None or mappings[0].model.gm_loss(start) is None:
+        gm_loss_max = None
     return tune(mappings[0].model, start, objective=objective, band=band, vary=vary, bounds=bounds,
-                conditions=conditions, eta_star=eta_star, starts=starts)
+                conditions=conditions, eta_star=eta_star, starts=starts, gm_loss_max=gm_loss_max)
 
 
 def _shared_bounds(bounds: Bounds, mappings, conditions) -> Bounds:
@@ -235,6 +348,13 @@ class PhysicalDesign:
         the absorber mass (:func:`stabilizer.vessel.utank.size_u_tube`), the reservoir level
         change at the worst frequency and over the band [m], and whether a reservoir would run
         dry; or the reason no such tank exists (``error``).
+    model : str
+        The dynamics family that produced the design ("ship" or "paper").
+    absorber_mass : float
+        The effective moving absorber mass μ·M [t] (the row's, unless the mass was tuned).
+    gm_loss, GM_fluid : float or None
+        The free-surface loss of GM with the absorber free, ΔGM/GM (ship model: μj/Q²), and the
+        fluid GM = GM·(1 − ΔGM/GM) [m]; None for a model without static roll coupling.
     """
 
     name: str
@@ -257,6 +377,10 @@ class PhysicalDesign:
     reduction_reference: float
     reference: dict
     u_tube: dict | None = None
+    model: str = "paper"
+    absorber_mass: float = 0.0
+    gm_loss: float | None = None
+    GM_fluid: float | None = None
 
     def to_dict(self) -> dict:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
@@ -265,6 +389,8 @@ class PhysicalDesign:
 def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
     """The tuned design ``params`` of vessel ``mapping`` in physical units."""
     v, model = mapping.vessel, mapping.model
+    mass = v.absorber_mass if params.mu == mapping.mu else params.mu * v.displacement
+    loss = model.gm_loss(params)
     cert = model.certify(params, band)
     _, r_worst = model.largest_response(params, [cert.peak_eta])
     stroke = float(r_worst[0]) * mapping.GM
@@ -276,7 +402,7 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
     return PhysicalDesign(
         name=v.name, system=v.system, wave_height=H, worst_eta=cert.peak_eta,
         worst_period=v.roll_period / cert.peak_eta,
-        T_a=v.roll_period / params.Q, damping=params.kappa * v.absorber_mass * mapping.omega0 / 1e3,
+        T_a=v.roll_period / params.Q, damping=params.kappa * mass * mapping.omega0 / 1e3,
         zeta_a=params.kappa / (2.0 * params.Q), KG_B=v.KG - getattr(params, "alpha", mapping.alpha) * mapping.GM,
         stroke=stroke, stroke_per_m=stroke / H if linear else None, stroke_max=cert.stroke_r * mapping.GM,
         roll_deg=math.degrees(cert.peak_R), roll_deg_per_m=math.degrees(cert.peak_R) / H if linear else None,
@@ -287,11 +413,13 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
                    "source": "vessel data" if mapping.Q is not None else
                    f"the paper's rule Q = {model.nominal['Q']:g} with the tuned κ"
                    + ("" if mapping.kappa is None else " (κ from the data)")},
-        u_tube=_u_tube(mapping, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM),
+        u_tube=_u_tube(mapping, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM, mass),
+        model=model.family, absorber_mass=mass / 1e3, gm_loss=None if loss is None else float(loss),
+        GM_fluid=None if loss is None else mapping.GM * (1.0 - float(loss)),
     )
 
 
-def _u_tube(mapping, T_a, stroke, stroke_max) -> dict | None:
+def _u_tube(mapping, T_a, stroke, stroke_max, mass) -> dict | None:
     """The U-tube of a transverse absorber in a row with a beam (see :class:`PhysicalDesign`)."""
     v = mapping.vessel
     if not mapping.model.u_tube or v.beam is None:
@@ -299,7 +427,7 @@ def _u_tube(mapping, T_a, stroke, stroke_max) -> dict | None:
     from ..vessel.utank import size_u_tube
 
     try:
-        tank = size_u_tube(T_a, v.absorber_mass, v.beam)
+        tank = size_u_tube(T_a, mass, v.beam)
     except ValueError as exc:
         return {"error": str(exc)}
     level, level_max = tank.level(stroke), tank.level(stroke_max)
@@ -334,6 +462,9 @@ class VesselDesign:
         The certified peak when the absorber is detuned (:func:`detuning`); empty when not asked.
     cert_band : (float, float)
         The band the design was certified over ((η*, η*) for the harmonic objective).
+    notes : list of str
+        Warnings about the design (each says which model it holds for): a GM loss above
+        20 %, a roll outside the band above the in-band peak (:func:`design_warnings`).
     """
 
     mapping: VesselMapping
@@ -341,6 +472,7 @@ class VesselDesign:
     physical: PhysicalDesign
     detuning: list = field(default_factory=list)
     cert_band: tuple = (0.8, 1.2)
+    notes: list = field(default_factory=list)
 
     @property
     def name(self) -> str:
@@ -353,7 +485,7 @@ class VesselDesign:
     def to_dict(self) -> dict:
         """``{"name", ...the tuning's fields..., "physical", "detuning", "warnings"}``."""
         return dict(name=self.name, **self.result.to_dict(), physical=self.physical.to_dict(),
-                    detuning=self.detuning, warnings=list(self.mapping.warnings))
+                    detuning=self.detuning, warnings=list(self.mapping.warnings) + list(self.notes))
 
     def to_frame(self):
         """A one-row pandas DataFrame: the tuning's fields and the physical design."""
@@ -365,7 +497,8 @@ class VesselDesign:
 
 def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
                   Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
-                  eta_star=None, starts=4, sea=None, detune: bool = True) -> VesselDesign:
+                  eta_star=None, starts=4, sea=None, detune: bool = True, gm_loss_max: float | None = None,
+                  roll_max_deg: float | None = None) -> VesselDesign:
     """A vessel row to a certified design in physical terms (see the module docstring).
 
     Parameters
@@ -383,6 +516,8 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
         The sea state(s) of the rms objective (default: the row's own; see :func:`excitations_for`).
     detune : bool
         Also compute the detuning table.
+    gm_loss_max, roll_max_deg : float, optional
+        The accepted GM loss and, with the mass varied, the roll target (see :func:`tune_vessel`).
 
     Raises
     ------
@@ -392,10 +527,46 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
     excitations = excitations_for(mapping, sea) if get_objective(objective).spectral else None
     result = tune_vessel(mapping, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
                          alpha_range=alpha_range, stroke_max_m=stroke_max_m, eta_star=eta_star, starts=starts,
-                         excitations=excitations)
+                         excitations=excitations, gm_loss_max=gm_loss_max, roll_max_deg=roll_max_deg)
     physical = physical_design(mapping, result.params, band)
     rows = detuning(mapping.model, result.params, band) if detune else []
-    return VesselDesign(mapping=mapping, result=result, physical=physical, detuning=rows, cert_band=tuple(band))
+    return VesselDesign(mapping=mapping, result=result, physical=physical, detuning=rows, cert_band=tuple(band),
+                        notes=design_warnings(mapping, result.params, band, physical))
+
+
+#: the frequency range looked at beyond the tuning band (the response curves' span)
+WIDE_BAND = (0.3, 3.0)
+
+
+def design_warnings(mapping: VesselMapping, params, band, physical: PhysicalDesign) -> list[str]:
+    """What a designer must know about a tuned design, each saying which model it holds for:
+
+    * a free-surface loss of GM above 20 % — intact-stability criteria (IMO 2008 IS Code, part A)
+      must hold with the tank's free-surface effect, so the loss is GM the vessel no longer has;
+    * a roll outside the tuning band (η 0.3–3) above the in-band peak — a minimax design can
+      move a coupled mode just outside the band; tuning for the rms roll over a wave spectrum
+      weighs every frequency by the sea.
+    """
+    from ..models.ship import GM_LOSS_WARNING
+
+    model, v, out = mapping.model, mapping.vessel, []
+    label = f"{model.family} model"
+    if physical.gm_loss is not None and physical.gm_loss > GM_LOSS_WARNING:
+        out.append(f"{label}: the absorber costs {100 * physical.gm_loss:.1f} % of GM (ΔGM/GM = μj/Q², fluid GM "
+                   f"{physical.GM_fluid:.3f} m of {mapping.GM:.3f} m), more than {100 * GM_LOSS_WARNING:.0f} %: "
+                   "intact-stability criteria must hold with the tank's free-surface effect")
+    if band[0] == band[1]:
+        return out
+    inside = model.certify(params, band, check=False).peak_R
+    for a, b in ((WIDE_BAND[0], band[0]), (band[1], WIDE_BAND[1])):
+        if a < b:
+            cert = model.certify(params, (a, b), check=False)
+            if cert.peak_R > inside * (1.0 + 1e-6):
+                out.append(f"{label}: outside the tuning band the roll reaches {math.degrees(cert.peak_R):.3g}° at "
+                           f"η = {cert.peak_eta:.3f} (wave period {v.roll_period / cert.peak_eta:.3g} s), above the "
+                           f"in-band peak {math.degrees(inside):.3g}°: widen the band, or tune for the rms roll over "
+                           "a wave spectrum (--objective rms)")
+    return out
 
 
 @dataclass
@@ -412,7 +583,8 @@ class RobustDesign:
 
 
 def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
-                  Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4) -> RobustDesign:
+                  Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4,
+                  gm_loss_max=None) -> RobustDesign:
     """One absorber for every row (loading conditions), with each row's physical design.
 
     Parameters
@@ -423,6 +595,8 @@ def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0
         As for :func:`~stabilizer.analysis.tuning.tune`.
     Q_range, kappa_range, alpha_range : (float, float), optional
         Narrow the first row's design bounds (every row's hull and bound columns also apply).
+    gm_loss_max : float, optional
+        The accepted GM loss in every condition (each row's gm_loss_max column also applies).
 
     Returns
     -------
@@ -434,7 +608,7 @@ def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0
         If the rows have different systems, or no shared design fits every row's hull and bounds.
     """
     r = tune_robust(mappings, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
-                    alpha_range=alpha_range, eta_star=eta_star, starts=starts)
+                    alpha_range=alpha_range, eta_star=eta_star, starts=starts, gm_loss_max=gm_loss_max)
     rows = [dict(name=m.vessel.name, Q=p.Q, kappa=p.kappa, alpha=getattr(p, "alpha", None),
                  physical=physical_design(m, p, band).to_dict()) for m, p in zip(mappings, r.condition_params)]
     return RobustDesign(mappings=list(mappings), result=r, rows=rows)
@@ -455,10 +629,12 @@ class ParameterTuning:
 
 
 def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), ranges=None,
-                    stroke_max=None, starts=4, excitation=None) -> ParameterTuning:
+                    stroke_max=None, starts=4, excitation=None, gm_loss_max=None, roll_max=None) -> ParameterTuning:
     """Tune from parameter values: the model's default bounds narrowed by ``ranges`` (name →
     (lower, upper)); design values not given start from the model's rule (see
-    :func:`~stabilizer.pipelines.inputs.tuning_start`); ``excitation`` for the rms objective.
+    :func:`~stabilizer.pipelines.inputs.tuning_start`); ``excitation`` for the rms objective;
+    ``gm_loss_max`` the accepted GM loss; ``roll_max`` [deg] the target of the least-mass search
+    (with ``"mu"`` varied, :func:`least_mass`).
 
     Raises
     ------
@@ -471,10 +647,17 @@ def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2),
     bounds = default_bounds(model)
     bounds = bounds.replace(**{k: v for k, v in (ranges or {}).items() if v is not None and k in bounds.names()})
     params = tuning_start(model, given, vary, bounds)
+    kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=stroke_max, starts=starts,
+                  eta_star=band[0] if objective == "harmonic" else None, gm_loss_max=gm_loss_max,
+                  excitations=None if excitation is None else [excitation])
     try:
-        result = tune(model, params, objective=objective, band=band, vary=vary, bounds=bounds, stroke_max=stroke_max,
-                      eta_star=band[0] if objective == "harmonic" else None, starts=starts,
-                      excitations=None if excitation is None else [excitation])
+        if "mu" in vary and roll_max is None and gm_loss_max is None:
+            raise ValueError("option --vary: varying the absorber mass needs --roll-max or --gm-loss-max (more mass "
+                             "always rolls less)")
+        if "mu" in vary and roll_max is not None:
+            result = least_mass(model, params, math.radians(roll_max), vary=vary, **kwargs)
+        else:
+            result = tune(model, params, vary=vary, **kwargs)
     except ValueError as exc:
         raise OptionError(str(exc)) from None
     return ParameterTuning(result, detuning(model, result.params, band))
@@ -504,10 +687,11 @@ class DesignSet:
 
 def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), Q_range=None,
                 kappa_range=None, alpha_range=None, stroke_max_m=None, starts=4, sea=None, robust=False,
-                source="", progress=None) -> DesignSet:
+                source="", progress=None, gm_loss_max=None, roll_max=None) -> DesignSet:
     """:func:`design_vessel` for every row, and :func:`design_robust` over them if asked.
 
-    ``sea`` as for :func:`design_vessel` (None: each row's own sea state for the rms objective).
+    ``sea`` as for :func:`design_vessel` (None: each row's own sea state for the rms objective);
+    ``gm_loss_max`` and ``roll_max`` [deg] as for :func:`tune_vessel`.
 
     Raises
     ------
@@ -523,14 +707,15 @@ def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "k
     for i, m in enumerate(mappings):
         say(f"tuning {m.vessel.name!r} ({i + 1}/{len(mappings)})")
         try:
-            designs.append(design_vessel(m, stroke_max_m=stroke_max_m, sea=sea, **kwargs))
+            designs.append(design_vessel(m, stroke_max_m=stroke_max_m, sea=sea, gm_loss_max=gm_loss_max,
+                                         roll_max_deg=roll_max, **kwargs))
         except ValueError as exc:
             raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
     shared = None
     if robust:
         say(f"robust tuning over {len(mappings)} conditions")
         try:
-            shared = design_robust(mappings, **kwargs)
+            shared = design_robust(mappings, gm_loss_max=gm_loss_max, **kwargs)
         except ValueError as exc:
             raise OptionError(f"{source}: --robust: {exc}") from None
     own = [m.row.sea_state for m in mappings] if get_objective(objective).spectral and sea is None else None

@@ -17,7 +17,7 @@ from ..models import registry
 from ..models.parameters import ParameterError
 
 __all__ = ["parse_finite", "parse_eta_range", "parse_range", "parse_band", "parse_vary", "parse_float_list",
-           "parse_objectives", "parse_sea_state", "parse_positive_int", "model_inputs", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
+           "parse_objectives", "parse_sea_state", "parse_positive_int", "model_inputs", "map_row", "check_design", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
            "sea_options_given", "sea_state", "own_sea_states", "choose_vessel", "frequencies", "check_seaway", "check_tune",
            "check_study"]
 
@@ -27,10 +27,10 @@ def resolve_model(system: str | None, family: str | None = None, option: str = "
     try:
         return registry.resolve(system, family)
     except ValueError as exc:
-        raise OptionError(f"option {option}: {exc}") from None
+        raise OptionError(f"option {'--model' if str(exc).startswith('system ') else option}: {exc}") from None
 
 
-def model_inputs(system: str | None, given: dict, *, mapping=None, source: str = ""):
+def model_inputs(system: str | None, given: dict, *, mapping=None, source: str = "", family: str | None = None):
     """(model, params, mapping) from parameter values and an optional vessel mapping.
 
     Parameters
@@ -43,13 +43,19 @@ def model_inputs(system: str | None, given: dict, *, mapping=None, source: str =
         The vessel row whose quantities fill what is not given.
     source : str
         Where the mapping came from (the vessel file), for messages.
+    family : str, optional
+        The dynamics family (``--model``); default the mapping's, or the paper model.
 
     Raises
     ------
     OptionError
         For a missing or invalid value, naming the option.
     """
-    model = resolve_model(system) if system is not None or mapping is None else mapping.model
+    if system is not None or mapping is None:
+        model = resolve_model(system, family or (mapping.model.family if mapping is not None else None)) \
+            if system is not None else None
+    else:
+        model = mapping.model
     if system is None and mapping is None:
         raise OptionError(f"option --system is required ({', '.join(registry.systems())}) unless --vessel gives it")
     spec = model.params_type.SPEC
@@ -118,6 +124,24 @@ def check_tuning(stroke_max=None, Q_range=None, kappa_range=None) -> None:
     for option, rng in (("--Q-range", Q_range), ("--kappa-range", kappa_range)):
         if rng is not None and not rng[0] > 0:
             raise OptionError(f"option {option}: invalid value '{rng[0]:g}:{rng[1]:g}': the lower bound must be > 0")
+
+
+def map_row(row, family):
+    """The mapping of a vessel row onto the model of ``family`` (``--model``)."""
+    from ..vessel.mapping import map_vessel
+
+    try:
+        return map_vessel(row, family)
+    except ValueError as exc:
+        raise OptionError(f"option --model: {exc}") from None
+
+
+def check_design(spectrum, criterion) -> None:
+    """The sea options of a design report: a physical spectrum and a valid criterion."""
+    if spectrum == "white":
+        raise OptionError("option --spectrum: the report needs a wave spectrum (pm, ittc or jonswap)")
+    if criterion is not None:
+        check_criterion(criterion)
 
 
 def check_criterion(criterion) -> None:
@@ -231,14 +255,15 @@ def parse_band(text: str):
 
 
 def parse_vary(text: str):
-    names = {"q": "Q", "kappa": "kappa", "κ": "kappa", "alpha": "alpha", "α": "alpha"}
+    names = {"q": "Q", "kappa": "kappa", "κ": "kappa", "alpha": "alpha", "α": "alpha", "mass": "mu", "mu": "mu",
+             "μ": "mu"}
     out = []
     for item in (t.strip() for t in text.split(",") if t.strip()):
         if item.lower() not in names:
-            raise _bad(item, "valid are Q, kappa, alpha (comma-separated)")
+            raise _bad(item, "valid are Q, kappa, alpha and mass (ship model) (comma-separated)")
         out.append(names[item.lower()])
     if not out:
-        raise ValueError("invalid value '': name at least one of Q, kappa, alpha")
+        raise ValueError("invalid value '': name at least one of Q, kappa, alpha, mass")
     return tuple(dict.fromkeys(out))
 
 

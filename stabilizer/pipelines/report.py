@@ -21,9 +21,13 @@ from ..analysis.response import FrequencyResponse, frequency_response
 from ..io import load_vessels
 from ..io.columns import FIELDS
 from ..vessel.mapping import VesselMapping, map_vessel
-from .design import design_robust, design_vessel, reference_params
+from .design import WIDE_BAND, design_robust, design_vessel, reference_params
 
-__all__ = ["build_design", "DesignReport", "RowDesign", "DETUNE_CURVES"]
+__all__ = ["build_design", "DesignReport", "RowDesign", "DETUNE_CURVES", "TRADEOFF_LOSSES", "model_comparison",
+           "gm_tradeoff"]
+
+#: the accepted GM losses of the report's trade-off curve (fractions of GM)
+TRADEOFF_LOSSES = (0.025, 0.05, 0.075, 0.10, 0.125, 0.15, 0.20, 0.25, 0.30)
 
 #: the detuned curves drawn beside the tuned one
 DETUNE_CURVES = (0.95, 1.05)
@@ -49,6 +53,15 @@ class RowDesign:
     nonlinear_note: str = ""
     seastate: object | None = None  # Assessment in the irregular sea state, when one is given
     plot_eta: np.ndarray | None = None
+    physical_obj: object | None = None  # the PhysicalDesign behind ``physical``
+    notes: list = field(default_factory=list)  # design warnings (each names its model)
+    comparison: dict | None = None  # the ship-model design beside the paper-model one (model_comparison)
+    tradeoff: dict | None = None  # roll reduction against the accepted GM loss (gm_tradeoff)
+
+    @property
+    def warnings(self) -> list[str]:
+        """The data warnings of the mapping and the design's own warnings."""
+        return list(self.mapping.warnings) + list(self.notes)
 
     @property
     def name(self) -> str:
@@ -132,6 +145,9 @@ class DesignReport:
                 "nonlinear": r.nonlinear.to_dict() if r.nonlinear is not None else None,
                 "nonlinear_note": r.nonlinear_note,
                 "seastate": r.seastate.to_dict() if r.seastate is not None else None,
+                "warnings": r.warnings,
+                "comparison": r.comparison,
+                "tradeoff": r.tradeoff,
             }
             rows.append(row)
         return {
@@ -151,7 +167,7 @@ class DesignReport:
 VESSEL_UNITS = {"displacement": "t", "KG": "m", "KM": "m", "roll_inertia": "t·m²", "roll_period": "s",
                 "wave_moment": "kN·m", "wave_height": "m", "absorber_mass": "t", "absorber_KG": "m",
                 "roll_damping_ratio": "-", "absorber_damping_ratio": "-", "absorber_period": "s",
-                "depth": "m", "stroke_max": "m"}
+                "depth": "m", "stroke_max": "m", "gm_loss_max": "-"}
 #: the units of the JSON's vessel values (SI, as the package computes)
 VESSEL_SI_UNITS = {**VESSEL_UNITS, "displacement": "kg", "roll_inertia": "kg·m²", "wave_moment": "N·m",
                    "absorber_mass": "kg"}
@@ -192,21 +208,101 @@ def _plot_band(band):
     return np.linspace(max(0.05, a - 0.5 * width), b + 0.5 * width, 601)
 
 
-def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say) -> RowDesign:
+def _wide_eta(band):
+    """The response curves' frequencies: η 0.3–3 (a coupled mode can sit outside the band), with
+    the band itself sampled densely."""
+    inside = np.linspace(band[0], band[1], 241) if band[0] < band[1] else np.array([band[0]])
+    return np.unique(np.concatenate([np.linspace(*WIDE_BAND, 541), inside]))
+
+
+def model_comparison(row, options: dict) -> dict | None:
+    """The ship-model design beside the paper-model design of the same row (``None`` for a row
+    whose model is the paper's, or a system without a paper model), and the paper-model tank
+    installed on the ship: its T_a, b and height evaluated by the ship model.
+
+    Returns ``{"ship", "paper", "paper_on_ship"}``, each with Q, κ, T_a [s], b [kN·s/m], roll
+    [deg], stroke [m] and GM loss (ΔGM/GM), and ``"roll_ratio"``: how much more the paper-model
+    tank rolls the ship than the ship-optimal one.
+    """
+    mapping, model = row.mapping, row.mapping.model
+    if model.family == "paper":
+        return None
+    try:
+        paper_map = map_vessel(mapping.row, "paper")
+    except ValueError:
+        return None
+    own = paper_map.model.design
+    paper = design_vessel(paper_map, detune=False,
+                          **{**options, "vary": tuple(v for v in options.get("vary", ("Q", "kappa")) if v in own)})
+
+    def entry(params, physical, m):
+        return {"model": m.model.family, "status": None, "Q": params.Q, "kappa": params.kappa,
+                "T_a": physical.T_a, "damping": physical.damping, "roll_deg": physical.roll_deg,
+                "stroke": physical.stroke, "gm_loss": physical.gm_loss, "KG_B": physical.KG_B,
+                "stable": bool(m.model.stable(params)) if m.model.linear else None}
+
+    from .design import physical_design
+
+    ship = entry(row.result.params, row.physical_obj, mapping)
+    ship["status"] = row.result.status
+    theirs = entry(paper.result.params, paper.physical, paper_map)
+    theirs["status"] = paper.result.status
+    p = paper.result.params
+    installed_params = row.result.params.replace(Q=p.Q, kappa=p.kappa, alpha=p.alpha, mu=mapping.mu)
+    installed = entry(installed_params, physical_design(mapping, installed_params, row.result.band), mapping)
+    installed["status"] = "evaluated" if installed["stable"] is not False else \
+        "unstable on the ship: the static coupling exceeds the roll stiffness (ΔGM/GM ≥ 1)"
+    return {"ship": ship, "paper": theirs, "paper_on_ship": installed,
+            "roll_ratio": installed["roll_deg"] / ship["roll_deg"] if ship["roll_deg"] > 0 else None}
+
+
+def gm_tradeoff(mapping: VesselMapping, options: dict, losses=TRADEOFF_LOSSES) -> dict | None:
+    """The best roll reduction for each accepted GM loss (the mass, Q, κ tuned; the height kept):
+    what a designer discusses with an owner. ``None`` for a model without a GM loss or a tunable
+    mass."""
+    model = mapping.model
+    if "mu" not in model.design or model.gm_loss(reference_params(mapping)) is None:
+        return None
+    vary = tuple(dict.fromkeys((*options.get("vary", ("Q", "kappa")), "mu")))
+    out = {"gm_loss": [], "reduction_bare": [], "roll_deg": [], "absorber_mass_t": [], "status": []}
+    for loss in losses:
+        try:
+            d = design_vessel(mapping, detune=False, **{**options, "vary": vary, "gm_loss_max": loss})
+            values = (d.physical.reduction_bare, d.physical.roll_deg, d.physical.absorber_mass, d.result.status)
+        except ValueError as exc:
+            values = (None, None, None, f"failed: {exc}")
+        for key, value in zip(("reduction_bare", "roll_deg", "absorber_mass_t", "status"), values):
+            out[key].append(value)
+        out["gm_loss"].append(loss)
+    return out
+
+
+def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say, limits=None) -> RowDesign:
     row = RowDesign(mapping=mapping)
     model = mapping.model
     eta_star = band[0] if objective == "harmonic" else None
-    say(f"tuning {row.name!r}")
+    options = dict(objective=objective, band=band, vary=vary, eta_star=eta_star)
+    say(f"tuning {row.name!r} ({model.family} model)")
     try:
-        design = design_vessel(mapping, objective=objective, band=band, vary=vary, eta_star=eta_star)
+        design = design_vessel(mapping, **options, **(limits or {}))
     except (ValueError, RuntimeError) as exc:
         row.error = f"tuning failed: {exc}"
         return row
     row.result = design.result
     params = row.result.params
     row.physical = design.physical.to_dict()
+    row.physical_obj = design.physical
+    row.notes = list(design.notes)
     row.detuning = design.detuning
-    row.plot_eta = _plot_band(band) if band[0] < band[1] else _plot_band((0.8 * band[0], 1.2 * band[0]))
+    if model.family != "paper" and objective != "harmonic":
+        say(f"paper-model design and GM-loss trade-off for {row.name!r}")
+        try:
+            row.comparison = model_comparison(row, {k: v for k, v in options.items()})
+            row.tradeoff = gm_tradeoff(mapping, options)
+        except (ValueError, RuntimeError) as exc:
+            row.notes.append(f"the comparison with the paper model failed: {exc}")
+    near = _plot_band(band) if band[0] < band[1] else _plot_band((0.8 * band[0], 1.2 * band[0]))
+    row.plot_eta = _wide_eta(band)
     eta = row.plot_eta
     row.curves["bare"] = frequency_response(model, model.bare(params), eta)
     row.curves["tuned"] = frequency_response(model, params, eta)
@@ -222,7 +318,7 @@ def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say) -> RowDe
         from ..analysis.nonlinear.periodic import periodic_orbits
 
         try:
-            row.nonlinear = periodic_orbits(model, params, eta[::6])
+            row.nonlinear = periodic_orbits(model, params, near[::6])
             diff = _nonlinear_difference(row)
             row.nonlinear_note = diff
         except (RuntimeError, ValueError) as exc:
@@ -248,7 +344,7 @@ def _nonlinear_difference(row) -> str:
 
 def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), robust=None,
                  nonlinear=True, command="", progress=None, seaway=None, criterion=None, sheet=None,
-                 skip_invalid=False) -> DesignReport:
+                 skip_invalid=False, family=None, gm_loss_max=None, roll_max=None) -> DesignReport:
     """Map, tune and check every row of a vessel file; see the module docstring.
 
     Parameters
@@ -274,13 +370,23 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
         Called with a message before each step.
     sheet, skip_invalid :
         As for :func:`stabilizer.io.load_vessels`; the rows left out are listed in the report.
+    family : str, optional
+        The dynamics family (``"ship"``, the default where a system has one, or ``"paper"``).
+        A ship-model row also gets the paper-model design beside it and the trade-off of roll
+        reduction against accepted GM loss.
+    gm_loss_max, roll_max :
+        The accepted GM loss and the roll target [deg] of a varied mass (see
+        :func:`~stabilizer.pipelines.design.tune_vessel`).
     """
+    from .inputs import map_row
+
     path = Path(path)
     say = progress or (lambda message: None)
     loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid)
     vessels = loaded.vessels
-    mappings = [map_vessel(v) for v in vessels]
-    rows = [_row(m, objective, tuple(band), tuple(vary), nonlinear, say) for m in mappings]
+    mappings = [map_row(v, family) for v in vessels]
+    limits = {"gm_loss_max": gm_loss_max, "roll_max_deg": roll_max}
+    rows = [_row(m, objective, tuple(band), tuple(vary), nonlinear, say, limits) for m in mappings]
     report = DesignReport(
         source=path, sha256=_sha256(path), command=command,
         created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
@@ -306,7 +412,7 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
     if robust:
         say("robust design over all rows")
         try:
-            r = design_robust(mappings, objective=objective, band=band, vary=vary,
+            r = design_robust(mappings, objective=objective, band=band, vary=vary, gm_loss_max=gm_loss_max,
                               eta_star=band[0] if objective == "harmonic" else None)
             report.robust = r.result
             report.robust_rows = r.rows

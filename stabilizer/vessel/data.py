@@ -259,6 +259,7 @@ class TuningBounds:
     alpha_min: float | None = None
     alpha_max: float | None = None
     stroke_max: float | None = None
+    gm_loss_max: float | None = None
 
     def __post_init__(self) -> None:
         problems, bad = _collector(self)
@@ -267,6 +268,8 @@ class TuningBounds:
             raise InputError(problems)
         if self.stroke_max is not None and not self.stroke_max > 0.0:
             bad("stroke_max", "the stroke limit must be > 0")
+        if self.gm_loss_max is not None and not 0.0 < self.gm_loss_max < 1.0:
+            bad("gm_loss_max", "the accepted GM loss is a fraction of GM between 0 and 1 (e.g. 0.15 or 15 %)")
         _plausible(self, bad)
         for low, high, what in (("Q_min", "Q_max", "Q"), ("kappa_min", "kappa_max", "κ"),
                                 ("alpha_min", "alpha_max", "α")):
@@ -300,7 +303,7 @@ class TuningBounds:
         return problems
 
     def given(self) -> dict:
-        """The bound columns that are set, field → value (stroke_max excluded)."""
+        """The bound columns that are set, field → value (stroke_max and gm_loss_max excluded)."""
         return {name: getattr(self, name) for name in BOUND_FIELDS if getattr(self, name) is not None}
 
 

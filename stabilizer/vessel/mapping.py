@@ -18,8 +18,12 @@ is the metacentric height, ``l = GM``; the absorber (tank water or damper mass) 
     κ  = 2 ζ_a Q                      (absorber damping ratio ζ_a: b = 2 ζ_a m ω_a)
     j  = I / (M GM²)                  (the inertia ratio; 1 in the pendulum analogy)
 
-Which parameters a model takes from these is the model's own affair
-(:meth:`~stabilizer.models.base.Model.vessel_params`). Results map back with: roll angle R
+These are the paper model's. The ship-consistent models (the default for vessel rows;
+:mod:`stabilizer.models.ship`) take ω0 from T0 and GM per ``gm_source``, j = g/(GM ω0²) and
+ε = M_w H/(M g GM); they equal the above when the data agree (``gm_source = period``). Which
+quantities and parameters a model takes is the model's own affair
+(:meth:`~stabilizer.models.base.Model.vessel_quantities`,
+:meth:`~stabilizer.models.base.Model.vessel_params`). Results map back with: roll angle R
 [rad]; absorber displacement u = w·GM [m]; time t = τ/ω0 [s]; absorber period T_a = T0/Q [s];
 absorber damping b = κ m ω0 [N·s/m].
 """
@@ -168,6 +172,7 @@ class VesselMapping:
             "eps_per_metre": self.eps / v.wave_height,
             "wave_height": v.wave_height,
             "kappa0": self.kappa0,
+            "inertia_ratio": self.inertia_ratio,
             "Q": self.Q,
             "kappa": self.kappa,
             "Q_source": self.Q_source,
@@ -187,14 +192,15 @@ def map_vessel(vessel: Vessel | VesselRow, family: str | None = None) -> VesselM
     vessel : Vessel or VesselRow
         A vessel, or a row of a vessel file (with its bounds, sea state and moment table).
     family : str, optional
-        The dynamics family of the model (default: the system's ``paper`` model).
+        The dynamics family of the model: ``"ship"`` (the default where the system has one: the
+        hull rolls about G with its own inertia) or ``"paper"`` (the paper's pendulum analogy).
     """
     from ..models import registry
 
     row = vessel if isinstance(vessel, VesselRow) else VesselRow(vessel)
     v = row.vessel
-    model = registry.resolve(v.system, family)
-    m = v.mapping_inputs()
+    model = registry.resolve(v.system, family, prefer="ship")
+    m = model.vessel_quantities(v)
     nominal_Q = model.nominal["Q"]
     if v.absorber_period is not None:
         Q, Q_source = v.roll_period / v.absorber_period, "absorber_period"
@@ -203,8 +209,8 @@ def map_vessel(vessel: Vessel | VesselRow, family: str | None = None) -> VesselM
     kappa = None
     if v.absorber_damping_ratio is not None:
         kappa = 2.0 * v.absorber_damping_ratio * (Q if Q is not None else nominal_Q)
-    scales = Scales(length=v.GM, omega0=v.omega0, period=v.roll_period,
-                    moment=v.roll_inertia * v.omega0**2, wave_height=v.wave_height)
+    scales = Scales(length=v.GM, omega0=v.omega0, period=v.roll_period, moment=m["moment"],
+                    wave_height=v.wave_height)
     mapping = VesselMapping(
         row=row, model=model, mu=m["mu"], alpha=m["alpha"], eps=m["eps"], kappa0=m["kappa0"],
         inertia_ratio=m["inertia_ratio"], Q=Q, kappa=kappa, Q_source=Q_source, scales=scales,
@@ -227,24 +233,19 @@ def _with_warnings(mapping: VesselMapping) -> VesselMapping:
             f"(I ω0²/(M g)) = {gm_p:.3f} m differ by {abs(gm_h - gm_p) / v.GM:.0%} (more than "
             f"{GM_TOLERANCE:.0%}); using GM from {used} (gm_source = {v.gm_source})"
         )
-    if v.absorber_KG > v.KM:
-        out.append(
-            f"absorber_KG = {v.absorber_KG:.3f} m is above the metacentre KM = {v.KM:.3f} m "
-            f"(α = {mapping.alpha:.2f} < −1): the absorber is above the pendulum's pivot, where absorbers do not sit"
-        )
-    else:
-        out.extend(model.position_warnings(mapping))
+    out.extend(model.position_warnings(mapping))
+    out.extend(model.model_warnings(mapping))
     if model.usual_mass_ratio is not None:
         lo, hi, why = model.usual_mass_ratio
         mu = mapping.mu
         if mu < lo * (1 - 1e-9) or mu > hi * (1 + 1e-9):
-            out.append(f"mass ratio μ = absorber_mass/displacement = {mu:.4f} is outside the usual "
-                       f"{lo:g}–{hi:g}: {why}")
+            out.append(f"{model.family} model: mass ratio μ = absorber_mass/displacement = {mu:.4f} is outside the "
+                       f"usual {lo:g}–{hi:g}: {why}")
     if mapping.kappa0 == 0.0:
         out.append("roll_damping_ratio = 0: the bare vessel's resonant roll is unbounded")
     elif mapping.eps / mapping.kappa0 > LARGE_ROLL:
         out.append(
-            f"the bare vessel's resonant roll ε/κ0 = {math.degrees(mapping.eps / mapping.kappa0):.1f}° exceeds 15°: "
+            f"{model.family} model: the bare vessel's resonant roll ε/κ0 = {math.degrees(mapping.eps / mapping.kappa0):.1f}° exceeds 15°: "
             "the harmonic balance drops third-order terms and underpredicts such amplitudes (paper Section 4.3)"
         )
     if mapping.row.moment_table is not None:
@@ -284,7 +285,8 @@ def vessel_excitation(mapping: VesselMapping, seaway: Seaway, moment_table=None)
     if moment_table is None and mapping.row.moment_table is not None:
         moment_table = mapping.row.moment_table.curve
     fn = lambda eta: excitation_spectrum(seaway, eta, omega0=mapping.omega0, wave_moment=v.wave_moment,  # noqa: E731
-                                         roll_inertia=v.roll_inertia, moment_table=moment_table)
+                                         roll_inertia=mapping.scales.moment / mapping.omega0**2,
+                                         moment_table=moment_table)
     breaks = ()
     if moment_table is not None:  # split quadratures at the table's kinks (at most ~200 of them)
         nodes = moment_table[0][:: max(1, len(moment_table[0]) // 200)]

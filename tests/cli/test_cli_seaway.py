@@ -134,7 +134,7 @@ def test_tune_rms_over_a_scatter_diagram(capsys):
     (["seaway", SHIP, "--spectrum", "jonswap", "--scatter", SCATTER, "--linearity", "2,4"],
      "option --linearity: the linearity table is for one sea state"),
     (["seaway", str(ROOT / "vessels" / "paper_tlp.csv"), "--spectrum", "jonswap", "--scatter", SCATTER],
-     "has only System II vessels"),
+     "has only System II"),
     (["seaway", SHIP, "--spectrum", "jonswap", "--scatter", "missing.csv"], "missing.csv: file not found"),
     (["tune", SHIP, "--scatter", SCATTER], "option --scatter: a scatter diagram is used by --objective rms only"),
     (["tune", SHIP, "--objective", "rms", "--spectrum", "white", "--scatter", SCATTER],
@@ -170,7 +170,7 @@ def test_seaway_equivalent_linearisation(capsys):
     assert v["method"] == "linear and equivalent linearisation"
     el = v["bare"]["equivalent_linearisation"]
     assert el["converged"] and el["stable"] and el["sigma_roll_deg"] < 0.95 * v["bare"]["sigma_roll_deg"]
-    m = map_vessel(read_vessels(SHIP)[0])
+    m = map_vessel(read_vessels(SHIP)[0], "paper")
     bare = m.params(Q=1.0, kappa=0.1).replace(mu=0.0)
     direct = equivalent_linearisation("I", bare, vessel_excitation(m, Seaway("jonswap", 6.0, 8.63)))
     assert el["sigma_roll_deg"] == pytest.approx(math.degrees(direct.sigma_phi), rel=1e-12)

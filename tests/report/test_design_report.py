@@ -44,6 +44,13 @@ def test_three_files_and_json_holds_every_number(ship_report):
     assert {"T_a", "damping", "KG_B", "stroke", "roll_deg", "reduction_bare"} <= set(row["physical"])
     assert len(row["detuning"]) == 7 and row["qk_map"]["grid_points"] == 601
     assert row["mapping"]["warnings"]  # the ship's GM warning is carried
+    assert row["mapping"]["model"] == "ship" and row["tuning"]["model"] == "ship"
+    c = row["comparison"]
+    assert c["paper"]["model"] == "paper" and c["paper_on_ship"]["model"] == "ship"
+    assert c["paper_on_ship"]["T_a"] == c["paper"]["T_a"] and c["paper_on_ship"]["damping"] == c["paper"]["damping"]
+    t = row["tradeoff"]
+    assert t["gm_loss"][-1] == 0.30 and all(s == "optimal" for s in t["status"])
+    assert all(a < b for a, b in zip(t["reduction_bare"], t["reduction_bare"][1:]))  # more GM buys more reduction
     # the vessel's values are SI and the units say so (936 t → 936000 kg)
     assert row["vessel"]["displacement"] == 936e3 and row["vessel_units"]["displacement"] == "kg"
     assert row["vessel"]["wave_moment"] == 163e3 and row["vessel_units"]["wave_moment"] == "N·m"
@@ -70,8 +77,8 @@ def test_pdf_pages_render_and_numbers_match_the_json(ship_report, tmp_path):
     assert fmt(phys["reduction_bare"], 3) in text
     assert fmt(tuning["Q"], 6) in text and fmt(tuning["certified_peak_R"], 6) in text
     assert doc["sha256"][:40] in text.replace(" ", "")
-    for heading in ("Vessel data", "Derived parameters", "Data warnings", "Detuning sensitivity",
-                    "Corrections to the printed paper", "Assumptions"):
+    for heading in ("Vessel data", "Derived parameters", "Warnings", "Detuning sensitivity",
+                    "Ship model and paper model side by side", "Corrections to the printed paper", "Assumptions"):
         assert heading in text
 
 
@@ -79,7 +86,7 @@ def test_html_is_self_contained(ship_report):
     html = ship_report.with_suffix(".html").read_text()
     assert "<script" not in html and "<link" not in html
     assert not re.search(r'(src|href)\s*=\s*["\']?(https?:|//)', html)
-    assert html.count("<svg") == 2  # response curves and the (Q, κ) map
+    assert html.count("<svg") == 3  # response curves, the (Q, κ) map and the GM-loss trade-off
     assert 'font-family' in html and "svg.fonttype" not in html
 
 
@@ -110,7 +117,7 @@ def test_html_opens_in_headless_chromium(ship_report, tmp_path):
     assert image.shape[0] >= 3000 and image.std() > 0.05
     dom = subprocess.run([chromium(), *flags, "--dump-dom", html.as_uri()], capture_output=True, text=True,
                          timeout=120).stdout
-    assert dom.count("<svg") == 2 and dom.count("<path") > 50  # the figures are there, with their curves
+    assert dom.count("<svg") == 3 and dom.count("<path") > 50  # the figures are there, with their curves
 
 
 def test_report_for_several_vessels_with_a_failure_shown(tmp_path, capsys):
@@ -221,9 +228,22 @@ def test_two_condition_ferry_with_its_tank_above_KM_designs(tmp_path):
     both loading conditions, and the robust design over them succeeds (exit 0)."""
     path = tmp_path / "ferry.csv"
     path.write_text(FERRY)
-    code = main(["design", str(path), "--out", str(tmp_path / "ferry"), "--no-pdf", "--no-nonlinear", "--quiet"])
+    code = main(["design", str(path), "--out", str(tmp_path / "ferry"), "--no-pdf", "--no-nonlinear", "--quiet",
+                 "--model", "paper"])
     report = json.loads((tmp_path / "ferry.json").read_text())
     assert code == 0, report["failures"]
     assert report["robust"]["status"] == "optimal"
     for row in report["robust"]["rows"]:
         assert row["physical"]["KG_B"] == pytest.approx(11.5, abs=1e-9)
+
+
+def test_ferry_whole_tank_water_as_effective_mass_is_statically_unstable_on_the_ship(tmp_path, capsys):
+    """The same ferry on the ship model, its absorber_mass the tank's whole water: μj ≈ 3, so no Q in the
+    bounds gives Q² > μj. The row is infeasible and the message says why and what would do."""
+    path = tmp_path / "ferry.csv"
+    path.write_text(FERRY)
+    code = main(["tune", str(path), "--name", "ferry light", "--json"])
+    out, err = capsys.readouterr()
+    (row,) = json.loads(out)["vessels"]
+    assert code == 1 and row["status"] == "infeasible" and row["model"] == "ship"
+    assert "statically unstable for every Q up to 1.5" in row["message"] and "30–50 % of its water" in row["message"]

@@ -92,7 +92,7 @@ def test_whole_numbers_do_not_change_the_arithmetic(tmp_path):
     text = (GOOD / "lf_only.csv").read_text()
     floats = tmp_path / "floats.csv"
     floats.write_text(text.replace(",936,", ",936.0,").replace(",12655,", ",12655.0,").replace(",163,", ",163.0,"))
-    maps = [map_vessel(read_vessels(p)[0]) for p in (GOOD / "lf_only.csv", floats, GOOD / "ship.xlsx")]
+    maps = [map_vessel(read_vessels(p)[0], "paper") for p in (GOOD / "lf_only.csv", floats, GOOD / "ship.xlsx")]
     for m in maps[1:]:
         assert (m.mu, m.alpha, m.eps, m.kappa0, m.GM) == (maps[0].mu, maps[0].alpha, maps[0].eps, maps[0].kappa0,
                                                           maps[0].GM)

@@ -36,7 +36,7 @@ def wave_slope_table(v, lo=0.05, hi=8.0, n=200):
 
 
 def sigma(v, seaway, params=None):
-    m = map_vessel(v)
+    m = map_vessel(v, "paper")
     p = params or m.params(Q=1.0, kappa=0.3)
     return math.sqrt(linear_variance(v.system, p, vessel_excitation(m, seaway)))
 
@@ -147,11 +147,11 @@ def test_sigma_scales_with_the_table():
 
 def test_warnings_for_a_short_or_inconsistent_table():
     v = ship()
-    short = map_vessel(ship(moment_curve=((0.9 * v.omega0, 1.2 * v.omega0), (2 * v.wave_moment,) * 2)))
+    short = map_vessel(ship(moment_curve=((0.9 * v.omega0, 1.2 * v.omega0), (2 * v.wave_moment,) * 2)), "paper")
     assert any("irregular-sea statistics need at least η = 0.5–2" in w for w in short.warnings)
-    off = map_vessel(ship(moment_curve=((0.1, 5.0), (3 * v.wave_moment,) * 2)))
+    off = map_vessel(ship(moment_curve=((0.1, 5.0), (3 * v.wave_moment,) * 2)), "paper")
     assert any("M(ω0) = 489 kN·m" in w and "2·wave_moment = 326 kN·m/m" in w for w in off.warnings)
-    assert not any("moment table" in w for w in map_vessel(ship(moment_curve=wave_slope_table(v))).warnings)
+    assert not any("moment table" in w for w in map_vessel(ship(moment_curve=wave_slope_table(v)), "paper").warnings)
 
 
 def test_seaway_cli_uses_the_table(capsys):
@@ -165,7 +165,7 @@ def test_seaway_cli_uses_the_table(capsys):
     assert "tabulated M(ω) from ship_roll_moment.csv (24 points" in with_table["roll_moment"]
     assert "wave slope" in without["roll_moment"]
     (v,) = read_vessels(EXAMPLE)
-    bare = map_vessel(v).params(Q=1.0, kappa=0.1).replace(mu=0.0)
+    bare = map_vessel(v, "paper").params(Q=1.0, kappa=0.1).replace(mu=0.0)
     assert with_table["bare"]["sigma_roll_deg"] == pytest.approx(math.degrees(sigma(v, SEA, bare)), rel=1e-9)
     assert abs(with_table["bare"]["sigma_roll_deg"] / without["bare"]["sigma_roll_deg"] - 1) > 5e-3
 

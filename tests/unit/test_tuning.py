@@ -16,7 +16,7 @@ from stabilizer.pipelines.design import (detuning, physical_design, robust_condi
 from stabilizer.vessel import map_vessel
 from ..helpers import PAPER
 
-SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0])
+SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0], "paper")
 BASE = Params(**PAPER, alpha=1.0, Q=1.0).replace(kappa=0.1)
 
 
@@ -108,7 +108,7 @@ def test_vessel_bounds_keep_the_absorber_in_the_hull():
     v = SHIP.row
     assert v.KG - hi * SHIP.GM == pytest.approx(0.0, abs=1e-12)  # at the keel
     assert v.KG - lo * SHIP.GM == pytest.approx(v.KM, abs=1e-12)  # at KM (no depth given)
-    deep = map_vessel(v.replace(depth=6.0))
+    deep = map_vessel(v.replace(depth=6.0), "paper")
     assert v.KG - vessel_bounds(deep).alpha[0] * deep.GM == pytest.approx(6.0)
     r = tune_vessel(SHIP, vary=("Q", "kappa", "alpha"))
     kgb = physical_design(SHIP, r.params, r.band).KG_B
@@ -122,7 +122,7 @@ def conditions_of_ship():
                        roll_inertia=11800e3),
             v.replace(name="deep", KG=3.80, displacement=990e3, roll_period=9.4, wave_moment=170e3,
                     roll_inertia=13400e3)]
-    return [map_vessel(r.replace(gm_source="period")) for r in rows]
+    return [map_vessel(r.replace(gm_source="period"), "paper") for r in rows]
 
 
 def test_robust_tuning_holds_every_rows_bound_columns():
@@ -132,17 +132,17 @@ def test_robust_tuning_holds_every_rows_bound_columns():
     free = tune_robust(mappings)
     deep_Q = free.condition_params[2].Q
     limit = round(0.97 * deep_Q, 4)
-    bounded = [*mappings[:2], map_vessel(mappings[2].row.replace(Q_max=limit, kappa_min=0.5))]
+    bounded = [*mappings[:2], map_vessel(mappings[2].row.replace(Q_max=limit, kappa_min=0.5), "paper")]
     r = tune_robust(bounded)
     assert r.status == "optimal", r.message
     assert r.condition_params[2].Q <= limit * (1 + 1e-9)
     assert r.condition_params[2].Q == pytest.approx(limit, rel=1e-6)  # the bound is active
     assert r.condition_params[2].kappa >= 0.5 * (1 - 1e-9)
     assert r.certified_peak_R >= free.certified_peak_R * (1 - 1e-9)  # a narrower choice is no better
-    clash = [map_vessel(mappings[0].row.replace(Q_min=1.2)), *bounded[1:]]
+    clash = [map_vessel(mappings[0].row.replace(Q_min=1.2), "paper"), *bounded[1:]]
     with pytest.raises(ValueError, match=r"no shared Q satisfies every loading condition's bounds \(of the first "
                                          r"row, 'deep' \(Q_max = "):
-        tune_robust([clash[0], clash[1], map_vessel(mappings[2].row.replace(Q_max=1.0))])
+        tune_robust([clash[0], clash[1], map_vessel(mappings[2].row.replace(Q_max=1.0), "paper")])
 
 
 def test_robust_tuning_minimises_the_worst_condition():

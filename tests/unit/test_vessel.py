@@ -20,7 +20,7 @@ def problems(**changes):
 
 def test_mapping_formulas():
     v = Vessel(**SHIP, absorber_damping_ratio=0.1, absorber_period=8.0, wave_height=2.0)
-    m = map_vessel(v)
+    m = map_vessel(v, "paper")
     w0 = 2 * math.pi / 8.63
     assert m.omega0 == pytest.approx(w0, rel=1e-15)
     assert m.GM == pytest.approx(4.42 - 3.69, rel=1e-14)
@@ -37,13 +37,13 @@ def test_mapping_formulas():
 
 
 def test_params_needs_kappa_when_data_has_none():
-    m = map_vessel(Vessel(**SHIP))
+    m = map_vessel(Vessel(**SHIP), "paper")
     assert m.Q is None and m.kappa is None
     with pytest.raises(ValueError, match="absorber_damping_ratio"):
         m.params()
     p = m.params(kappa=0.1)
     assert p.Q == 1.0  # the paper's tuning rule for System I
-    assert map_vessel(Vessel(**{**SHIP, "system": "II"})).params(kappa=0.1).Q == 2.0
+    assert map_vessel(Vessel(**{**SHIP, "system": "II"}), "paper").params(kappa=0.1).Q == 2.0
 
 
 @pytest.mark.parametrize("field, value, words", [
@@ -114,12 +114,12 @@ def test_whole_numbers_are_cast_to_float():
     (dict(system="II", absorber_mass=5e3, absorber_KG=3.9), "α = -0.29 < 0"),
 ])
 def test_warnings_name_the_values(changes, words):
-    warnings = map_vessel(Vessel(**{**SHIP, **changes})).warnings
+    warnings = map_vessel(Vessel(**{**SHIP, **changes}), "paper").warnings
     assert any(words in w for w in warnings), warnings
 
 
 def test_consistent_ship_has_no_warnings():
-    assert map_vessel(Vessel(**SHIP)).warnings == ()
+    assert map_vessel(Vessel(**SHIP), "paper").warnings == ()
 
 
 def test_gm_source_period_uses_inertia_and_period():

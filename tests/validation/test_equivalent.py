@@ -20,7 +20,7 @@ from stabilizer.models import SYSTEM_I
 from stabilizer.analysis.nonlinear.random import monte_carlo
 from stabilizer.waves.spectra import Seaway
 from stabilizer.vessel import map_vessel
-SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0])
+SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0], "paper")
 DESIGN = SHIP.params(Q=0.8532, kappa=0.3646)  # the ship's minimax tank
 
 

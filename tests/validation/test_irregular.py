@@ -21,7 +21,7 @@ from stabilizer.waves.spectra import Seaway
 from stabilizer.models.tmd import from_den_hartog, to_den_hartog
 from stabilizer.analysis.tuning import Bounds, tune
 from stabilizer.vessel import map_vessel
-SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0])
+SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0], "paper")
 DESIGN = SHIP.params(Q=0.8532, kappa=0.3646)  # the ship's minimax tank
 
 

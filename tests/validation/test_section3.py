@@ -32,7 +32,7 @@ CASES = {
 @pytest.mark.parametrize("file", sorted(CASES))
 def test_vessel_maps_to_printed_values(file):
     (vessel,) = read_vessels(VESSELS / file)
-    mapping = map_vessel(vessel).to_dict()
+    mapping = map_vessel(vessel, "paper").to_dict()
     for key, text in CASES[file].items():
         value, tol = printed(text)
         assert mapping[key] == pytest.approx(value, abs=tol), f"{file}: {key}"
@@ -48,13 +48,13 @@ def test_ship_data_is_inconsistent_as_printed():
     assert ship.GM_period == pytest.approx(0.73, abs=0.005)
     from dataclasses import replace
 
-    hydro = map_vessel(ship.replace(gm_source="hydrostatic"))
+    hydro = map_vessel(ship.replace(gm_source="hydrostatic"), "paper")
     assert hydro.alpha == pytest.approx(3.38, abs=0.005)
-    (warning,) = map_vessel(ship).warnings
+    (warning,) = map_vessel(ship, "paper").warnings
     assert "0.630 m" in warning and "0.731 m" in warning
 
 
 def test_tlp_data_is_consistent():
     (tlp,) = read_vessels(VESSELS / "paper_tlp.csv")
     assert abs(tlp.GM_hydrostatic - tlp.GM_period) / tlp.GM < 0.01
-    assert map_vessel(tlp).warnings == ()
+    assert map_vessel(tlp, "paper").warnings == ()

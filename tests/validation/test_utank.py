@@ -62,13 +62,13 @@ def test_the_paper_ships_design_gets_a_tank():
     a wave height that empties a reservoir is flagged."""
     (v,) = read_vessels("vessels/paper_ship.csv")
     assert v.beam == 9.0
-    m = map_vessel(v)
+    m = map_vessel(v, "paper")
     r = tune_vessel(m)
     d = physical_design(m, r.params, r.band)
     assert d.u_tube["period"] == pytest.approx(d.T_a, rel=1e-12) and d.u_tube["mass"] == 28.8e3
     assert d.u_tube["level"] == pytest.approx(d.stroke * d.u_tube["level_per_stroke"], rel=1e-12)
     assert not d.u_tube["runs_dry"]
-    steep = map_vessel(v.replace(wave_height=12.0))
+    steep = map_vessel(v.replace(wave_height=12.0), "paper")
     d12 = physical_design(steep, r.params.replace(eps=steep.eps), r.band)
     assert d12.u_tube["runs_dry"] and d12.u_tube["level_max"] >= d12.u_tube["h_r"]
-    assert physical_design(map_vessel(v.replace(beam=None)), r.params, r.band).u_tube is None
+    assert physical_design(map_vessel(v.replace(beam=None), "paper"), r.params, r.band).u_tube is None

@@ -7,7 +7,8 @@ limits, the band points and quadrature weights, the scale — is a CasADi *param
 bounds are call-time inputs, so a study re-solves without rebuilding. A variable that is not
 varied is fixed through equal bounds.
 
-Decision variables: the design z (the model's design variables, e.g. (Q, κ, α)) of the
+Decision variables: the design z (the model's design variables, e.g. (Q, κ, α), and μ for the
+ship models) of the
 reference condition, the epigraph variable t, the peak points' η (minimax), and the variables
 a model adds for its response (System II: the roots x_ij = R_ij² and slacks y_ij, see
 :meth:`~stabilizer.models.system_ii.SystemII.nlp_response`). For condition i the design is
@@ -49,6 +50,8 @@ class Condition:
         (defaults 1 and 0).
     stroke : float
         The stroke limit r_max in units of that condition's l (inf: none).
+    gm_loss : float
+        The accepted free-surface loss of GM, ΔGM/GM (inf: none; :meth:`Model.gm_loss`).
     weight : float
         The probability of a sea state (the ``rms`` objective's scatter diagram).
     """
@@ -58,6 +61,7 @@ class Condition:
     offset: dict = field(default_factory=dict)
     stroke: float = float("inf")
     weight: float = 1.0
+    gm_loss: float = float("inf")
 
     def design(self, z: dict) -> dict:
         """This condition's design values for the shared design ``z`` (name → value)."""
@@ -100,7 +104,7 @@ class TuningNLP:
     """
 
     def __init__(self, model: Model, objective, n_points: int, n_conditions: int, stroke: bool,
-                 n_peaks: int = 0):
+                 n_peaks: int = 0, gm_limit: bool = False):
         import casadi as ca
 
         model = get_model(model)
@@ -109,12 +113,12 @@ class TuningNLP:
         if n_peaks and not objective.peaks:
             raise ValueError("peak points belong to the minimax objective")
         self.model, self.objective = model, objective
-        self.n, self.k, self.stroke, self.n_peaks = n_points, n_conditions, stroke, n_peaks
+        self.n, self.k, self.stroke, self.n_peaks, self.gm_limit = n_points, n_conditions, stroke, n_peaks, gm_limit
         self.design = tuple(model.design)
         names = model.params_type.field_names()
         nd, npar = len(self.design), len(names)
         n, k, m = n_points, n_conditions, n_peaks
-        self._rows = npar + 2 * nd + 2  # parameters, (scale, offset) per design variable, stroke, weight
+        self._rows = npar + 2 * nd + 3  # parameters, (scale, offset) per design variable, stroke, weight, GM loss
 
         z = ca.SX.sym("z", nd)
         t = ca.SX.sym("t")
@@ -131,7 +135,7 @@ class TuningNLP:
             values = dict(zip(names, column[:npar]))
             for d, name in enumerate(self.design):
                 values[name] = column[npar + 2 * d] * z[d] + column[npar + 2 * d + 1]
-            rmax, prob = column[npar + 2 * nd], column[npar + 2 * nd + 1]
+            rmax, prob, gmax = column[npar + 2 * nd], column[npar + 2 * nd + 1], column[npar + 2 * nd + 2]
             p = model.params_type.symbolic([values[name] for name in names])
             self._context = (i, "fixed")
             resp = model.nlp_response(self, p, eta[:, i])
@@ -140,6 +144,9 @@ class TuningNLP:
                 self.constraint(resp.r2 / (rmax * rmax) - 1.0, -ca.inf, 0.0)
             for expr, lo, hi in model.design_constraints(p):
                 self.constraint(expr, lo, hi)
+            loss = model.gm_loss(p) if gm_limit else None
+            if loss is not None:
+                self.constraint(loss - gmax, -ca.inf, 0.0)  # the accepted GM loss
             if m:
                 e = self.variable("eta_p", m, lower=-ca.inf, upper=ca.inf, points="peak")
                 self._context = (i, "peak")
@@ -208,7 +215,8 @@ class TuningNLP:
             values = [float(c.fixed.get(name, 0.0)) if name not in self.design else 0.0 for name in names]
             for name in self.design:
                 values += [float(c.scale.get(name, 1.0)), float(c.offset.get(name, 0.0))]
-            values += [c.stroke if math.isfinite(c.stroke) else 1.0, c.weight]
+            values += [c.stroke if math.isfinite(c.stroke) else 1.0, c.weight,
+                       c.gm_loss if math.isfinite(c.gm_loss) else 1e3]
             cond[:, i] = values
         eta = np.asarray(eta, dtype=float).reshape(self.n, self.k)
         weight = np.asarray(weight, dtype=float).reshape(self.n, self.k)
@@ -275,12 +283,12 @@ class TuningNLP:
 
 @functools.lru_cache(maxsize=64)
 def _cached(model: Model, objective: str, n_points: int, n_conditions: int, stroke: bool,
-            n_peaks: int) -> TuningNLP:
-    return TuningNLP(model, objective, n_points, n_conditions, stroke, n_peaks)
+            n_peaks: int, gm_limit: bool) -> TuningNLP:
+    return TuningNLP(model, objective, n_points, n_conditions, stroke, n_peaks, gm_limit)
 
 
 def get_nlp(model: Model | str, objective, n_points: int, n_conditions: int = 1,
-            stroke: bool = False, n_peaks: int = 0) -> TuningNLP:
+            stroke: bool = False, n_peaks: int = 0, gm_limit: bool = False) -> TuningNLP:
     """The (cached) tuning problem for this structure; built on first use."""
     return _cached(get_model(model), get_objective(objective).name, int(n_points), int(n_conditions), bool(stroke),
-                   int(n_peaks))
+                   int(n_peaks), bool(gm_limit))

@@ -13,6 +13,7 @@ the objective (and the stroke limit) to ``rtol``; otherwise it says what happene
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 from scipy.optimize import OptimizeResult
@@ -99,7 +100,7 @@ class TuningResult(OptimizeResult):
         out = {k: _jsonable(self[k]) for k in keys}
         out.update(certified_peak_eta=self.certified_peak_eta, certified_value=self.certified_value,
                    certificate=_jsonable_dict(self.certificate),
-                   stroke_r=_jsonable(self.stroke_r), vary=list(self.vary), band=list(self.band),
+                   stroke_r=_jsonable(self.stroke_r), gm_loss=_jsonable(self.get("gm_loss")), vary=list(self.vary), band=list(self.band),
                    ipopt_status=self.ipopt_status, refinements=self.refinements, starts=len(self.starts))
         return out
 
@@ -152,6 +153,7 @@ class _Problem:
         self.design = tuple(model.design)
         self.k = len(conditions)
         self.has_stroke = any(math.isfinite(c.stroke) for c in conditions)
+        self.has_gm = any(math.isfinite(c.gm_loss) for c in conditions)
         n_slots = N_SLOTS if objective.slots(self.has_stroke) else 0
         fixed, fixed_w = objective.fixed_points(band, eta_star, n_nodes, self.has_stroke)
         self.n_fixed, self.n_slots = fixed.size, n_slots
@@ -165,7 +167,7 @@ class _Problem:
         self.scale = objective.bare_scale(model, cps, conditions, band, eta_star, excitations)
 
     def nlp(self, n_peaks=0):
-        return get_nlp(self.model, self.objective, self.eta.shape[0], self.k, self.has_stroke, n_peaks)
+        return get_nlp(self.model, self.objective, self.eta.shape[0], self.k, self.has_stroke, n_peaks, self.has_gm)
 
     def cps(self, z):
         values = dict(zip(self.design, (float(v) for v in z)))
@@ -366,7 +368,7 @@ def _search(problem, params, free, starts, rtol, max_refine):
 def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
          bounds: Bounds | None = None, stroke_max: float | None = None, eta_star: float | None = None,
          conditions: list[Condition] | None = None, n_band: int = 400, starts: int = 4, rtol: float = 1e-6,
-         max_refine: int = 12, excitations=None) -> TuningResult:
+         max_refine: int = 12, excitations=None, gm_loss_max: float | None = None) -> TuningResult:
     """Tune the absorber: choose the varied design variables to minimise the objective.
 
     Parameters
@@ -403,6 +405,9 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
         Most exchange refinements of one design.
     excitations : list of Excitation or of (Excitation, probability), optional
         The sea state(s) of the ``rms`` objective (see :mod:`stabilizer.waves.excitation`).
+    gm_loss_max : float, optional
+        The accepted free-surface loss of GM, ΔGM/GM ≤ gm_loss_max in every condition (a
+        constraint of the NLP; models with static roll coupling, :meth:`Model.gm_loss`).
 
     Returns
     -------
@@ -425,6 +430,10 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
         raise ValueError(f"empty bounds: {bounds}")
     if conditions is None:
         conditions = [Condition(fixed=params.as_dict(), stroke=stroke_max if stroke_max is not None else math.inf)]
+    if gm_loss_max is not None:
+        if model.gm_loss(params) is None:
+            raise ValueError(f"a GM-loss limit needs a model with static roll coupling; {model.label} has none")
+        conditions = [replace(c, gm_loss=min(c.gm_loss, float(gm_loss_max))) for c in conditions]
     free = np.array([name in vary for name in design])
     z_now = np.array([getattr(params, name) for name in design], dtype=float)
     lbz, ubz = np.where(free, lo, z_now), np.where(free, hi, z_now)
@@ -453,9 +462,12 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
     grid_R = max(grid_peaks)
     worst = int(np.argmax([c.peak_R for c in certs]))
     stroke_ok = all(c.stroke_r <= cond.stroke * (1 + rtol) for c, cond in zip(certs, conditions))
+    losses = [model.gm_loss(cp) for cp in cps]
+    gm_loss = None if losses[0] is None else max(float(x) for x in losses)
+    gm_ok = gm_loss is None or all(float(x) <= c.gm_loss * (1 + rtol) for x, c in zip(losses, conditions))
     # a linear model's peak is certified only with its bracket closed; System II's proof is reported
     proven = all(c.certified for c in certs) or not model.linear
-    status, message = _status(best["status"], matched, stroke_ok, proven, obj.name, value, certified_value,
+    status, message = _status(best["status"], matched, stroke_ok and gm_ok, proven, obj.name, value, certified_value,
                               conditions, band, certs)
     values = dict(zip(design, (float(v) for v in z)))
     return TuningResult(
@@ -464,7 +476,7 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
         peak_R=grid_R[0], peak_eta=grid_R[1], certified_peak_R=max(certs[worst].peak_R, grid_R[0]),
         certified_peak_eta=certs[worst].peak_eta if certs[worst].peak_R >= grid_R[0] else grid_R[1],
         certified_value=certified_value, certificate=certs[worst].bracket(),
-        stroke_r=max(c.stroke_r for c in certs), status=status, success=status == "optimal",
+        stroke_r=max(c.stroke_r for c in certs), gm_loss=gm_loss, status=status, success=status == "optimal",
         iterations=iterations, message=message, ipopt_status=best["status"],
         starts=[{k: r[k] for k in ("z0", "value", "status", "refinements")} for r in runs],
         refinements=best["refinements"], conditions=conditions, certificates=certs, eta_star=eta_star,
@@ -480,19 +492,22 @@ def _unique(values, tol=1e-9):
     return out
 
 
-def _status(ipopt, matched, stroke_ok, check_ok, objective, value, certified, conditions, band, certs):
+def _status(ipopt, matched, limits_ok, check_ok, objective, value, certified, conditions, band, certs):
     band_text = f"{band[0]:g}–{band[1]:g}"
     if ipopt == "Infeasible_Problem_Detected":
         limits = [c.stroke for c in conditions if math.isfinite(c.stroke)]
-        if limits:
-            return "infeasible", (f"IPOPT: infeasible — stroke limit r ≤ {min(limits):.4g} cannot be met in band "
+        losses = [c.gm_loss for c in conditions if math.isfinite(c.gm_loss)]
+        text = ([f"stroke limit r ≤ {min(limits):.4g}"] if limits else []) + \
+            ([f"GM loss ≤ {min(losses):.4g}"] if losses else [])
+        if text:
+            return "infeasible", (f"IPOPT: infeasible — {' and '.join(text)} cannot be met in band "
                                   f"{band_text} within the bounds")
         return "infeasible", "IPOPT: infeasible — the bounds admit no design"
     if ipopt not in _CONVERGED + _ACCEPTABLE:
         return "failed", f"IPOPT: {ipopt.replace('_', ' ').lower()}"
-    if not stroke_ok:
+    if not limits_ok:
         worst = max(c.stroke_r for c in certs)
-        return "not certified", (f"the certified stroke r = {worst:.6g} exceeds the limit between grid points; "
+        return "not certified", (f"the certified stroke r = {worst:.6g} or the GM loss exceeds its limit; "
                                  "increase n_band or max_refine")
     if not check_ok:
         lo, hi = max(((c.peak_R, c.upper_R) for c in certs if not c.certified), default=(math.nan, math.nan))

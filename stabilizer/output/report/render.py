@@ -62,7 +62,7 @@ def _headless() -> None:
 def _row_view(row):
     from ...io.columns import FIELDS
     from ...pipelines.report import VESSEL_FACTORS, VESSEL_UNITS
-    from ..plotting import figure_to_svg, plot_design_curves, plot_qk_map
+    from ..plotting import figure_to_svg, plot_design_curves, plot_gm_tradeoff, plot_qk_map
 
     fields = row.mapping.row.fields()
     vessel_rows = []
@@ -87,8 +87,17 @@ def _row_view(row):
         q2=params.derived().get("q2") if params else None,
         curves_svg=figure_to_svg(plot_design_curves(row)) if row.curves else "",
         map_svg=figure_to_svg(plot_qk_map(row)) if row.qk_map else "",
+        warnings=row.warnings, model=row.mapping.model,
+        comparison=_comparison_view(row.comparison) if row.comparison else None,
+        tradeoff_svg=figure_to_svg(plot_gm_tradeoff(row)) if row.tradeoff else "",
     )
     return view
+
+
+def _comparison_view(c: dict):
+    """The ship/paper comparison's three designs as attribute views, and the ratio."""
+    return SimpleNamespace(ship=SimpleNamespace(**c["ship"]), paper=SimpleNamespace(**c["paper"]),
+                           installed=SimpleNamespace(**c["paper_on_ship"]), roll_ratio=c["roll_ratio"])
 
 
 def _objective_text(name: str) -> str:
@@ -101,7 +110,7 @@ def render_html(report) -> str:
     _headless()
     env = _environment()
     template = env.get_template("design.html.j2")
-    vary = ", ".join({"Q": "Q", "kappa": "κ", "alpha": "α"}[v] for v in report.vary)
+    vary = ", ".join({"Q": "Q", "kappa": "κ", "alpha": "α", "mu": "mass"}[v] for v in report.vary)
     band = (f"η = {report.band[0]:g}" if report.band[0] == report.band[1]
             else f"η {report.band[0]:g}–{report.band[1]:g}")
     return template.render(

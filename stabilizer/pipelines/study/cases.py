@@ -37,6 +37,10 @@ class StudySettings:
         The tuned variables.
     criterion : str
         RMS roll criterion for the sea-state statistics.
+    model : str or None
+        The dynamics family ("ship" or "paper"); None: each system's ship model where it has one.
+    gm_loss_max : float or None
+        The accepted free-surface GM loss of every row (a row's gm_loss_max column also applies).
     """
 
     objectives: tuple = ("minimax",)
@@ -45,6 +49,8 @@ class StudySettings:
     band: tuple = (0.8, 1.2)
     vary: tuple = ("Q", "kappa")
     criterion: str = "merchant ship"
+    model: str | None = None
+    gm_loss_max: float | None = None
 
     def check(self) -> "StudySettings":
         """These settings, or :class:`~stabilizer.errors.OptionError` for settings a study cannot use."""
@@ -57,6 +63,12 @@ class StudySettings:
             raise OptionError(f"option --criterion: {exc}") from None
         if self.band[0] == self.band[1]:
             raise OptionError(f"option --band: invalid value '{self.band[0]:g}': a study needs a band A:B with A < B")
+        if self.gm_loss_max is not None and not 0.0 < self.gm_loss_max < 1.0:
+            raise OptionError(f"option --gm-loss-max: invalid value {self.gm_loss_max:g}: the accepted GM loss is a "
+                              "fraction of GM between 0 and 1 (e.g. 0.15)")
+        if "mu" in self.vary and self.gm_loss_max is None:
+            raise OptionError("option --vary: a study that varies the mass needs --gm-loss-max (more mass always "
+                              "rolls less)")
         if self.mass_ratios and not all(m < 1.0 for m in self.mass_ratios):
             raise OptionError(f"option --mass-ratios: invalid value {','.join(f'{m:g}' for m in self.mass_ratios)}: "
                               "each μ must be in (0, 1)")
@@ -66,7 +78,7 @@ class StudySettings:
         return {"objectives": list(self.objectives),
                 "mass_ratios": None if self.mass_ratios is None else list(self.mass_ratios),
                 "sea_states": [list(s) for s in self.sea_states], "band": list(self.band), "vary": list(self.vary),
-                "criterion": self.criterion}
+                "criterion": self.criterion, "model": self.model, "gm_loss_max": self.gm_loss_max}
 
 
 @dataclass(frozen=True)
@@ -87,7 +99,7 @@ class Case:
     sea_states : tuple of (spectrum, Hs, Tp, γ)
         For rms, the one sea state tuned for; for the other objectives, the sea states in
         which the tuned absorber's roll statistics are computed (one result row each).
-    band, vary, criterion :
+    band, vary, criterion, model, gm_loss_max :
         As in :class:`StudySettings`.
     key : str
         Hash of everything that determines the result.
@@ -102,13 +114,16 @@ class Case:
     band: tuple
     vary: tuple
     criterion: str
+    model: str | None = None
+    gm_loss_max: float | None = None
     key: str = ""
 
 
 def _key(case: Case, version: str) -> str:
     data = {"version": version, "vessel": dataclasses.asdict(case.vessel), "mass_ratio": case.mass_ratio,
             "objective": case.objective, "sea_states": [list(x) for x in case.sea_states], "band": list(case.band),
-            "vary": list(case.vary), "criterion": case.criterion}
+            "vary": list(case.vary), "criterion": case.criterion, "model": case.model,
+            "gm_loss_max": case.gm_loss_max}
     text = json.dumps(data, sort_keys=True, default=repr)
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
@@ -132,6 +147,6 @@ def plan_cases(vessels, rows, settings: StudySettings, version: str) -> list[Cas
                 groups = [seas] if objective != "rms" else ([(x,) for x in seas] or [()])
                 for group in groups:
                     case = Case(len(cases), row, v, float(mu), objective, group, tuple(settings.band),
-                                tuple(settings.vary), settings.criterion)
+                                tuple(settings.vary), settings.criterion, settings.model, settings.gm_loss_max)
                     cases.append(dataclasses.replace(case, key=_key(case, version)))
     return cases

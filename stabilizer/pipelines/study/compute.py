@@ -17,11 +17,11 @@ __all__ = ["run_case", "run_batch", "COLUMNS"]
 
 #: the tidy table's columns, in order (units in the names)
 COLUMNS = (
-    "case", "row", "vessel", "system", "mass_ratio", "objective", "band_low", "band_high",
+    "case", "row", "vessel", "system", "model", "mass_ratio", "objective", "band_low", "band_high",
     "spectrum", "Hs_m", "Tp_s", "gamma",
     "status", "message",
     "Q", "kappa", "alpha", "T_a_s", "damping_kNs_per_m", "zeta_a", "KG_B_m",
-    "roll_deg", "bare_roll_deg", "reduction_pct", "reduction_reference_pct", "stroke_m", "worst_period_s",
+    "roll_deg", "bare_roll_deg", "reduction_pct", "reduction_reference_pct", "stroke_m", "worst_period_s", "gm_loss",
     "objective_value", "iterations",
     "sigma_bare_deg", "sigma_tuned_deg", "sigma_reduction_pct", "criterion_deg", "pass_bare", "pass_tuned",
 )
@@ -59,23 +59,25 @@ def run_case(case: Case) -> list[dict]:
         return all_records(status="skipped", message="the rms objective needs a sea state: give the row Hs and "
                                                        "Tp columns or the study --sea-state")
     try:
-        mapping = map_vessel(case.vessel)
+        mapping = map_vessel(case.vessel, case.model)
     except (ValueError, RuntimeError, ArithmeticError) as exc:
         return all_records(status="failed", message=f"{type(exc).__name__}: {exc}")
     model = mapping.model
+    all_records(model=model.family)
     if objective.linear_only and not model.linear:
         return all_records(status="skipped", message=f"the {case.objective} objective needs a linear model; "
                                                        f"{model.label} has none")
     try:
         seaways = [None if sea is None else Seaway(sea[0], sea[1], sea[2], sea[3]) for sea in seas]
         design = design_vessel(mapping, objective=case.objective, band=case.band, vary=case.vary,
-                               sea=seaways[0] if objective.spectral else None, detune=False)
+                               sea=seaways[0] if objective.spectral else None, detune=False,
+                               gm_loss_max=case.gm_loss_max)
     except (ValueError, RuntimeError, ArithmeticError) as exc:
         return all_records(status="failed", message=f"{type(exc).__name__}: {exc}")
     result, physical = design.result, design.physical
     p = result.params
     all_records(status=result.status, message=result.message if result.status != "optimal" else "",
-                Q=p.Q, kappa=p.kappa, alpha=p.alpha, T_a_s=physical.T_a, damping_kNs_per_m=physical.damping,
+                Q=p.Q, kappa=p.kappa, alpha=p.alpha, gm_loss=physical.gm_loss, T_a_s=physical.T_a, damping_kNs_per_m=physical.damping,
                 zeta_a=physical.zeta_a, KG_B_m=physical.KG_B, roll_deg=physical.roll_deg,
                 bare_roll_deg=physical.bare_roll_deg, reduction_pct=physical.reduction_bare,
                 reduction_reference_pct=physical.reduction_reference, stroke_m=physical.stroke,
