@@ -37,6 +37,7 @@ _LAZY = {
     "get_model": "stabilizer.models.registry", "resolve": "stabilizer.models.registry",
     "register": "stabilizer.models.registry", "SYSTEM_I": "stabilizer.models.system_i",
     "SYSTEM_II": "stabilizer.models.system_ii", "TMD": "stabilizer.models.tmd",
+    "SHIP_I": "stabilizer.models.ship", "SHIP_II": "stabilizer.models.ship", "ShipParams": "stabilizer.models.parameters",
     "certify": "stabilizer.models.certificate",
     # analyses
     "frequency_response": "stabilizer.analysis.response", "FrequencyResponse": "stabilizer.analysis.response",

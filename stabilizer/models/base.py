@@ -137,6 +137,9 @@ class Model(ABC):
         Whether the harmonic balance is defined at η = 0.
     u_tube : bool
         Whether a U-tube tank can realise the absorber (a transverse absorber).
+    effective_mass : bool
+        Whether the absorber mass is the effective moving mass of a tank (the ship models: a
+        U-tube's m_e = Q_t/L_t), not the liquid's mass (the paper's point mass).
     usual_mass_ratio : tuple or None
         (lower, upper, why) of the usual μ of such absorbers, for a data warning.
     cost_hint : float
@@ -159,6 +162,7 @@ class Model(ABC):
     has_offset: bool = False
     eta_zero: bool = True
     u_tube: bool = False
+    effective_mass: bool = False
     usual_mass_ratio: tuple | None = None
     cost_hint: float = 0.04
 

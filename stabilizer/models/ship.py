@@ -68,6 +68,7 @@ class _Ship:
     params_type = ShipParams
     design = ("Q", "kappa", "alpha", "mu")
     usual_mass_ratio = None
+    effective_mass = True
 
     def bare(self, params):
         """The hull with the absorber locked: μ → 0 (I, M, GM and ω0 already include it)."""
@@ -97,7 +98,7 @@ class ShipSystemI(_Ship, SystemI):
     """System I on a ship: a transverse absorber (U-tank) on a hull rolling about G."""
 
     name = "I-ship"
-    label = "System I (ship)"
+    label = "System I (ship model)"
     title = "transversal absorber on a hull rolling about G with its own inertia (ship + U-tube)"
     bounds = {"Q": (0.5, 1.5), "kappa": (1e-3, 2.0), "alpha": (-4.0, 4.0), "mu": (1e-6, 0.1)}
     static_coupling = True
@@ -124,7 +125,7 @@ class ShipSystemII(_Ship, SystemII):
     """System II on a ship or a freely floating platform: an axial absorber on a hull rolling about G."""
 
     name = "II-ship"
-    label = "System II (ship)"
+    label = "System II (ship model)"
     title = "axial absorber on a hull rolling about G with its own inertia (quadratic coupling, 1:2 resonance)"
     bounds = {"Q": (1.0, 3.0), "kappa": (1e-3, 2.0), "alpha": (-4.0, 4.0), "mu": (1e-6, 0.1)}
 

@@ -14,6 +14,11 @@ __all__ = ["mapping", "curve", "table", "tuning", "physical", "detuning", "simul
            "vessel_designs", "study_failures", "json_text", "seaway"]
 
 
+def _label(model) -> str:
+    """The model's label with its family ("System I (paper model)")."""
+    return model.label if "model" in model.label else f"{model.label} ({model.family} model)"
+
+
 def _params_line(params) -> str:
     return "  " + "  ".join(f"{k} = {v:g}" for k, v in params.as_dict().items())
 
@@ -22,7 +27,7 @@ def mapping(m) -> str:
     """One vessel's mapping (``stabilizer map``)."""
     v = m.vessel
     d = m.to_dict()
-    lines = [f"{v.name}  (System {v.system})"]
+    lines = [f"{v.name}  (System {v.system}, {m.model.family} model)"]
     rows = [
         ("GM", f"{m.GM:.3f} m", f"gm_source = {v.gm_source}; KM − KG = {v.GM_hydrostatic:.3f} m, "
                                  f"I ω0²/(M g) = {v.GM_period:.3f} m"),
@@ -32,6 +37,8 @@ def mapping(m) -> str:
         ("α", f"{m.alpha:.3f}", "l0 / GM"),
         ("ε", f"{m.eps:.5f}", f"wave height {v.wave_height:g} m; {d['eps_per_metre']:.5f} per metre"),
         ("κ0", f"{m.kappa0:.4f}", "2 × roll_damping_ratio"),
+        ("j", f"{m.inertia_ratio:.3f}", "inertia ratio I/(M GM²) = (k_xx/GM)²" + (
+            "; ε = M_w H/(M g GM), j = g/(GM ω0²)" if m.model.family == "ship" else "")),
         ("Q", "-" if m.Q is None else f"{m.Q:.4f}", m.Q_source if m.Q is None else "T0 / absorber_period"),
         ("κ", "-" if m.kappa is None else f"{m.kappa:.4f}",
          "not given (no absorber_damping_ratio)" if m.kappa is None else "2 × absorber_damping_ratio × Q"),
@@ -48,7 +55,7 @@ def curve(response, records, mapping=None) -> str:
     model, p = response.model, response.params
     derived = ", ".join(f"{'μ̄' if k == 'mu_bar' else 'q²' if k == 'q2' else k} = {v:.6g}"
                         for k, v in p.derived().items())
-    head = [f"System {model.system}: {model.title}", _params_line(p) + (f"   ({derived})" if derived else "")]
+    head = [f"{_label(model)}: {model.title}", _params_line(p) + (f"   ({derived})" if derived else "")]
     if mapping is not None:
         head.append(f"  vessel {mapping.vessel.name!r}: GM = {mapping.GM:.3f} m, ω0 = {mapping.omega0:.4f} rad/s, "
                     f"wave height {mapping.vessel.wave_height:g} m")
@@ -85,20 +92,20 @@ def table(records, cols) -> str:
 def simulation(result, sweep) -> str:
     """Steady-state extremes of the full equations (``stabilizer simulate``)."""
     cols = ["eta", "phi_max", "phi_min", "w_max", "w_min", "w_mean", "periodic", "periods"]
-    return "\n".join([f"System {result.model.system}: full equations, steady state ({sweep}); {result.message}",
+    return "\n".join([f"{_label(result.model)}: full equations, steady state ({sweep}); {result.message}",
                       _params_line(result.params), "", table(result.solutions(), cols)])
 
 
 def periodic(result) -> str:
     """Periodic orbits with stability (``stabilizer periodic``)."""
     cols = ["eta", "branch", "R", "w_max", "w_min", "w_mean", "stable", "floquet_max"]
-    return "\n".join([f"System {result.model.system}: periodic orbits of the full equations; {result.message}",
+    return "\n".join([f"{_label(result.model)}: periodic orbits of the full equations; {result.message}",
                       _params_line(result.params), "", table(result.solutions(), cols)])
 
 
 def comparison(result, files) -> str:
     """Every model against the exact periodic orbits (``stabilizer validate``)."""
-    lines = [f"System {result.model.system}: how far each model is from the exact periodic orbits "
+    lines = [f"{_label(result.model)}: how far each model is from the exact periodic orbits "
              f"({result.eta.size} frequencies with one stable orbit)", _params_line(result.params), "",
              f"  {'model':<15}{'peak [φ]':>12}{'at η':>9}{'max |err [φ]|':>16}{'max |err [w]|':>16}"]
     for row in result.summary():
@@ -108,7 +115,7 @@ def comparison(result, files) -> str:
     return "\n".join(lines)
 
 
-_SYMBOLS = {"Q": "Q", "kappa": "κ", "alpha": "α"}
+_SYMBOLS = {"Q": "Q", "kappa": "κ", "alpha": "α", "mu": "μ"}
 
 
 def tuning(r) -> str:
@@ -117,7 +124,7 @@ def tuning(r) -> str:
     band = f"η = {r.eta_star:g}" if r.objective == "harmonic" else f"η {r.band[0]:g}–{r.band[1]:g}"
     design = "   ".join(f"{_SYMBOLS.get(k, k)} = {v:.6g}{'' if k in r.vary else ' (fixed)'}" for k, v in r.design.items())
     lines = [
-        f"  System {r.system}, {r.objective} over {band}, varying {vary}: {r.status} — {r.message}",
+        f"  {_label(r.model_object)}, {r.objective} over {band}, varying {vary}: {r.status} — {r.message}",
         f"  {design}",
         f"  objective {r.value:.8g}; certified {r.certified_value:.8g}",
         f"  peak R {r.certified_peak_R:.6g} rad ({math.degrees(r.certified_peak_R):.4g}°) at η = "
@@ -142,7 +149,11 @@ def physical(d, indent="  ") -> str:
                            f"(Q = {d['reference']['Q']:.4g}, κ = {d['reference']['kappa']:.4g}: "
                            f"{d['reference']['source']})"),
         ("stroke at worst frequency", f"{d['stroke']:.4g} m{per} (largest over the band {d['stroke_max']:.4g} m)"),
+        ("effective absorber mass", f"{d['absorber_mass']:.4g} t"),
     ]
+    if d.get("gm_loss") is not None:
+        rows.append(("free-surface GM loss", f"{100 * d['gm_loss']:.2f} % of GM (fluid GM {d['GM_fluid']:.4g} m; "
+                                             f"{d['model']} model)"))
     tank = d.get("u_tube")
     if tank is not None and "error" in tank:
         rows.append(("U-tube tank (Lloyd)", tank["error"]))
@@ -168,8 +179,9 @@ def vessel_designs(designs, robust=None) -> str:
     """Every row's design (``stabilizer tune VESSEL_FILE``) and the robust one."""
     blocks = []
     for d in designs:
+        notes = "".join(f"\n  warning: {w}" for w in d.notes)
         blocks.append(f"{d.name}\n" + tuning(d.result) + "\n" + physical(d.physical.to_dict()) + "\n"
-                      + detuning(d.detuning))
+                      + detuning(d.detuning) + notes)
     if robust is not None:
         text = [f"robust design for all {len(robust.rows)} rows\n" + tuning(robust.result)]
         for cond in robust.rows:
@@ -189,7 +201,7 @@ def assessment(results, seaways, common, duration, angle) -> str:
     heading = sea_text(common) if common is not None else "each row's own sea state"
     lines = [f"{heading}; exposure {duration:g} h"]
     for r, s in zip(results, seaways):
-        lines += ["", f"{r.name} (System {r.system}; {r.method}; criterion {r.criterion})"]
+        lines += ["", f"{r.name} (System {r.system}, {r.model} model; {r.method}; criterion {r.criterion})"]
         if common is None:
             lines.append(f"  {sea_text(s)} (the row's own)")
         lines += [f"  roll moment: {r.roll_moment}",

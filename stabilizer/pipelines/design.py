@@ -122,6 +122,7 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
         For a varied mass with neither a roll target nor a GM-loss limit, or bounds that leave
         nothing to choose from.
     """
+    check_vary(mapping.model, vary)
     start = reference_params(mapping)
     limit = stroke_max_m if stroke_max_m is not None else mapping.bounds.stroke_max
     gm_limit = gm_loss_max if gm_loss_max is not None else mapping.bounds.gm_loss_max
@@ -141,7 +142,7 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
         return least_mass(mapping.model, start, math.radians(roll_max_deg), vary=vary, **kwargs)
     if "mu" in vary and gm_limit is None:
         raise ValueError("varying the absorber mass needs a roll target (--roll-max) or an accepted GM loss "
-                         "(--gm-loss-max or a gm_loss_max column): more mass always rolls less")
+                         "(--gm-loss-max or a gm_loss_max column): more mass rolls less until the tank takes the vessel's GM")
     result = tune(mapping.model, start, vary=vary, **kwargs)
     if result.status == "infeasible":
         hints = [_stroke_estimate(mapping, limit)] if limit is not None else []
@@ -163,6 +164,14 @@ def _static_hint(mapping: VesselMapping, start, bounds, vary) -> list[str]:
     return [f"{model.family} model: the absorber is statically unstable for every Q up to {Q_hi:g} (ΔGM/GM = μj/Q² = "
             f"{float(loss):.3g} there): stability needs Q > {need:.4g} (T_a < {mapping.vessel.roll_period / need:.4g} s) "
             "or a smaller effective mass (a U-tube's moving mass is 30–50 % of its water)"]
+
+
+def check_vary(model, vary) -> None:
+    """Every varied name is a design variable of the model, or a ValueError naming the valid ones."""
+    unknown = [v for v in vary if v not in model.design]
+    if unknown:
+        mass = " (the mass is a design variable of the ship model, --model ship)" if "mu" in unknown else ""
+        raise ValueError(f"cannot vary {unknown[0]!r} with {model.label}: valid are {', '.join(model.design)}{mass}")
 
 
 def _stroke_estimate(mapping: VesselMapping, limit_m: float) -> str:
@@ -188,24 +197,25 @@ def least_mass(model, start, roll_max: float, *, vary, bounds, gm_loss_max=None,
     (relative tolerance ``rtol`` in μ), then tuned once more just above it. The result carries
     ``mass_search`` (target, iterations, bracket).
 
-    Raises
-    ------
-    ValueError
-        When no mass within the bounds (and the GM-loss limit) meets the target; the message
-        gives the best roll reachable.
+    When no mass within the bounds (and the GM-loss limit) meets the target, the result is the
+    best design with status "infeasible" and a message giving the best roll reachable.
     """
     from scipy.optimize import brentq
 
     others = tuple(v for v in vary if v != "mu")
     lo, hi = bounds.mu
-    if gm_loss_max is not None:
-        best = tune(model, start, vary=vary, bounds=bounds, gm_loss_max=gm_loss_max, **kwargs)
-    else:
-        best = tune(model, start.replace(mu=hi), vary=others, bounds=bounds.replace(mu=(hi, hi)), **kwargs)
+    # the best design with the mass free: under the GM-loss limit, or the static stability Q² > μj
+    best = tune(model, start, vary=vary, bounds=bounds, gm_loss_max=gm_loss_max, **kwargs)
+    best["mass_search"] = {"roll_max": roll_max, "tunings": 1, "mu_bracket": [lo, best.mu]}
+    if best.status not in ("optimal", "acceptable"):
+        return best
     if best.certified_peak_R > roll_max:
         limit = f" and the accepted GM loss {gm_loss_max:g}" if gm_loss_max is not None else ""
-        raise ValueError(f"no absorber mass within the bounds{limit} meets the roll target {math.degrees(roll_max):.4g}°: "
-                         f"the best is {math.degrees(best.certified_peak_R):.4g}° at μ = {best.mu:.4g}")
+        best["status"], best["success"] = "infeasible", False
+        best["message"] = (f"no absorber mass within the bounds{limit} meets the roll target "
+                           f"{math.degrees(roll_max):.4g}°: the best is {math.degrees(best.certified_peak_R):.4g}° "
+                           f"at μ = {best.mu:.4g}")
+        return best
     calls = []
 
     def excess(mu):
@@ -412,7 +422,8 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
         reference={"Q": ref.Q, "kappa": ref.kappa,
                    "source": "vessel data" if mapping.Q is not None else
                    f"the paper's rule Q = {model.nominal['Q']:g} with the tuned κ"
-                   + ("" if mapping.kappa is None else " (κ from the data)")},
+                   + ("" if mapping.kappa is None else " (κ from the data)")
+                   + ("" if params.mu == mapping.mu else f", the row's absorber_mass {v.absorber_mass / 1e3:.4g} t")},
         u_tube=_u_tube(mapping, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM, mass),
         model=model.family, absorber_mass=mass / 1e3, gm_loss=None if loss is None else float(loss),
         GM_fluid=None if loss is None else mapping.GM * (1.0 - float(loss)),
@@ -427,7 +438,7 @@ def _u_tube(mapping, T_a, stroke, stroke_max, mass) -> dict | None:
     from ..vessel.utank import size_u_tube
 
     try:
-        tank = size_u_tube(T_a, mass, v.beam)
+        tank = size_u_tube(T_a, mass, v.beam, effective=mapping.model.effective_mass)
     except ValueError as exc:
         return {"error": str(exc)}
     level, level_max = tank.level(stroke), tank.level(stroke_max)
@@ -644,6 +655,10 @@ def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2),
     from ..errors import OptionError
     from .inputs import tuning_start
 
+    try:
+        check_vary(model, vary)
+    except ValueError as exc:
+        raise OptionError(f"option --vary: {exc}") from None
     bounds = default_bounds(model)
     bounds = bounds.replace(**{k: v for k, v in (ranges or {}).items() if v is not None and k in bounds.names()})
     params = tuning_start(model, given, vary, bounds)
@@ -653,7 +668,7 @@ def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2),
     try:
         if "mu" in vary and roll_max is None and gm_loss_max is None:
             raise ValueError("option --vary: varying the absorber mass needs --roll-max or --gm-loss-max (more mass "
-                             "always rolls less)")
+                             "rolls less until the tank takes the vessel's GM)")
         if "mu" in vary and roll_max is not None:
             result = least_mass(model, params, math.radians(roll_max), vary=vary, **kwargs)
         else:

@@ -24,6 +24,13 @@ first sizing for the period and the stroke, not a model of the tank's own dynami
 Section 3 analogy treats the liquid as a point mass; see docs/theory.md §5). The liquid mass
 counts the duct between the reservoirs' inner walls, w − w_r; the frequency uses Lloyd's duct
 length w.
+
+The ship-consistent model (docs/theory.md §6) reads the same tank as a point absorber of
+*effective* mass m_e = Q_t/L_t, Q_t = ρ w_r w² x_t/2 and L_t = g/ω_t², whose displacement is
+u = L_t τ for the tank angle τ = 2z/w (Lloyd 1989; Holden, Perez & Fossen 2011;
+``tests/validation/test_ship_derivation.py`` shows the equations coincide). With
+``effective=True`` :func:`size_u_tube` sizes the tank so that m_e is the given mass; m_e is
+30–50 % of the water for usual proportions.
 """
 
 from __future__ import annotations
@@ -57,9 +64,11 @@ class UTube:
     h_d: float
     x_t: float
     density: float
-    mass: float
+    mass: float  # the liquid's mass [kg]
     period: float
     level_per_stroke: float  # reservoir level change z per metre of absorber stroke u [m/m]
+    effective_mass: float = 0.0  # m_e = Q_t/L_t [kg], the point absorber of the ship model
+    Q_t: float = 0.0  # ρ w_r w² x_t / 2 [kg·m]: the tank's free-surface moment (ΔGM = Q_t/M)
 
     def level(self, stroke: float) -> float:
         """Reservoir level change z [m] for an absorber stroke u [m]."""
@@ -70,8 +79,9 @@ class UTube:
 
 
 def size_u_tube(period: float, mass: float, beam: float, *, density: float = SEAWATER,
-                proportions: dict | None = None) -> UTube:
-    """A U-tube tank of natural period ``period`` [s] holding ``mass`` [kg] in a hull of ``beam`` [m].
+                proportions: dict | None = None, effective: bool = False) -> UTube:
+    """A U-tube tank of natural period ``period`` [s] holding ``mass`` [kg] in a hull of ``beam`` [m]
+    (``effective``: ``mass`` is the effective moving mass m_e = Q_t/L_t, not the liquid's).
 
     Raises
     ------
@@ -93,7 +103,10 @@ def size_u_tube(period: float, mass: float, beam: float, *, density: float = SEA
                          "tank would)")
     h_d = w * w_r / (2.0 * (length - h_r))
     area = 2.0 * w_r * h_r + (w - w_r) * h_d  # liquid cross-section: two reservoirs and the duct between
-    x_t = mass / (density * area)
-    return UTube(w=w, w_r=w_r, h_r=h_r, h_d=h_d, x_t=x_t, density=density, mass=mass,
-                 period=2.0 * math.pi / lloyd_frequency(w, w_r, h_r, h_d),
-                 level_per_stroke=mass / (density * x_t * w_r * w))
+    per_length = density * w_r * w * w / 2.0  # Q_t per metre of tank length
+    x_t = mass * length / per_length if effective else mass / (density * area)
+    liquid = density * area * x_t
+    level = w / (2.0 * length) if effective else liquid / (density * x_t * w_r * w)  # z = (w/2)·u/L_t
+    return UTube(w=w, w_r=w_r, h_r=h_r, h_d=h_d, x_t=x_t, density=density, mass=liquid,
+                 period=2.0 * math.pi / lloyd_frequency(w, w_r, h_r, h_d), level_per_stroke=level,
+                 effective_mass=per_length * x_t / length, Q_t=per_length * x_t)

@@ -56,3 +56,9 @@ def test_irregular_benchmark_runs_and_routes_agree(capsys):
     for row in figures["rows"]:
         assert row["converged"] and abs(row["eq"] / row["mc"] - 1) < 0.05
     assert "median ratio Monte Carlo / equivalent linearisation" in capsys.readouterr().out
+
+
+def test_ship_benchmark_runs(capsys):
+    figures = load("bench_ship").main(repeats=1)
+    assert all(f["status"] == "optimal" for f in figures["figures"].values())
+    assert "ratios ship model / System I" in capsys.readouterr().out

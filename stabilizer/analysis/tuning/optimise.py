@@ -102,6 +102,8 @@ class TuningResult(OptimizeResult):
                    certificate=_jsonable_dict(self.certificate),
                    stroke_r=_jsonable(self.stroke_r), gm_loss=_jsonable(self.get("gm_loss")), vary=list(self.vary), band=list(self.band),
                    ipopt_status=self.ipopt_status, refinements=self.refinements, starts=len(self.starts))
+        if "mass_search" in self:
+            out["mass_search"] = _jsonable_dict(self["mass_search"])
         return out
 
     def to_frame(self):
