@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 
 from .errors import InputError, OptionError  # stdlib-only, cheap
@@ -19,7 +20,11 @@ class UsageError(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose errors are one line and exit status 2."""
+    """Errors in one line, exit 2; ``-inf``, ``-1e-3`` are values (argparse took them for options)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
 
     def error(self, message):  # noqa: D102 - argparse API
         raise UsageError(f"{self.prog}: error: {message} (see '{self.prog} --help')")
@@ -38,25 +43,12 @@ def _type(name):
     return parse
 
 
-_finite, _eta_range, _range, _band, _vary, _float_list, _objectives, _sea_state, _positive_int = map(_type, (
-    "finite", "eta_range", "range", "band", "vary", "float_list", "objectives", "sea_state", "positive_int"))
+_finite, _eta_range, _range, _band, _vary, _float_list, _objectives, _sea_state, _positive_int, _starts = map(_type, (
+    "finite", "eta_range", "range", "band", "vary", "float_list", "objectives", "sea_state", "positive_int", "starts"))
 
 
 # -- option groups (each declared once) ------------------------------------------------------
-def parameter_options():
-    """Every model parameter the command line offers, once per option."""
-    from .models import registry
-
-    seen = {}
-    for cls in registry.parameter_sets():
-        for par in cls.SPEC:
-            seen.setdefault(par.cli_option, par)
-    return list(seen.values())
-
-
-def dest(par) -> str:
-    """The argparse destination of a parameter's option."""
-    return "p_" + par.name
+from .models.registry import parameter_options  # noqa: E402 - stdlib only
 
 
 def _opts(p, *specs):
@@ -72,7 +64,7 @@ def _opts(p, *specs):
 def _parameters(p, suffix=""):
     for par in parameter_options():
         extra = suffix if par.name in ("Q", "kappa", "alpha") else ""
-        p.add_argument(par.cli_option, dest=dest(par), type=_finite, metavar=par.name.upper(), help=par.help + extra)
+        p.add_argument(par.cli_option, dest=par.dest, type=_finite, metavar=par.name.upper(), help=par.help + extra)
 
 
 def _periods(p):
@@ -90,7 +82,8 @@ INPUT = (("--sheet", "workbook sheet to read (XLSX/ODS; default the first)", {"m
 JSON, QUIET = ("--json", "print JSON to stdout", T), ("--quiet", "no progress on stderr", T)
 FAMILY = ("--model", "dynamics: ship (the hull rolls about G with its own inertia; default for vessel files) or paper "
                      "(the paper's pendulum analogy; default for parameters)", {"metavar": "ship|paper"})
-INPUT += (FAMILY,)
+TABLES = ("--allow-external-tables", "follow moment_table paths outside the vessel file's folder", {**T, "dest": "external"})
+INPUT += (FAMILY, TABLES)
 LIMITS = (("--gm-loss-max", "accepted free-surface GM loss ΔGM/GM = μj/Q² (ship model), e.g. 0.15",
            {**F, "metavar": "F", "dest": "gm_loss_max"}),
           ("--roll-max", "with --vary ...,mass: the least mass whose peak roll meets this [deg]",
@@ -107,7 +100,7 @@ MODEL = (("--system", f"{SYSTEMS_HELP} (default: the vessel's)"), FAMILY, _param
           {"type": _eta_range, "required": True, "metavar": "START:STOP:N"}),
          ("--vessel", "take ε, μ, α, κ0 (and Q, κ if given) from this vessel file", {"metavar": "FILE"}),
          ("--name", "vessel name in --vessel FILE (needed when it has several rows)"),
-         ("--sheet", "workbook sheet of --vessel FILE (XLSX/ODS)", {"metavar": "NAME"}), JSON)
+         ("--sheet", "workbook sheet of --vessel FILE (XLSX/ODS)", {"metavar": "NAME"}), TABLES, JSON)
 
 
 def _sea(white=True):
@@ -188,7 +181,7 @@ COMMANDS = {
                    for n in ("Q", "kappa", "alpha")),
                  ("--stroke-max", "stroke limit: in units of l (parameters) or metres (vessel file)",
                   {**F, "metavar": "X", "dest": "stroke_max"}), *LIMITS,
-                 ("--starts", "multi-start count (default 4)", {"type": _positive_int, "default": 4, "metavar": "N"}),
+                 ("--starts", "multi-start count (default 4, at most 1000)", {"type": _starts, "default": 4, "metavar": "N"}),
                  *_sea(), ("--robust", "one absorber for every row of the vessel file", T),
                  ("--name", "tune only this vessel row"), *INPUT, JSON)),
 }
@@ -208,8 +201,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
-    args = None
+    """Run the command line; returns the exit status. Output is terminal-safe (control and format
+    characters of vessel names escaped, :func:`~stabilizer.output.progress.terminal_safe`)."""
+    from .output.progress import TerminalSafe
+
+    args, streams = None, (sys.stdout, sys.stderr)
+    sys.stdout, sys.stderr = TerminalSafe(sys.stdout), TerminalSafe(sys.stderr, keep="\n\t\r")
     try:
         args = build_parser().parse_args(argv)
         from . import cli_commands
@@ -227,6 +224,8 @@ def main(argv: list[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 1
+    finally:
+        sys.stdout, sys.stderr = streams
 
 
 if __name__ == "__main__":  # pragma: no cover

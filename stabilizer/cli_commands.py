@@ -7,7 +7,7 @@ from __future__ import annotations
 import os
 import sys
 
-from .cli import dest, parameter_options
+from .cli import parameter_options
 from .errors import OptionError
 from .output.progress import reporter as _say
 from .pipelines import inputs
@@ -17,7 +17,7 @@ def _load(args, path, loaded=None):
     """The valid rows of ``path``; with --skip-invalid the rejected rows go to stderr and the JSON."""
     from .io import load_vessels
 
-    args.loaded = loaded or load_vessels(path, sheet=getattr(args, "sheet", None),
+    args.loaded = loaded or load_vessels(path, sheet=getattr(args, "sheet", None), external_tables=args.external,
                                          skip_invalid=getattr(args, "skip_invalid", False))
     for problem in (p for bad in args.loaded.rejected for p in bad.problems):
         print(f"stabilizer {args.command}: warning: row left out: {problem}", file=sys.stderr)
@@ -73,7 +73,7 @@ def _inputs(args, positive=False, min_points=1):
     if args.name is not None and args.vessel is None:
         raise OptionError("option --name needs --vessel FILE")
     row = None if args.vessel is None else inputs.choose_vessel(_load(args, args.vessel), args.name, args.vessel)
-    given = {par.name: getattr(args, dest(par)) for par in parameter_options()}
+    given = {par.name: getattr(args, par.dest) for par in parameter_options()}
     model, params, mapping = inputs.model_inputs(args.system, given, mapping=row and inputs.map_row(row, args.model),
                                                  source=args.vessel, family=args.model)
     eta = inputs.frequencies(args.eta, model, positive=positive, min_points=min_points)
@@ -110,7 +110,7 @@ def cmd_periodic(args) -> int:
     from .analysis.nonlinear.periodic import periodic_orbits
     from .output import text
 
-    model, params, _, eta = _inputs(args, positive=True, min_points=2)
+    model, params, _, eta = _inputs(args, positive=True)
     _say("periodic", always=False)(f"continuing periodic orbits over {eta.size} frequencies")
     try:
         result = periodic_orbits(model, params, eta)
@@ -125,7 +125,7 @@ def cmd_validate(args) -> int:
     from .output import text
     from .output.files import write_comparison
 
-    model, params, _, eta = _inputs(args, positive=True, min_points=2)
+    model, params, _, eta = _inputs(args, positive=True)
     out = output_directory(args.out or os.path.join("reports", f"validate-{model.name}-Q{params.Q:g}"))
     try:
         comparison = compare(model, params, eta, progress=_say("validate", always=False))
@@ -162,10 +162,12 @@ def cmd_tune(args) -> int:
                              name=args.name, system=args.system, stroke_max=args.stroke_max, Q_range=args.Q_range,
                              kappa_range=args.kappa_range)
     ranges = {"Q": args.Q_range, "kappa": args.kappa_range, "alpha": args.alpha_range}
+    from .output.progress import ProgressBar
+
     common = dict(objective=args.objective, band=band, vary=args.vary, starts=args.starts, gm_loss_max=args.gm_loss_max,
-                  roll_max=args.roll_max)
+                  roll_max=args.roll_max, on_start=ProgressBar("stabilizer tune: starts") if args.starts >= 32 else None)
     if args.file is None:
-        given = {par.name: getattr(args, dest(par)) for par in parameter_options()}
+        given = {par.name: getattr(args, par.dest) for par in parameter_options()}
         done = tune_parameters(inputs.resolve_model(args.system, args.model), given, stroke_max=args.stroke_max, ranges=ranges,
                                excitation=_sea(args), **common)
         _out(args, done.to_dict(), lambda: text.tuning(done.result) + "\n" + text.detuning(done.detuning))
@@ -199,12 +201,11 @@ def cmd_design(args) -> int:
                           nonlinear=args.nonlinear, command=_command_line(args),
                           progress=say, seaway=seaway, criterion=args.criterion, sheet=args.sheet,
                           skip_invalid=args.skip_invalid, family=args.model, gm_loss_max=args.gm_loss_max,
-                          roll_max=args.roll_max)
+                          roll_max=args.roll_max, external_tables=args.external)
     say("writing the report")
     files = write_report(report, stem, pdf=args.pdf)
     _out(args, report.summary(files), lambda: text.design_summary(report, files))
-    for failure in report.failures:
-        print(f"stabilizer design: {failure}", file=sys.stderr)
+    print("\n".join(f"stabilizer design: {f}" for f in report.failures), file=sys.stderr) if report.failures else None
     return say("done") or (1 if report.failures else 0)
 
 
@@ -217,26 +218,26 @@ def cmd_study(args) -> int:
     settings = StudySettings(objectives=args.objective, mass_ratios=tuple(args.mass_ratios or ()) or None,
                              sea_states=tuple(args.sea_states), band=tuple(args.band), vary=tuple(args.vary),
                              criterion=args.criterion, model=args.model, gm_loss_max=args.gm_loss_max).check()
-    loaded, cases = plan_study(args.file, settings, sheet=args.sheet, skip_invalid=args.skip_invalid)
+    loaded, cases = plan_study(args.file, settings, sheet=args.sheet, skip_invalid=args.skip_invalid,
+                               external_tables=args.external)
     _load(args, args.file, loaded)
     directory = args.out or os.path.join("reports", f"{os.path.splitext(os.path.basename(args.file))[0]}-study")
-    inputs.check_study(settings, workers=args.workers, scheduler=args.scheduler, loaded=args.loaded,
-                       directory=directory)
+    workers, note = inputs.check_study(settings, workers=args.workers, scheduler=args.scheduler, loaded=args.loaded,
+                                       directory=directory, source=args.file, cases=cases)
+    print(f"stabilizer study: note: {note}", file=sys.stderr) if note else None
     bar = ProgressBar("stabilizer study:", quiet=args.quiet)
     try:
         result = run_study(args.file, directory, settings, sheet=args.sheet, skip_invalid=args.skip_invalid,
-                           workers=args.workers, scheduler=args.scheduler, progress=bar, planned=(args.loaded, cases))
+                           workers=workers, scheduler=args.scheduler, progress=bar, planned=(args.loaded, cases))
     except StudyInterrupted as exc:
         bar.close()
-        print(f"stabilizer study: interrupted: {exc.done} of {exc.total} cases are checkpointed in "
-              f"{os.path.join(directory, 'cases')}; rerun the same command to resume", file=sys.stderr)
-        return 130
+        return print(text.study_interrupted(exc, directory), file=sys.stderr) or 130
     except RuntimeError as exc:  # the dask scheduler
         raise OptionError(f"option --scheduler: {exc}") from None
     files = write_study(result, directory, _command_line(args))
     _out(args, {"directory": directory, "files": files, **result.to_dict()}, lambda: text.study_summary(result, files))
-    for line in text.study_failures(result):
-        print(f"stabilizer study: {line}", file=sys.stderr)
+    print("\n".join(f"stabilizer study: {line}" for line in text.study_failures(result)), file=sys.stderr) \
+        if result.failures else None
     return 1 if result.failures else 0
 
 
@@ -252,11 +253,10 @@ def cmd_template(args) -> int:
 
 def cmd_paper(args) -> int:
     from .io.paths import output_stem
-
-    stem = output_stem(args.out, os.path.join("reports", "paper"))
     from .output.report.render import write_paper
     from .pipelines.paper import build_paper
 
+    stem = output_stem(args.out, os.path.join("reports", "paper"))
     say = _say("paper", args.quiet)
     figures = build_paper(progress=say)
     say("writing the page")

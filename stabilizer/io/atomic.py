@@ -1,15 +1,81 @@
 """Atomic file output: write to a temporary file beside the target, then rename.
 
 A reader (or a rerun after ``kill -9``) sees either the old file or the complete new one,
-never a partial file.
+never a partial file. A set of files (a report's HTML, PDF and JSON) is replaced all or
+nothing (:func:`atomic_write_set`). Temporaries are named ``.NAME.part-PID-XXXXXXXX``; those a
+killed process left behind (its PID no longer running, or, without a PID, older than an hour)
+are removed the next time the same file is written (:func:`clean_stale`).
 """
 
 from __future__ import annotations
 
 import os
+import re
 import tempfile
+import time
+from pathlib import Path
 
-__all__ = ["atomic_write", "atomic_write_text"]
+__all__ = ["atomic_write", "atomic_write_text", "atomic_write_set", "clean_stale", "STALE_SECONDS"]
+
+#: a temporary without a PID (an older version's) counts as stale after this many seconds
+STALE_SECONDS = 3600.0
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process: running
+        return True
+    except OSError:
+        return False
+    return True
+
+
+def clean_stale(directory, base: str) -> list[str]:
+    """Remove the temporaries of ``base`` (a file name) in ``directory`` that a killed process left
+    (see the module docstring); returns the names removed. Files of running processes, and
+    anything that is not a regular file, are left alone."""
+    directory = os.fspath(directory)
+    ours = re.compile(rf"^\.{re.escape(base)}\.part-(?:(\d+)-)?[A-Za-z0-9_]{{8}}(\.[A-Za-z0-9]+)?$")
+    legacy = re.compile(rf"^\.{re.escape(os.path.splitext(base)[0])}-[a-z0-9_]{{8}}\.(html|json|pdf)$")
+    removed = []
+    try:
+        entries = list(os.scandir(directory))
+    except OSError:
+        return removed
+    now = time.time()
+    for entry in entries:
+        match = ours.match(entry.name)
+        if match is None and legacy.match(entry.name) is None:
+            continue
+        try:
+            if not entry.is_file(follow_symlinks=False):
+                continue
+            pid = match.group(1) if match is not None else None
+            if pid is not None:
+                if int(pid) == os.getpid() or _alive(int(pid)):
+                    continue
+            elif now - entry.stat(follow_symlinks=False).st_mtime < STALE_SECONDS:
+                continue
+            os.unlink(entry.path)
+            removed.append(entry.name)
+        except OSError:
+            continue
+    return removed
+
+
+def _temporary(directory: str, base: str, suffix: str) -> str:
+    fd, tmp = tempfile.mkstemp(prefix=f".{base}.part-{os.getpid()}-", suffix=suffix, dir=directory)
+    os.close(fd)
+    return tmp
+
+
+def _publish_mode(path: str) -> None:
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)  # mkstemp makes the file private; outputs follow the umask
 
 
 def atomic_write(path, write, *, fsync: bool = False) -> None:
@@ -21,17 +87,15 @@ def atomic_write(path, write, *, fsync: bool = False) -> None:
     path = os.fspath(path)
     directory = os.path.dirname(os.path.abspath(path))
     base = os.path.basename(path)
+    clean_stale(directory, base)
     # keep the extension last: some writers (pandas, matplotlib) pick the format from it
-    fd, tmp = tempfile.mkstemp(prefix=f".{base}.part-", suffix=os.path.splitext(base)[1], dir=directory)
-    os.close(fd)
+    tmp = _temporary(directory, base, os.path.splitext(base)[1])
     try:
         write(tmp)
         if fsync:
             with open(tmp, "rb+") as handle:
                 os.fsync(handle.fileno())
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes the file private; outputs follow the umask
+        _publish_mode(tmp)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -46,3 +110,62 @@ def atomic_write_text(path, text: str, *, fsync: bool = False) -> None:
             handle.write(text)
 
     atomic_write(path, write, fsync=fsync)
+
+
+def atomic_write_set(stem, outputs: dict) -> list[str]:
+    """Write ``stem + suffix`` for every ``suffix: write(path)`` of ``outputs``, all or nothing.
+
+    Every file is written to a temporary first; then the old files are moved aside and the new
+    ones moved in. If any step fails, the files already moved in are removed and the old ones
+    put back, so the set is either entirely the old one or entirely the new one.
+
+    Raises
+    ------
+    IsADirectoryError
+        If a target is a directory (checked before anything is written).
+    """
+    stem = Path(stem)
+    directory = str(stem.parent)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    targets = {suffix: stem.with_name(stem.name + suffix) for suffix in outputs}
+    for target in targets.values():
+        if target.is_dir():
+            raise IsADirectoryError(f"{target} is a directory, so the report cannot be written there")
+        clean_stale(directory, target.name)
+    temps: dict = {}
+    backups: dict = {}
+    placed: list = []
+    try:
+        for suffix, write in outputs.items():
+            temps[suffix] = _temporary(directory, targets[suffix].name, suffix)
+            write(Path(temps[suffix]))
+            _publish_mode(temps[suffix])
+        for suffix, tmp in temps.items():
+            target = targets[suffix]
+            if os.path.lexists(target):
+                backups[suffix] = _temporary(directory, target.name, ".old")
+                os.replace(target, backups[suffix])
+            os.replace(tmp, target)
+            placed.append(suffix)
+    except BaseException:
+        for suffix in placed:  # undo: the new files out, the old ones back
+            try:
+                os.unlink(targets[suffix])
+            except OSError:
+                pass
+        for suffix, backup in backups.items():
+            try:
+                os.replace(backup, targets[suffix])
+            except OSError:
+                pass
+        raise
+    finally:
+        for tmp in temps.values():
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+    for backup in backups.values():
+        try:
+            os.unlink(backup)
+        except OSError:
+            pass
+    return [str(targets[suffix]) for suffix in outputs]

@@ -37,8 +37,13 @@ FREQUENCY_COLUMNS = {
 }
 
 
-def resolve_reference(reference: str, vessel_file: str, vessel_sheet: str | None):
-    """(path, sheet) of a ``moment_table`` reference, or a message saying why it is not valid."""
+def resolve_reference(reference: str, vessel_file: str, vessel_sheet: str | None, *, anywhere: bool = False):
+    """(path, sheet) of a ``moment_table`` reference, or a message saying why it is not valid.
+
+    A relative name is resolved in the vessel file's folder. The table must lie in that folder or
+    below it (after following symbolic links): an absolute path or one that leaves the folder
+    (``..``) is refused unless ``anywhere`` (the command line's ``--allow-external-tables``), so
+    a vessel file from elsewhere cannot make the tool read, or echo, files it should not."""
     text = reference.strip()
     base = Path(vessel_file).parent
     if text.startswith("#"):
@@ -51,6 +56,14 @@ def resolve_reference(reference: str, vessel_file: str, vessel_sheet: str | None
         return Path(vessel_file), sheet
     path_text, _, sheet = text.partition("#")
     path = Path(path_text.strip())
+    if not path_text.strip():
+        return "an empty file name: give the table's file, e.g. rao.csv, or #SHEET of this workbook"
+    if not anywhere:
+        folder = base.resolve()
+        target = (path if path.is_absolute() else base / path).resolve()
+        if path.is_absolute() or not target.is_relative_to(folder):
+            return (f"the table must be in the vessel file's folder ({folder}) or below it; a path outside it "
+                    "(absolute, or through ..) is read only with --allow-external-tables")
     if not path.is_absolute():
         path = base / path
     sheet = sheet.strip() or None

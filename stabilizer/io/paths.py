@@ -1,7 +1,9 @@
 """Output paths named on the command line, checked before any work is done.
 
 Each check returns the path to write to, or raises :class:`~stabilizer.errors.OptionError` with a
-message that names the option, the path and what would be valid.
+message that names the option, the path and what would be valid. Missing parent folders are
+created (for every command); a parent that is a regular file, an unwritable folder and a name
+too long for the file system are errors before any computing.
 """
 
 from __future__ import annotations
@@ -10,44 +12,82 @@ import os
 
 from ..errors import OptionError
 
-__all__ = ["output_file", "output_stem", "output_directory"]
+__all__ = ["output_file", "output_stem", "output_directory", "TEMP_RESERVE"]
+
+#: characters the atomic writer adds to a file name for its temporaries (".NAME-PID-XXXXXXXX.suffix")
+TEMP_RESERVE = 32
 
 
-def _parent_ok(parent: str, option: str, create: bool) -> None:
+def _existing_ancestor(path: str) -> str:
+    while path and not os.path.exists(path):
+        parent = os.path.dirname(path)
+        if parent == path:
+            break
+        path = parent
+    return path or "."
+
+
+def _parent_ok(parent: str, option: str) -> None:
+    """Create ``parent`` (and its parents) if missing; it must end up a writable directory."""
+    ancestor = _existing_ancestor(parent)
+    if not os.path.isdir(ancestor):
+        raise OptionError(f"option {option}: {ancestor!r} is a file, not a directory, so no folder can be made in "
+                          f"it; give a path whose folders are directories")
     if not os.path.isdir(parent):
-        if create:
+        try:
             os.makedirs(parent, exist_ok=True)
-        else:
-            raise OptionError(f"option {option}: directory {parent!r} does not exist")
+        except OSError as exc:
+            raise OptionError(f"option {option}: cannot create the directory {parent!r}: {exc.strerror}") from None
     if not os.access(parent, os.W_OK):
         raise OptionError(f"option {option}: directory {parent!r} is not writable")
 
 
+def _name_ok(path: str, option: str, suffixes=("",)) -> None:
+    """The final names (with the longest suffix and the temporaries' reserve) fit the file system."""
+    name = os.path.basename(path)
+    if not name:
+        raise OptionError(f"option {option}: {path!r} has no file name")
+    try:
+        limit = os.pathconf(_existing_ancestor(os.path.dirname(os.path.abspath(path))), "PC_NAME_MAX")
+    except (OSError, ValueError):
+        limit = 255
+    longest = max(len((name + s).encode("utf-8", "surrogateescape")) for s in suffixes)
+    if longest + TEMP_RESERVE > limit:
+        raise OptionError(f"option {option}: the file name {name[:40]!r}… is {longest} bytes long; the file system "
+                          f"allows {limit}, and the writer needs {TEMP_RESERVE} for its temporaries: give a name of at "
+                          f"most {limit - TEMP_RESERVE - max(len(s) for s in suffixes)} bytes")
+
+
 def output_file(path: str, option: str) -> str:
-    """A file to write (``--csv``): not a directory, in a writable directory that exists."""
+    """A file to write (``--csv``): not a directory, in a writable directory (created if missing)."""
     if os.path.isdir(path):
         raise OptionError(f"option {option}: {path!r} is a directory; give a file name")
-    _parent_ok(os.path.dirname(os.path.abspath(path)), option, create=False)
+    _name_ok(path, option)
+    _parent_ok(os.path.dirname(os.path.abspath(path)), option)
     return path
 
 
-def output_stem(out: str | None, default: str, option: str = "--out") -> str:
-    """The path without extension of a report set (``--out``; ``.html`` is dropped). The default
-    place (``reports/``) is created on first use."""
+def output_stem(out: str | None, default: str, option: str = "--out",
+                suffixes=(".html", ".json", ".pdf")) -> str:
+    """The path without extension of a report set (``--out``; ``.html`` is dropped); missing
+    folders are created. No target (``stem + suffix``) may be a directory."""
     stem = out if out is not None else default
     stem = stem[:-5] if stem.endswith(".html") else stem
     if os.path.isdir(stem):
         raise OptionError(f"option {option}: {stem!r} is a directory; give a path without extension, e.g. reports/ship")
-    parent = os.path.dirname(os.path.abspath(stem))
-    _parent_ok(parent, option, create=out is None and os.path.basename(parent) == "reports")
+    for suffix in suffixes:
+        if os.path.isdir(stem + suffix):
+            raise OptionError(f"option {option}: {stem + suffix!r} is a directory, so the report cannot be written "
+                              "there; remove it or give another path")
+    _name_ok(stem, option, suffixes)
+    _parent_ok(os.path.dirname(os.path.abspath(stem)), option)
     return stem
 
 
 def output_directory(path: str, option: str = "--out") -> str:
-    """A directory to write into (created if missing, in a parent that exists)."""
+    """A directory to write into (created with its parents if missing)."""
     if os.path.exists(path) and not os.path.isdir(path):
         raise OptionError(f"option {option}: {path!r} exists and is not a directory")
-    parent = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(parent):
-        raise OptionError(f"option {option}: directory {parent!r} does not exist")
+    _name_ok(os.path.abspath(path), option, ("",))
+    _parent_ok(os.path.abspath(path), option)
     return path

@@ -33,8 +33,8 @@ from pathlib import Path
 
 from ..errors import InputError, Problem
 
-__all__ = ["Table", "read_table", "parse_number", "parse_header", "cell_text", "SPREADSHEETS", "FORMATS",
-           "column_letter"]
+__all__ = ["Table", "read_table", "read_regular_file", "parse_number", "parse_header", "cell_text", "SPREADSHEETS",
+           "FORMATS", "column_letter", "MAX_INPUT_BYTES"]
 
 SPREADSHEETS = (".xlsx", ".xlsm", ".xls", ".ods")
 FORMATS = (".csv", ".txt") + SPREADSHEETS + (".json", ".yaml", ".yml")
@@ -194,27 +194,72 @@ def read_table(path: str | os.PathLike, sheet: str | None = None, sheet_from: st
     path = Path(path)
     file = str(path)
     suffix = path.suffix.lower()
-    if not path.exists():
-        raise InputError([Problem("file not found", file=file)])
-    if path.is_dir():
-        raise InputError([Problem("is a directory, not a file", file=file)])
-    if suffix not in FORMATS:
+    if suffix not in FORMATS and not path.is_dir():
         raise InputError([Problem(f"unsupported file type {path.suffix or '(none)'!r}: valid are "
                                   + ", ".join(FORMATS), file=file)])
     if sheet is not None and suffix not in SPREADSHEETS:
         raise InputError([Problem(f"{sheet_from} {sheet!r}: a {suffix} file has no sheets; sheets are for "
                                   + ", ".join(SPREADSHEETS) + " workbooks", file=file)])
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise InputError([Problem(f"cannot be read: {exc.strerror or exc} (is it open in another program, "
-                                  "or are its permissions too strict?)", file=file)]) from None
+    raw = read_regular_file(path)
     if suffix in SPREADSHEETS:
         return _workbook(path, raw, sheet, sheet_from)
     text = _decode(raw, file, suffix)
     if suffix in (".json", ".yaml", ".yml"):
         return _records(text, file, suffix)
     return _csv(text, file)
+
+
+#: the largest input file read [bytes]: far above any vessel or table file, far below memory
+MAX_INPUT_BYTES = 64 * 1024 * 1024
+
+
+def read_regular_file(path, limit: int = MAX_INPUT_BYTES) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes, or :class:`InputError` saying what
+    the path is instead. The file is opened without blocking and checked before it is read, so a
+    FIFO, a device (``/dev/zero``) or a socket is refused rather than waited on or read forever."""
+    import errno
+    import stat
+
+    file = str(path)
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            message = "a symbolic-link loop (too many levels of symbolic links): the path leads to no file"
+        elif exc.errno == errno.ENOENT:
+            message = ("a symbolic link to a missing file" if os.path.islink(path) else "file not found")
+        elif exc.errno == errno.EISDIR:
+            message = "is a directory, not a file"
+        elif exc.errno in (errno.EACCES, errno.EPERM):
+            message = ("cannot be read: Permission denied (is it open in another program, or are its permissions "
+                       "too strict?)")
+        else:
+            message = f"cannot be read: {exc.strerror or exc}"
+        raise InputError([Problem(message, file=file)]) from None
+    try:
+        info = os.fstat(fd)
+        if stat.S_ISDIR(info.st_mode):
+            raise InputError([Problem("is a directory, not a file", file=file)])
+        if not stat.S_ISREG(info.st_mode):
+            kind = ("a FIFO (named pipe)" if stat.S_ISFIFO(info.st_mode) else "a device" if
+                    stat.S_ISCHR(info.st_mode) or stat.S_ISBLK(info.st_mode) else "a socket" if
+                    stat.S_ISSOCK(info.st_mode) else "not a regular file")
+            raise InputError([Problem(f"is {kind}, not a regular file: only regular files are read", file=file)])
+        if info.st_size > limit:
+            raise InputError([Problem(f"is {info.st_size / 2**20:.0f} MiB; input files are read up to "
+                                      f"{limit / 2**20:.0f} MiB", file=file)])
+        os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb", closefd=False) as handle:
+            raw = handle.read(limit + 1)
+    except OSError as exc:
+        raise InputError([Problem(f"cannot be read: {exc.strerror or exc} (is it open in another program, "
+                                  "or are its permissions too strict?)", file=file)]) from None
+    finally:
+        os.close(fd)
+    if len(raw) > limit:
+        raise InputError([Problem(f"is larger than {limit / 2**20:.0f} MiB; input files are read up to that size",
+                                  file=file)])
+    return raw
 
 
 def _decode(raw: bytes, file: str, suffix: str) -> str:
@@ -249,11 +294,28 @@ def _csv(text: str, file: str) -> Table:
     if first:
         counts = {d: len(next(csv.reader([first], delimiter=d))) for d in (",", ";", "\t")}
         delimiter = max(counts, key=lambda d: (counts[d], d == ","))
+    reader = csv.reader(io.StringIO(text, newline=""), delimiter=delimiter)
     try:
-        rows = _non_blank(csv.reader(io.StringIO(text, newline=""), delimiter=delimiter))
+        rows = _non_blank(reader)
     except csv.Error as exc:
-        raise InputError([Problem(f"is not a well-formed CSV file: {exc}", file=file)]) from None
+        raise InputError([_csv_problem(exc, text, reader.line_num, delimiter, file)]) from None
     return _table(file, None, "csv", rows, decimal_comma=delimiter != ",")
+
+
+def _csv_problem(exc, text: str, line: int, delimiter: str, file: str) -> Problem:
+    """A malformed CSV, located: a cell beyond the field size limit names its row and column."""
+    if "field larger than field limit" not in str(exc):
+        return Problem(f"is not a well-formed CSV file (line {line}): {exc}", file=file)
+    limit = csv.field_size_limit()
+    lines = text.splitlines()
+    header = next(csv.reader([lines[0]], delimiter=delimiter)) if lines else []
+    raw = lines[line - 1] if 0 < line <= len(lines) else ""
+    pieces = raw.split(delimiter)
+    index = next((i for i, piece in enumerate(pieces) if len(piece) > limit), None)
+    column = (header[index] if index is not None and index < len(header) else
+              f"column {index + 1}" if index is not None else None)
+    return Problem(f"a cell longer than {limit} characters, the most a CSV cell may hold here: no vessel datum is "
+                   "that long (is it a pasted file?)", file=file, row=line, column=column)
 
 
 def _table(file, sheet, kind, rows, **extra) -> Table:
@@ -321,17 +383,40 @@ def _xlsx_errors(raw: bytes, sheet: str) -> dict:
 
         book = openpyxl.load_workbook(io.BytesIO(raw), read_only=True, data_only=False)
         out = {}
+        saved = None
         for row in book[sheet].iter_rows():
             for cell in row:
                 if getattr(cell, "data_type", None) == "e":
                     out[(cell.row, cell.column - 1)] = (False, str(cell.value))
                 elif getattr(cell, "data_type", None) == "f" or (isinstance(cell.value, str)
                                                                   and cell.value.startswith("=")):
-                    out[(cell.row, cell.column - 1)] = (False, f"formula {cell.value}")
+                    saved = _saved_results(raw, sheet) if saved is None else saved
+                    kind = "empty-result formula" if saved.get(cell.coordinate) else "formula"
+                    out[(cell.row, cell.column - 1)] = (False, f"{kind} {cell.value}")
         book.close()
         return out
     except Exception:  # the error lookup only refines messages; never fail because of it
         return {}
+
+
+def _saved_results(raw: bytes, sheet: str) -> dict:
+    """Cell reference → True for the formula cells of ``sheet`` whose saved result is an empty text
+    (``t="str"`` with an empty ``<v>``, as a spreadsheet program writes ``=IF(…;"";…)``); an empty
+    ``<v/>`` without ``t="str"`` (as some libraries write) is a formula never computed."""
+    import zipfile
+    from xml.etree import ElementTree
+
+    ns = {"m": "http://schemas.openxmlformats.org/spreadsheetml/2006/main",
+          "r": "http://schemas.openxmlformats.org/officeDocument/2006/relationships"}
+    with zipfile.ZipFile(io.BytesIO(raw)) as book:
+        workbook = ElementTree.fromstring(book.read("xl/workbook.xml"))
+        rels = ElementTree.fromstring(book.read("xl/_rels/workbook.xml.rels"))
+        rid = next(s.get(f"{{{ns['r']}}}id") for s in workbook.iter(f"{{{ns['m']}}}sheet") if s.get("name") == sheet)
+        target = next(r.get("Target") for r in rels if r.get("Id") == rid)
+        path = target.lstrip("/") if target.startswith("/") else f"xl/{target}"
+        root = ElementTree.fromstring(book.read(path))
+    return {c.get("r"): c.get("t") == "str" and c.find("m:v", ns) is not None and not (c.find("m:v", ns).text or "")
+            for c in root.iter(f"{{{ns['m']}}}c") if c.find("m:f", ns) is not None}
 
 
 def _ods_errors(raw: bytes, sheet: str) -> dict:

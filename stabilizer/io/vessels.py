@@ -8,8 +8,11 @@ written, the value, and what would be valid.
 
 from __future__ import annotations
 
+import dataclasses
+
 import os
 import re
+from pathlib import Path
 from dataclasses import dataclass
 
 from ..errors import InputError, Problem
@@ -72,7 +75,8 @@ def read_vessels(path: str | os.PathLike, sheet: str | None = None) -> list[Vess
     return list(load_vessels(path, sheet=sheet).vessels)
 
 
-def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid: bool = False) -> VesselFile:
+def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid: bool = False,
+                 external_tables: bool = False) -> VesselFile:
     """Read a vessel file; with ``skip_invalid`` keep the valid rows and list the others.
 
     Problems with the file itself (unreadable, bad header) always raise; so does a file
@@ -86,6 +90,9 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
         The workbook sheet (default: the first).
     skip_invalid : bool
         Keep the valid rows and list the rejected ones instead of raising.
+    external_tables : bool
+        Follow ``moment_table`` references outside the vessel file's folder (default: refused;
+        :func:`~stabilizer.io.moments.resolve_reference`).
 
     Returns
     -------
@@ -120,7 +127,7 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
         values, cell_problems = _row_values(row, columns, table, row_number)
         row_problems.extend(cell_problems)
         if values.get("moment_table") and not cell_problems:
-            curve = _moment_curve(values, columns, table, row_number, moment_tables)
+            curve = _moment_curve(values, columns, table, row_number, moment_tables, external_tables)
             if isinstance(curve, list):
                 row_problems.extend(curve)
             else:
@@ -149,12 +156,14 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
     return VesselFile(table.file, table.sheet, tuple(vessels), tuple(rows), tuple(rejected))
 
 
-def _moment_curve(values, columns, table: Table, row_number, cache):
-    """The (ω, M) curve a row's ``moment_table`` refers to, or the problems, located at the row's cell."""
+def _moment_curve(values, columns, table: Table, row_number, cache, anywhere=False):
+    """The (ω, M) curve a row's ``moment_table`` refers to, or the problems, located at the row's cell.
+    The table's own problems are reported by place only: no content of the file it names is copied
+    into a message (or from there into a report)."""
     reference = values["moment_table"]
     header, index, _ = columns["moment_table"]
     where = table.where(row_number, index, header)
-    resolved = resolve_reference(reference, table.file, table.sheet)
+    resolved = resolve_reference(reference, table.file, table.sheet, anywhere=anywhere)
     if isinstance(resolved, str):
         return [Problem(resolved, value=reference, **where)]
     path, sheet = resolved
@@ -164,7 +173,9 @@ def _moment_curve(values, columns, table: Table, row_number, cache):
         try:
             cache[key] = read_moment_table(path, sheet, vessel=name)
         except InputError as exc:
-            cache[key] = [Problem(f"the moment table it names: {p}", value=reference, **where) for p in exc.problems]
+            own = Path(path).resolve() == Path(table.file).resolve()  # a sheet of this very workbook
+            cache[key] = [Problem(f"the moment table it names: {p if own else dataclasses.replace(p, value=None)}",
+                                  value=reference, **where) for p in exc.problems]
     return cache[key]
 
 
@@ -267,7 +278,7 @@ def _row_values(row, columns, table: Table, row_number):
         where = table.where(row_number, index, header)
         error = table.cell_error(row_number, index, cell) if index is not None else None
         if error is not None:
-            problems.append(Problem(_cell_error_message(error), value=error, **where))
+            problems.append(Problem(_cell_error_message(error), value=error.split("formula ", 1)[-1], **where))
             continue
         if kind == "text":
             if _present(cell) or index is not None:
@@ -293,6 +304,9 @@ def _row_values(row, columns, table: Table, row_number):
 
 
 def _cell_error_message(error: str) -> str:
+    if error.startswith("empty-result formula "):
+        return ("a formula whose saved result is an empty text, not a number: make the formula give a number, or "
+                "enter the value")
     if error.startswith("formula "):
         return ("a formula without a saved result (the file was written by a program that does not compute "
                 "formulas): open and save it in a spreadsheet program, or enter the value")

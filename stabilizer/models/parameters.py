@@ -89,6 +89,11 @@ class Parameter:
     option: str = ""
 
     @property
+    def dest(self) -> str:
+        """The command line's argparse destination of this parameter (``p_<name>``)."""
+        return "p_" + self.name
+
+    @property
     def cli_option(self) -> str:
         """The command-line option of this parameter (``--eps``, ``--inertia-ratio``)."""
         return self.option or f"--{self.name}"
@@ -181,17 +186,18 @@ class ParameterSet:
 
 
 # -- the parameters of the paper's models (eq. 3) ----------------------------------------
-EPS = Parameter("eps", "ε", "excitation amplitude ε must be a finite number ≥ 0", 0.0, True,
-                help="excitation amplitude ε ≥ 0")
-MU = Parameter("mu", "μ", "mass ratio μ = m/M must be a finite number ≥ 0 (0 is the bare pendulum)", 0.0, True,
-               help="mass ratio μ = m/M ≥ 0")
-ALPHA = Parameter("alpha", "α", "absorber offset α = l0/l must be a finite number",
+EPS = Parameter("eps", "ε", "excitation amplitude ε must be a number from 0 to 10 (a static heel of ε rad; "
+                 "vessels and the paper: 0.001–0.1)", 0.0, True, 10.0, help="excitation amplitude ε ≥ 0")
+MU = Parameter("mu", "μ", "mass ratio μ = m/M must be a number from 0 to 1 (0 is the bare pendulum; an absorber "
+                          "is lighter than the body it stabilises)", 0.0, True, 1.0, help="mass ratio μ = m/M ≥ 0")
+ALPHA = Parameter("alpha", "α", "absorber offset α = l0/l must be a number from −10⁶ to 10⁶ (the absorber within "
+                                "a million GM of the centre of gravity)", -1e6, True, 1e6,
                   help="absorber offset α = l0/l (below the centre of gravity > 0)")
-KAPPA0 = Parameter("kappa0", "κ0", "pendulum damping κ0 must be a finite number ≥ 0", 0.0, True,
-                   help="pendulum (roll) damping κ0 ≥ 0; for a vessel 2ζ")
-KAPPA = Parameter("kappa", "κ", "absorber damping κ must be a finite number ≥ 0", 0.0, True,
+KAPPA0 = Parameter("kappa0", "κ0", "pendulum damping κ0 must be a number from 0 to 10 (κ0 = 2ζ0: up to five times "
+                                   "critical)", 0.0, True, 10.0, help="pendulum (roll) damping κ0 ≥ 0; for a vessel 2ζ")
+KAPPA = Parameter("kappa", "κ", "absorber damping κ must be a number from 0 to 100", 0.0, True, 100.0,
                   help="absorber damping κ ≥ 0")
-Q = Parameter("Q", "Q", "absorber frequency ratio Q must be a finite number > 0", 0.0, False,
+Q = Parameter("Q", "Q", "absorber frequency ratio Q must be a number above 0 and at most 100", 0.0, False, 100.0,
               help="absorber frequency ratio Q > 0")
 
 #: the six inputs of eq. (3), in order
@@ -312,9 +318,9 @@ class Params(CouplingGroups, ParameterSet):
 
 
 # -- the ship-consistent models (docs/theory.md §6) -----------------------------------------
-INERTIA_RATIO = Parameter("inertia_ratio", "j", "inertia ratio j = I/(M GM²) must be a finite number > 0 (ships: "
-                          "about 20–60)", 0.0, False, help="inertia ratio j = I/(M GM²) = (k_xx/GM)² (--model ship)",
-                          option="--inertia-ratio")
+INERTIA_RATIO = Parameter("inertia_ratio", "j", "inertia ratio j = I/(M GM²) must be a number above 0 and at most "
+                          "10000 (ships: about 20–60)", 0.0, False, 1e4,
+                          help="inertia ratio j = I/(M GM²) = (k_xx/GM)² (--model ship)", option="--inertia-ratio")
 
 #: the seven inputs of the ship-consistent equations, in order
 SHIP_PARAMETERS = (*PAPER_PARAMETERS, INERTIA_RATIO)

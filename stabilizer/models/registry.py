@@ -15,7 +15,7 @@ from __future__ import annotations
 import importlib
 
 __all__ = ["register", "unregister", "get_model", "resolve", "names", "systems", "families", "loaded",
-           "parameter_sets", "ENTRY_POINTS"]
+           "parameter_sets", "parameter_options", "ENTRY_POINTS"]
 
 #: the entry-point group through which installed packages add models
 ENTRY_POINTS = "stabilizer.models"
@@ -185,3 +185,12 @@ def parameter_sets() -> list:
         if model.params_type not in out:
             out.append(model.params_type)
     return out
+
+
+def parameter_options() -> list:
+    """Every model parameter the command line offers, once per option (the first set's wins)."""
+    seen = {}
+    for cls in parameter_sets():
+        for par in cls.SPEC:
+            seen.setdefault(par.cli_option, par)
+    return list(seen.values())

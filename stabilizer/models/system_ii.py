@@ -253,7 +253,7 @@ class SystemII(Model):
         can prove. The stroke is sampled and refined (a lower bound, not proven)."""
         import dataclasses
 
-        from .certificate import DELTA, _closed, certify_refined, positive_on
+        from .certificate import DELTA, _closed, certify_refined
 
         cert = certify_refined(self, params, band)
         if not check or band[0] == band[1] or not cert.peak_R > 0 or not math.isfinite(cert.peak_R):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 
 from ..io.atomic import atomic_write
+from ..io.results import spreadsheet_text
 
 __all__ = ["write_records_csv", "write_comparison"]
 
@@ -20,7 +21,7 @@ def write_records_csv(path: str, records: list[dict], default_fields=("eta", "br
             writer = csv.DictWriter(handle, fieldnames=fields)
             writer.writeheader()
             for rec in records:
-                writer.writerow({k: ("" if v is None else v) for k, v in rec.items()})
+                writer.writerow({k: ("" if v is None else spreadsheet_text(v)) for k, v in rec.items()})
 
     atomic_write(path, write)
 
@@ -38,7 +39,8 @@ def write_comparison(comparison, out) -> list[str]:
     files = []
     for name, frame in (("comparison.csv", comparison.to_frame()), ("summary.csv", pd.DataFrame(comparison.summary()))):
         path = os.path.join(out, name)
-        atomic_write(path, lambda tmp, f=frame: f.to_csv(tmp, index=False))
+        safe = frame.apply(lambda col: col.map(spreadsheet_text) if col.dtype == object else col)
+        atomic_write(path, lambda tmp, f=safe: f.to_csv(tmp, index=False))
         files.append(path)
     axes = comparison.plot()
     fig = axes[0].figure

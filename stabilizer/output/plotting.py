@@ -16,6 +16,13 @@ def _segments(eta, values, mask):
     return [(eta[run], values[run]) for run in np.split(idx, breaks)]
 
 
+def plain(text) -> str:
+    """User text (a vessel name) as literal figure text: matplotlib would read ``$…$`` as mathtext
+    (and fail on bad TeX); control characters are shown as escapes."""
+    out = str(text).replace("$", r"\$")
+    return "".join(c if c.isprintable() else f"\\x{ord(c):02x}" for c in out)
+
+
 def plot_response(response, ax=None, quantities=None, label=None):
     """Plot a :class:`~stabilizer.response.FrequencyResponse`.
 
@@ -257,7 +264,7 @@ def plot_design_curves(row):
                 handles.append(h)
                 labels.append(lab)
     fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
-    axes[0].set_title(f"{row.name}: response curves (harmonic balance; wave height {H:g} m)", fontsize=10)
+    axes[0].set_title(f"{plain(row.name)}: response curves (harmonic balance; wave height {H:g} m)", fontsize=10)
     fig.tight_layout(rect=(0, 0.07 if panels == 3 else 0.09, 1, 1))
     return fig
 
@@ -284,7 +291,7 @@ def plot_qk_map(row):
     ax.set_xlabel("absorber frequency ratio Q [-]")
     ax.set_ylabel("absorber damping κ [-] (log scale)")
     ax.legend(fontsize=8, loc="upper right")
-    ax.set_title(f"{row.name}: peak roll around the optimum ({m['grid_points']}-point band grid)", fontsize=10)
+    ax.set_title(f"{plain(row.name)}: peak roll around the optimum ({m['grid_points']}-point band grid)", fontsize=10)
     fig.tight_layout()
     return fig
 
@@ -357,7 +364,7 @@ def plot_study(frame, ax=None, max_lines: int = 12):
             table = part.pivot_table(index="mass_ratio", columns="vessel", values="reduction_pct")
             for name in names:
                 series = table[name].dropna()
-                axis.plot(series.index, series.values, marker="o", ms=3, label=name)
+                axis.plot(series.index, series.values, marker="o", ms=3, label=plain(name))
             if names:
                 axis.legend(fontsize=7, loc="lower right")
         else:
@@ -398,6 +405,6 @@ def plot_gm_tradeoff(row):
     ax.set_ylabel("peak roll reduction vs bare [%]")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, frameon=False, loc="lower right")
-    ax.set_title(f"{row.name}: roll reduction against GM loss ({row.mapping.model.family} model)", fontsize=10)
+    ax.set_title(f"{plain(row.name)}: roll reduction against GM loss ({row.mapping.model.family} model)", fontsize=10)
     fig.tight_layout()
     return fig

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sys
 import time
 
-__all__ = ["ProgressBar", "reporter"]
+__all__ = ["ProgressBar", "reporter", "TerminalSafe", "terminal_safe"]
 
 LOG_INTERVAL = 5.0
 
@@ -78,3 +78,37 @@ def reporter(command: str, quiet: bool = False, always: bool = True):
             print(f"stabilizer {command}: {message} ({time.perf_counter() - start:.1f} s)", file=sys.stderr)
 
     return say
+
+
+def terminal_safe(text: str, keep: str = "\n\t") -> str:
+    """``text`` with every control character (but ``keep``) and every invisible format character
+    (bidirectional overrides, zero-width marks) written as a ``\\uXXXX`` escape: a vessel name
+    cannot move the cursor, recolour or clear the terminal, or reorder what it shows. The escapes
+    are JSON escapes, so JSON output stays valid and decodes to the same strings."""
+    import unicodedata
+
+    out = []
+    for c in text:
+        if c in keep or not (c < " " or "\x7f" <= c <= "\x9f" or unicodedata.category(c) in ("Cf", "Cs")):
+            out.append(c)
+        elif ord(c) > 0xFFFF:
+            v = ord(c) - 0x10000
+            out.append(f"\\u{0xD800 + (v >> 10):04x}\\u{0xDC00 + (v & 0x3FF):04x}")
+        else:
+            out.append(f"\\u{ord(c):04x}")
+    return "".join(out)
+
+
+class TerminalSafe:
+    """A text stream that writes through :func:`terminal_safe` (the command line's stdout and
+    stderr); everything else is the wrapped stream's."""
+
+    def __init__(self, stream, keep: str = "\n\t"):
+        self._stream, self._keep = stream, keep
+
+    def write(self, text: str) -> int:
+        self._stream.write(terminal_safe(text, self._keep))
+        return len(text)
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)

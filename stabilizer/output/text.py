@@ -160,7 +160,8 @@ def physical(d, indent="  ") -> str:
     elif tank is not None:
         rows.append(("U-tube tank (Lloyd)", f"reservoirs {tank['w_r']:.3g} m wide, liquid {tank['h_r']:.3g} m deep, "
                                             f"centres {tank['w']:.3g} m apart; duct {tank['h_d']:.3g} m high; "
-                                            f"{tank['x_t']:.3g} m long"))
+                                            f"{tank['x_t']:.3g} m long; {tank['mass'] / 1e3:.4g} t of water, effective "
+                                            f"moving mass {tank['effective_mass'] / 1e3:.4g} t"))
         rows.append(("reservoir level change", f"{tank['level']:.3g} m{per} (largest {tank['level_max']:.3g} m"
                                                + ("; a reservoir RUNS DRY)" if tank["runs_dry"] else ")")))
     return "\n".join(f"{indent}{label:<26} {value}" for label, value in rows)
@@ -332,3 +333,11 @@ def seaway_skipped(run) -> list[str]:
     """The rows a scatter-diagram assessment left out, and why."""
     return [f"stabilizer seaway: warning: vessel {m.vessel.name!r} skipped: {m.model.label} has no linear statistics "
             "for a scatter diagram (assess it with --hs and --tp)" for m in run.skipped]
+
+
+def study_interrupted(exc, directory) -> str:
+    """The line a study stopped by Ctrl-C prints: what is kept and how to resume."""
+    import os
+
+    return (f"stabilizer study: interrupted: {exc.done} of {exc.total} cases are checkpointed in "
+            f"{os.path.join(directory, 'cases')}; rerun the same command to resume")

@@ -19,7 +19,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
 
 from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, get_objective, tune
 from ..vessel.data import BOUND_FIELDS
@@ -108,7 +107,7 @@ def excitations_for(mapping: VesselMapping, sea=None):
 def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
                 Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
                 eta_star=None, starts=4, excitations=None, gm_loss_max: float | None = None,
-                roll_max_deg: float | None = None) -> TuningResult:
+                roll_max_deg: float | None = None, on_start=None) -> TuningResult:
     """Tune one vessel row (see :func:`vessel_bounds`); ``excitations`` for the rms objective.
 
     ``gm_loss_max`` (default the row's ``gm_loss_max`` column) limits the free-surface GM loss.
@@ -137,7 +136,7 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     if excitations is not None:
         limit = None  # the rms objective takes no stroke limit
     kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=None if limit is None else limit / mapping.GM,
-                  eta_star=eta_star, starts=starts, excitations=excitations, gm_loss_max=gm_limit)
+                  eta_star=eta_star, starts=starts, excitations=excitations, gm_loss_max=gm_limit, on_start=on_start)
     if "mu" in vary and roll_max_deg is not None:
         return least_mass(mapping.model, start, math.radians(roll_max_deg), vary=vary, **kwargs)
     if "mu" in vary and gm_limit is None:
@@ -456,7 +455,7 @@ def detuning(model, params, band) -> list[dict]:
         p = params.replace(Q=params.Q * fq, kappa=params.kappa * fk)
         cert = model.certify(p, band, check=False)
         rows.append({"case": label, "Q": p.Q, "kappa": p.kappa, "peak_R": cert.peak_R, "peak_eta": cert.peak_eta,
-                     "change_pct": 100.0 * (cert.peak_R / tuned - 1.0)})
+                     "change_pct": 100.0 * (cert.peak_R / tuned - 1.0) if tuned > 0 else math.nan})
     return rows
 
 
@@ -509,7 +508,7 @@ class VesselDesign:
 def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
                   Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
                   eta_star=None, starts=4, sea=None, detune: bool = True, gm_loss_max: float | None = None,
-                  roll_max_deg: float | None = None) -> VesselDesign:
+                  roll_max_deg: float | None = None, on_start=None) -> VesselDesign:
     """A vessel row to a certified design in physical terms (see the module docstring).
 
     Parameters
@@ -529,6 +528,8 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
         Also compute the detuning table.
     gm_loss_max, roll_max_deg : float, optional
         The accepted GM loss and, with the mass varied, the roll target (see :func:`tune_vessel`).
+    on_start : callable, optional
+        Progress of the multi-start, ``on_start(done, total, 0)`` (see :func:`~stabilizer.analysis.tuning.tune`).
 
     Raises
     ------
@@ -538,7 +539,8 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
     excitations = excitations_for(mapping, sea) if get_objective(objective).spectral else None
     result = tune_vessel(mapping, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
                          alpha_range=alpha_range, stroke_max_m=stroke_max_m, eta_star=eta_star, starts=starts,
-                         excitations=excitations, gm_loss_max=gm_loss_max, roll_max_deg=roll_max_deg)
+                         excitations=excitations, gm_loss_max=gm_loss_max, roll_max_deg=roll_max_deg,
+                         on_start=on_start)
     physical = physical_design(mapping, result.params, band)
     rows = detuning(mapping.model, result.params, band) if detune else []
     return VesselDesign(mapping=mapping, result=result, physical=physical, detuning=rows, cert_band=tuple(band),
@@ -640,7 +642,8 @@ class ParameterTuning:
 
 
 def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), ranges=None,
-                    stroke_max=None, starts=4, excitation=None, gm_loss_max=None, roll_max=None) -> ParameterTuning:
+                    stroke_max=None, starts=4, excitation=None, gm_loss_max=None, roll_max=None,
+                    on_start=None) -> ParameterTuning:
     """Tune from parameter values: the model's default bounds narrowed by ``ranges`` (name →
     (lower, upper)); design values not given start from the model's rule (see
     :func:`~stabilizer.pipelines.inputs.tuning_start`); ``excitation`` for the rms objective;
@@ -659,12 +662,15 @@ def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2),
         check_vary(model, vary)
     except ValueError as exc:
         raise OptionError(f"option --vary: {exc}") from None
+    if given.get("eps") is not None and not given["eps"] > 0:
+        raise OptionError(f"option --eps: invalid value {given['eps']:g}: tuning needs an excitation ε > 0 (with ε = 0 "
+                          "every design rolls 0°, and there is nothing to reduce)")
     bounds = default_bounds(model)
     bounds = bounds.replace(**{k: v for k, v in (ranges or {}).items() if v is not None and k in bounds.names()})
     params = tuning_start(model, given, vary, bounds)
     kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=stroke_max, starts=starts,
                   eta_star=band[0] if objective == "harmonic" else None, gm_loss_max=gm_loss_max,
-                  excitations=None if excitation is None else [excitation])
+                  excitations=None if excitation is None else [excitation], on_start=on_start)
     try:
         if "mu" in vary and roll_max is None and gm_loss_max is None:
             raise ValueError("option --vary: varying the absorber mass needs --roll-max or --gm-loss-max (more mass "
@@ -687,22 +693,38 @@ class DesignSet:
     designs: list
     robust: RobustDesign | None = None
     seas: list | None = None  # each row's own sea state, when the rms objective used them
+    failed: list = field(default_factory=list)  # RowFailure of each row whose computing failed
 
     def to_dict(self) -> dict:
-        """``{"objective", "band", "vessels", "robust"}`` (the ``stabilizer tune VESSEL_FILE --json`` contract)."""
+        """``{"objective", "band", "vessels", "robust", "failed"}`` (the ``stabilizer tune VESSEL_FILE --json``
+        contract); a failed row is ``{"name", "status": "failed", "message"}``."""
         rows = [d.to_dict() | ({"sea_state": self.seas[i].to_dict()} if self.seas else {})
                 for i, d in enumerate(self.designs)]
         return {"objective": self.objective, "band": list(self.band), "vessels": rows,
-                "robust": None if self.robust is None else self.robust.to_dict()}
+                "robust": None if self.robust is None else self.robust.to_dict(),
+                "failed": [f.to_dict() for f in self.failed]}
 
     def results(self) -> list:
-        """(name, TuningResult) of every design, the robust one last."""
-        return [(d.name, d.result) for d in self.designs] + ([("robust", self.robust.result)] if self.robust else [])
+        """(name, result) of every design (a TuningResult, or a :class:`RowFailure`), the robust one last."""
+        return ([(d.name, d.result) for d in self.designs] + [(f.name, f) for f in self.failed]
+                + ([("robust", self.robust.result)] if self.robust else []))
+
+
+@dataclass(frozen=True)
+class RowFailure:
+    """A row whose computing failed (not its data): its name and why; status "failed"."""
+
+    name: str
+    message: str
+    status: str = "failed"
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "status": self.status, "message": self.message}
 
 
 def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), Q_range=None,
                 kappa_range=None, alpha_range=None, stroke_max_m=None, starts=4, sea=None, robust=False,
-                source="", progress=None, gm_loss_max=None, roll_max=None) -> DesignSet:
+                source="", progress=None, gm_loss_max=None, roll_max=None, on_start=None) -> DesignSet:
     """:func:`design_vessel` for every row, and :func:`design_robust` over them if asked.
 
     ``sea`` as for :func:`design_vessel` (None: each row's own sea state for the rms objective);
@@ -718,14 +740,16 @@ def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "k
     say = progress or (lambda message: None)
     kwargs = dict(objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
                   alpha_range=alpha_range, eta_star=band[0] if objective == "harmonic" else None, starts=starts)
-    designs = []
+    designs, failed = [], []
     for i, m in enumerate(mappings):
         say(f"tuning {m.vessel.name!r} ({i + 1}/{len(mappings)})")
         try:
             designs.append(design_vessel(m, stroke_max_m=stroke_max_m, sea=sea, gm_loss_max=gm_loss_max,
-                                         roll_max_deg=roll_max, **kwargs))
-        except ValueError as exc:
+                                         roll_max_deg=roll_max, on_start=on_start, **kwargs))
+        except ValueError as exc:  # the row's data cannot be tuned as asked: bad input
             raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
+        except Exception as exc:  # noqa: BLE001 - a failure in one row's computing is that row's alone
+            failed.append(RowFailure(m.vessel.name, f"{type(exc).__name__}: {str(exc).strip() or 'no message'}"))
     shared = None
     if robust:
         say(f"robust tuning over {len(mappings)} conditions")
@@ -733,5 +757,6 @@ def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "k
             shared = design_robust(mappings, gm_loss_max=gm_loss_max, **kwargs)
         except ValueError as exc:
             raise OptionError(f"{source}: --robust: {exc}") from None
-    own = [m.row.sea_state for m in mappings] if get_objective(objective).spectral and sea is None else None
-    return DesignSet(objective, tuple(band), designs, shared, own)
+    own = [m.row.sea_state for m in mappings if m.vessel.name not in {f.name for f in failed}] \
+        if get_objective(objective).spectral and sea is None else None
+    return DesignSet(objective, tuple(band), designs, shared, own, failed)

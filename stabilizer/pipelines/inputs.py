@@ -17,9 +17,17 @@ from ..models import registry
 from ..models.parameters import ParameterError
 
 __all__ = ["parse_finite", "parse_eta_range", "parse_range", "parse_band", "parse_vary", "parse_float_list",
-           "parse_objectives", "parse_sea_state", "parse_positive_int", "model_inputs", "map_row", "check_design", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
+           "parse_objectives", "parse_sea_state", "parse_positive_int", "parse_starts", "model_inputs", "map_row", "check_design", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
            "sea_options_given", "sea_state", "own_sea_states", "choose_vessel", "frequencies", "check_seaway", "check_tune",
            "check_study"]
+
+
+#: the most frequencies of one --eta (a curve this fine resolves any peak; more is a typing slip)
+MAX_POINTS = 100_000
+#: the most frequencies at which the full equations are solved in one command
+MAX_ORBITS = 10_000
+#: the most starts of one tuning
+MAX_STARTS = 1000
 
 
 def resolve_model(system: str | None, family: str | None = None, option: str = "--system"):
@@ -228,10 +236,12 @@ def parse_finite(text: str) -> float:
 
 def parse_eta_range(text: str):
     """``START:STOP:N`` → (start, stop, n)."""
-    valid = "expected START:STOP:N with finite START, STOP ≥ 0 and a whole N from 1 to 10000000, e.g. 0.5:1.5:201"
+    valid = (f"expected START:STOP:N with finite START, STOP ≥ 0 and a whole N from 1 to {MAX_POINTS}, "
+             "e.g. 0.5:1.5:201")
     parts = text.split(":")
     start, stop = _numbers(":".join(parts[:2]), ":", valid, (2,)) if len(parts) == 3 else (None, None)
-    if start is None or not parts[2].strip().isdigit() or start < 0 or stop < 0 or not 1 <= int(parts[2]) <= 10**7:
+    if start is None or not parts[2].strip().isdigit() or start < 0 or stop < 0 or \
+            not 1 <= int(parts[2]) <= MAX_POINTS:
         raise _bad(text, valid)
     return start, stop, int(parts[2])
 
@@ -307,6 +317,14 @@ def parse_positive_int(text: str) -> int:
     return int(text)
 
 
+def parse_starts(text: str) -> int:
+    """A multi-start count from 1 to :data:`MAX_STARTS`."""
+    if not text.strip().isdigit() or not 1 <= int(text) <= MAX_STARTS:
+        raise _bad(text, f"expected a whole number of starts from 1 to {MAX_STARTS} (each costs about as much as one "
+                         "tuning; 4 is the default)")
+    return int(text)
+
+
 # -- combinations of options ------------------------------------------------------------------
 def choose_vessel(rows, name: str | None, source: str):
     """The one row of a vessel file that a parameter-mode command uses (``--name``)."""
@@ -320,11 +338,15 @@ def choose_vessel(rows, name: str | None, source: str):
 
 
 def frequencies(eta, model, *, positive: bool = False, min_points: int = 1):
-    """The frequencies of ``START:STOP:N`` for ``model`` (> 0 for the full equations)."""
+    """The frequencies of ``START:STOP:N`` for ``model`` (> 0 and at most :data:`MAX_ORBITS` for
+    the full equations)."""
     import numpy as np
 
     start, stop, n = eta
     value = f"option --eta: invalid value '{start:g}:{stop:g}:{n}'"
+    if positive and n > MAX_ORBITS:
+        raise OptionError(f"{value}: the full equations are solved at up to {MAX_ORBITS} frequencies (each an orbit "
+                          f"of some milliseconds); give N ≤ {MAX_ORBITS}")
     if (positive or not model.eta_zero) and min(start, stop) <= 0.0:
         raise OptionError(value + (": the full equations are simulated at η > 0" if positive else
                                    f": {model.label} needs η > 0 (its harmonic balance degenerates at η = 0)"))
@@ -375,9 +397,21 @@ def check_tune(*, objective, band, spectrum, given, scatter, file, robust, name,
     return band
 
 
-def check_study(settings, *, workers, scheduler, loaded, directory) -> None:
-    """A study's settings, executor and output directory fit together."""
+def check_study(settings, *, workers, scheduler, loaded, directory, source=None, cases=None):
+    """A study's settings, executor and output directory fit together; returns (workers, note):
+    the worker count capped at the CPUs and the cases (and a note saying so, or None).
+
+    A directory that holds a study of other options (or of another input file) is refused, naming
+    what differs: its table would otherwise mix two studies."""
     settings.check()
+    if scheduler is not None:
+        from .study.runner import check_scheduler_address
+
+        try:
+            check_scheduler_address(scheduler)
+        except RuntimeError as exc:
+            raise OptionError(f"option --scheduler: {exc}") from None
+    _same_study(directory, settings, source, loaded)
     if workers is not None and scheduler is not None:
         raise OptionError("option --workers: the dask cluster's workers do the work with --scheduler; give one of the "
                           "two")
@@ -387,3 +421,38 @@ def check_study(settings, *, workers, scheduler, loaded, directory) -> None:
                           "in the file")
     if os.path.exists(directory) and not os.path.isdir(directory):
         raise OptionError(f"option --out: {directory} exists and is not a directory")
+    if workers is not None and scheduler is None:
+        from .study.runner import capped_workers
+
+        return capped_workers(workers, len(cases) if cases is not None else 1 << 30)
+    return workers, None
+
+
+def _same_study(directory, settings, source, loaded) -> None:
+    """OptionError when ``directory`` holds a study with other settings or of another file."""
+    import json
+
+    manifest = os.path.join(directory, "study.json")
+    if not os.path.isfile(manifest):
+        return
+    try:
+        with open(manifest, encoding="utf-8") as handle:
+            old = json.load(handle)
+    except (OSError, ValueError):
+        raise OptionError(f"option --out: {manifest} exists but is not a study manifest this tool wrote; give "
+                          "another --out, or remove it") from None
+    if not isinstance(old, dict) or old.get("tool") != "stabilizer study":
+        raise OptionError(f"option --out: {manifest} is not a stabilizer study manifest; give another --out")
+    differ = []
+    for key, value in settings.to_dict().items():
+        before = (old.get("settings") or {}).get(key)
+        if json.loads(json.dumps(value)) != before:
+            differ.append(f"{key} {before!r} there, {value!r} here")
+    if source is not None and old.get("source") is not None and \
+            os.path.abspath(str(old["source"])) != os.path.abspath(str(source)):
+        differ.append(f"input file {old['source']!r} there, {str(source)!r} here")
+    if loaded is not None and old.get("sheet") != loaded.sheet:
+        differ.append(f"sheet {old.get('sheet')!r} there, {loaded.sheet!r} here")
+    if differ:
+        raise OptionError(f"option --out: {directory} holds a study with other options ({'; '.join(differ)}); "
+                          "rerun with the same options to resume it, or give another --out")

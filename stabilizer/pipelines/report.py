@@ -185,9 +185,9 @@ def _nan_to_none(a):
 
 
 def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    h.update(path.read_bytes())
-    return h.hexdigest()
+    from ..io.tables import read_regular_file
+
+    return hashlib.sha256(read_regular_file(path)).hexdigest()
 
 
 def _qk_map(model, params, band):
@@ -278,15 +278,31 @@ def gm_tradeoff(mapping: VesselMapping, options: dict, losses=TRADEOFF_LOSSES) -
 
 
 def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say, limits=None) -> RowDesign:
+    """One row's design and checks; any failure in them is this row's failure (shown in the report,
+    exit 1), never the other rows'."""
     row = RowDesign(mapping=mapping)
+    try:
+        return _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits)
+    except Exception as exc:  # noqa: BLE001 - one row's failure must not take the others down
+        row.error = (row.error + "; " if row.error else "") + f"failed: {_describe(exc)}"
+        return row
+
+
+def _describe(exc: BaseException) -> str:
+    """An exception as one line: its message, with the type where the message alone is unclear."""
+    text = str(exc).strip() or "no message"
+    return text if isinstance(exc, ValueError) else f"{type(exc).__name__}: {text}"
+
+
+def _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits) -> RowDesign:
     model = mapping.model
     eta_star = band[0] if objective == "harmonic" else None
     options = dict(objective=objective, band=band, vary=vary, eta_star=eta_star)
     say(f"tuning {row.name!r} ({model.family} model)")
     try:
         design = design_vessel(mapping, **options, **(limits or {}))
-    except (ValueError, RuntimeError) as exc:
-        row.error = f"tuning failed: {exc}"
+    except Exception as exc:  # noqa: BLE001 - see _row
+        row.error = f"tuning failed: {_describe(exc)}"
         return row
     row.result = design.result
     params = row.result.params
@@ -299,8 +315,8 @@ def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say, limits=N
         try:
             row.comparison = model_comparison(row, {k: v for k, v in options.items()})
             row.tradeoff = gm_tradeoff(mapping, options)
-        except (ValueError, RuntimeError) as exc:
-            row.notes.append(f"the comparison with the paper model failed: {exc}")
+        except Exception as exc:  # noqa: BLE001 - see _row
+            row.notes.append(f"the comparison with the paper model failed: {_describe(exc)}")
     near = _plot_band(band) if band[0] < band[1] else _plot_band((0.8 * band[0], 1.2 * band[0]))
     row.plot_eta = _wide_eta(band)
     eta = row.plot_eta
@@ -321,8 +337,8 @@ def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say, limits=N
             row.nonlinear = periodic_orbits(model, params, near[::6])
             diff = _nonlinear_difference(row)
             row.nonlinear_note = diff
-        except (RuntimeError, ValueError) as exc:
-            row.nonlinear_note = f"the full equations could not be continued: {exc}"
+        except Exception as exc:  # noqa: BLE001 - see _row
+            row.nonlinear_note = f"the full equations could not be continued: {_describe(exc)}"
     return row
 
 
@@ -344,7 +360,8 @@ def _nonlinear_difference(row) -> str:
 
 def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), robust=None,
                  nonlinear=True, command="", progress=None, seaway=None, criterion=None, sheet=None,
-                 skip_invalid=False, family=None, gm_loss_max=None, roll_max=None) -> DesignReport:
+                 skip_invalid=False, family=None, gm_loss_max=None, roll_max=None,
+                 external_tables=False) -> DesignReport:
     """Map, tune and check every row of a vessel file; see the module docstring.
 
     Parameters
@@ -368,7 +385,7 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
         The command line that asked for the report (its provenance).
     progress : callable, optional
         Called with a message before each step.
-    sheet, skip_invalid :
+    sheet, skip_invalid, external_tables :
         As for :func:`stabilizer.io.load_vessels`; the rows left out are listed in the report.
     family : str, optional
         The dynamics family (``"ship"``, the default where a system has one, or ``"paper"``).
@@ -382,7 +399,7 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
 
     path = Path(path)
     say = progress or (lambda message: None)
-    loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid)
+    loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid, external_tables=external_tables)
     vessels = loaded.vessels
     mappings = [map_row(v, family) for v in vessels]
     limits = {"gm_loss_max": gm_loss_max, "roll_max_deg": roll_max}
@@ -404,8 +421,8 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
             try:
                 row.seastate = assess(row.mapping, sea, criterion=criterion, band=band if band[0] < band[1]
                                       else (0.8, 1.2), equivalent=True)
-            except (ValueError, RuntimeError) as exc:
-                row.error = (row.error + "; " if row.error else "") + f"irregular seas: {exc}"
+            except Exception as exc:  # noqa: BLE001 - see _row
+                row.error = (row.error + "; " if row.error else "") + f"irregular seas: {_describe(exc)}"
     models = {m.model for m in mappings}
     if robust is None:
         robust = len(mappings) > 1 and len(models) == 1
@@ -416,6 +433,6 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
                               eta_star=band[0] if objective == "harmonic" else None)
             report.robust = r.result
             report.robust_rows = r.rows
-        except (ValueError, RuntimeError) as exc:
-            report.robust_error = str(exc)
+        except Exception as exc:  # noqa: BLE001 - the rows' designs stand without the robust one
+            report.robust_error = _describe(exc)
     return report

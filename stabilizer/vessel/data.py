@@ -176,8 +176,9 @@ class Vessel:
         if self.absorber_mass >= self.displacement > 0:
             bad("absorber_mass", f"the absorber ({self.absorber_mass / 1e3:g} t) is not lighter than the vessel "
                                  f"({self.displacement / 1e3:g} t): the absorber mass must be below the displacement")
-        if self.wave_moment < 0.0:
-            bad("wave_moment", "the wave moment is an amplitude and must be ≥ 0")
+        if not self.wave_moment > 0.0:
+            bad("wave_moment", "the wave moment must be > 0 (an amplitude; with none there is no roll to reduce, and "
+                               "every roll reduction would be 0/0)")
         if self.KG < 0.0:
             bad("KG", "KG must be ≥ 0 (the centre of gravity cannot be below the keel)")
         if self.absorber_KG < 0.0:

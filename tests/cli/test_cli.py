@@ -94,8 +94,8 @@ def test_curve_csv_written_atomically(tmp_path, capsys):
     (["curve", "--vessel", "nowhere.csv", "--kappa", "0.1", "--eta", "0.5:1.5:3"], "nowhere.csv: file not found"),
     (["curve", "--vessel", SHIP, "--eta", "0.5:1.5:3"], "option --kappa is required"),
     (["curve", "--vessel", SHIP, "--name", "Titanic", "--kappa", "0.1", "--eta", "0.5:1.5:3"], "no vessel 'Titanic'"),
-    (["curve", "--system", "I", *PARAMS, "--Q", "1", "--eta", "1:1:1", "--csv", "/no/such/dir/x.csv"],
-     "option --csv: directory '/no/such/dir' does not exist"),
+    (["curve", "--system", "I", *PARAMS, "--Q", "1", "--eta", "1:1:1", "--csv", __file__ + "/x.csv"],
+     "is a file, not a directory"),
     (["map", "missing.csv"], "missing.csv: file not found"),
     (["frobnicate"], "invalid choice: 'frobnicate'"),
 ])

@@ -53,10 +53,9 @@ def test_validate_writes_plot_and_table(capsys, tmp_path):
     (["simulate", *FIG11, "--eta", "0:1:3"], "simulated at η > 0"),
     (["simulate", *FIG11, "--eta", "0.9:1:3", "--sweep", "sideways"], "argument --sweep: invalid choice"),
     (["simulate", *FIG11, "--eta", "0.9:1:3", "--max-periods", "0"], "argument --max-periods: invalid value '0'"),
-    (["periodic", *FIG11, "--eta", "1:1:1"], "need at least 2 distinct frequencies"),
     (["periodic", "--system", "I", "--eps", "0.02", "--eta", "0.9:1:3"], "missing option(s) --mu"),
-    (["validate", *FIG11, "--eta", "0.9:1:3", "--out", "/no/such/place/x"], "option --out: directory"),
-    (["simulate", *FIG11, "--eta", "0.9:1:3", "--csv", "/no/such/dir/x.csv"], "option --csv: directory"),
+    (["validate", *FIG11, "--eta", "0.9:1:3", "--out", __file__ + "/x"], "option --out: "),
+    (["simulate", *FIG11, "--eta", "0.9:1:3", "--csv", __file__ + "/x.csv"], "option --csv: "),
 ])
 def test_bad_input_exit_2(capsys, argv, words):
     code, out, err = run(capsys, *argv)

@@ -165,7 +165,7 @@ def bad_cases():
         ["sheet 'vessels', row 2, column 'KG [m]', cell D2: value '#DIV/0!'", "cell G2: value '#N/A'",
          "spreadsheet error value"]
     yield "formula_without_value.xlsx", xlsx([COLUMNS, SHIP_NUMBERS], formulas=[("E2", "=D2+0.73")]), None, \
-        ["cell E2: value 'formula =D2+0.73'", "a formula without a saved result"]
+        ["cell E2: value '=D2+0.73'", "a formula without a saved result"]
     yield "error_values.ods", ods([COLUMNS, SHIP_NUMBERS], error_cells=[(1, col("roll_period"), "#DIV/0!")]), \
         None, ["sheet 'vessels', row 2, column 'roll_period [s]', cell G2: value '#DIV/0!'",
                "spreadsheet error value"]

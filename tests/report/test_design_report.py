@@ -159,7 +159,7 @@ def test_default_output_name_and_bad_input(tmp_path, monkeypatch, capsys):
     summary = json.loads(capsys.readouterr().out)
     assert code == 0 and summary["files"] == ["reports/paper_ship.html", "reports/paper_ship.json"]
     for argv, words_ in ((["design", "nope.csv"], "nope.csv: file not found"),
-                         (["design", str(SHIP), "--out", "/no/such/dir/x"], "option --out: directory"),
+                         (["design", str(SHIP), "--out", str(SHIP) + "/x"], "is a file, not a directory"),
                          (["design", str(SHIP), "--band", "1.0"], "needs a band A:B"),
                          (["design", str(SHIP), "--objective", "rms"], "argument --objective: invalid choice")):
         code = main(argv)

@@ -1,6 +1,5 @@
 """Fleet studies: the plan, the results against direct tuning, the executors agree, resume."""
 
-import dataclasses
 import json
 import math
 

@@ -130,10 +130,16 @@ def test_unreadable_file(tmp_path, monkeypatch):
     """A locked or unreadable file (simulated: root may read files without permission)."""
     path = write(tmp_path, HEADER + "\n" + ROW)
 
-    def refuse(self):
-        raise PermissionError(13, "Permission denied")
+    import os
 
-    monkeypatch.setattr(Path, "read_bytes", refuse)
+    real_open = os.open
+
+    def refuse(target, *args, **kwargs):
+        if str(target) == str(path):
+            raise PermissionError(13, "Permission denied")
+        return real_open(target, *args, **kwargs)
+
+    monkeypatch.setattr(os, "open", refuse)
     assert "cannot be read: Permission denied" in errors(path)[0].message
 
 

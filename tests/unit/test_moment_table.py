@@ -1,7 +1,6 @@
 """A tabulated roll moment M(ω) (vessel column ``moment_table``): reading, validation, and the
 excitation spectrum it gives (issue 5, "Source 1: a table of M(ω) in the vessel data")."""
 
-import dataclasses
 import json
 import math
 from pathlib import Path
@@ -106,7 +105,7 @@ def test_a_vessel_row_names_a_table_relative_to_its_own_file(tmp_path, capsys):
     err = capsys.readouterr().err
     assert code == 2 and "Traceback" not in err and not out.exists() and not list(tmp_path.glob("r.*"))
     assert "row 2, column 'moment_table': value 'tables/rao.csv': the moment table it names: " in err
-    assert "rao.csv, row 2, column 'moment [kN*m/m]': value '-60': the moment is an amplitude" in err
+    assert "rao.csv, row 2, column 'moment [kN*m/m]': the moment is an amplitude" in err
 
 
 def test_vessel_validates_a_curve_given_directly():

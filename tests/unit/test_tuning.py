@@ -1,7 +1,6 @@
 """Unit tests of the tuning driver: status honesty, constraints, robust and detuning."""
 
 import math
-from dataclasses import replace
 
 import numpy as np
 import pytest

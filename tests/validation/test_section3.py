@@ -46,7 +46,6 @@ def test_ship_data_is_inconsistent_as_printed():
     assert ship.gm_source == "period"
     assert ship.GM_hydrostatic == pytest.approx(0.63, abs=1e-9)
     assert ship.GM_period == pytest.approx(0.73, abs=0.005)
-    from dataclasses import replace
 
     hydro = map_vessel(ship.replace(gm_source="hydrostatic"), "paper")
     assert hydro.alpha == pytest.approx(3.38, abs=0.005)

@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from stabilizer.models import SHIP_I, SHIP_II, SYSTEM_I, TMD, ShipParams
+from stabilizer.models import SHIP_I, SHIP_II, TMD, ShipParams
 from stabilizer.models.tmd import to_den_hartog
 
 from . import derivation as d

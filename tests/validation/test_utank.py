@@ -4,7 +4,6 @@ Source: Lloyd, *Seakeeping* (1989), and Holden, Perez & Fossen (2011), as quoted
 Lloyd (1989), docs/references.md: ω_t² = g / (h_r + w·w_r/(2·h_d)).
 """
 
-import dataclasses
 import math
 
 import pytest

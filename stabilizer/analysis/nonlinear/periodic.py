@@ -223,11 +223,15 @@ def periodic_orbits(model: Model | str, params, eta, *, tol: float = 1e-10, swee
     """
     model = get_model(model)
     grid = np.unique(np.atleast_1d(np.asarray(eta, dtype=float)))
-    if grid.size < 2 or np.any(grid <= 0) or not np.all(np.isfinite(grid)):
-        raise ValueError("periodic orbits need at least two finite frequencies > 0")
+    if grid.size < 1 or np.any(grid <= 0) or not np.all(np.isfinite(grid)):
+        raise ValueError("periodic orbits need finite frequencies > 0")
     pm = period_map(model, steps)
     p = param_vector(params)
     cont = Continuation(shooting_residual(pm, p), 4, grid, tol)
+    landed, paths = [], []
+    if grid.size == 1:  # one frequency: shooting from the states reached from rest and by sweeps into it
+        _single_frequency(model, params, grid[0], cont, landed, sweeps)
+        return _result(model, params, pm, p, grid, landed, paths)
 
     seeds = []
     start = simulate(model, params, grid[:1])
@@ -236,7 +240,6 @@ def periodic_orbits(model: Model | str, params, eta, *, tol: float = 1e-10, swee
     if sweeps:  # only to seed branches: a response not periodic within 600 periods seeds nothing
         sims = [simulate(model, params, grid, sweep=s, max_periods=SWEEP_PERIODS) for s in ("up", "down")]
 
-    landed, paths = [], []
 
     def on_known_branch(e, y):
         return any(abs(e0 - e) < 1e-12 and np.max(np.abs(y0 - y)) < 1e-6 for e0, y0, _, _ in landed)
@@ -260,6 +263,27 @@ def periodic_orbits(model: Model | str, params, eta, *, tol: float = 1e-10, swee
             if not on_known_branch(sim.eta[i], sim.final_states[:, i]):
                 trace_from(sim.eta[i], sim.final_states[:, i], (+1, -1))
 
+    return _result(model, params, pm, p, grid, landed, paths)
+
+
+def _single_frequency(model, params, e, cont, landed, sweeps) -> None:
+    """The periodic orbits at one frequency ``e``: Newton on the period map from the steady state
+    reached from rest and (``sweeps``) from up and down sweeps ending at ``e`` (coexisting
+    orbits); each distinct converged orbit is one branch."""
+    starts = [simulate(model, params, np.array([e])).final_states[:, 0]]
+    if sweeps:
+        for grid, sweep in ((np.linspace(0.9 * e, e, 12), "up"), (np.linspace(e, 1.1 * e, 12), "down")):
+            sim = simulate(model, params, grid, sweep=sweep, max_periods=SWEEP_PERIODS)
+            i = int(np.argmin(np.abs(sim.eta - e)))
+            if sim.multiplicity[i] == 1:
+                starts.append(sim.final_states[:, i])
+    for y0 in starts:
+        y, ok, J = cont.correct_fixed_eta(y0, e)
+        if ok and not any(np.max(np.abs(y1 - y)) < 1e-6 for _, y1, _, _ in landed):
+            landed.append((e, y, J[:, :4] + np.eye(4), len(landed)))
+
+
+def _result(model, params, pm, p, grid, landed, paths) -> PeriodicResult:
     landed.sort(key=lambda r: (r[0], r[3]))
     if not landed:
         raise RuntimeError("no periodic orbit found: the response is not periodic at the first frequency")

@@ -352,13 +352,17 @@ def _refine_in_order(problem: _Problem, runs, rtol, max_refine):
     return refined, iterations
 
 
-def _search(problem, params, free, starts, rtol, max_refine):
-    """Solve from every start, rescale, refine: (best run, runs, iterations)."""
+def _search(problem, params, free, starts, rtol, max_refine, on_start=None):
+    """Solve from every start, rescale, refine: (best run, runs, iterations); ``on_start(done,
+    total, 0)`` after each start (a progress bar for long multi-starts)."""
     runs, iterations = [], 0
-    for z0 in _starts(problem.model, params, problem.design, free, problem.lbz, problem.ubz, starts):
+    points = _starts(problem.model, params, problem.design, free, problem.lbz, problem.ubz, starts)
+    for i, z0 in enumerate(points):
         z, status, it, _ = problem.solve(z0)
         iterations += it
         runs.append(dict(z0=z0.tolist(), z=z, status=status, value=problem.value(z), refinements=0))
+        if on_start is not None:
+            on_start(i + 1, len(points), 0)
     # rescale so that the refined objective t is of order one (IPOPT's tolerances are
     # absolute; a bare-pendulum scale can be far off, e.g. without pendulum damping)
     problem.scale = max(min(r["value"] for r in runs), 1e-300)
@@ -370,7 +374,7 @@ def _search(problem, params, free, starts, rtol, max_refine):
 def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
          bounds: Bounds | None = None, stroke_max: float | None = None, eta_star: float | None = None,
          conditions: list[Condition] | None = None, n_band: int = 400, starts: int = 4, rtol: float = 1e-6,
-         max_refine: int = 12, excitations=None, gm_loss_max: float | None = None) -> TuningResult:
+         max_refine: int = 12, excitations=None, gm_loss_max: float | None = None, on_start=None) -> TuningResult:
     """Tune the absorber: choose the varied design variables to minimise the objective.
 
     Parameters
@@ -410,6 +414,8 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
     gm_loss_max : float, optional
         The accepted free-surface loss of GM, ΔGM/GM ≤ gm_loss_max in every condition (a
         constraint of the NLP; models with static roll coupling, :meth:`Model.gm_loss`).
+    on_start : callable, optional
+        Called as ``on_start(done, total, 0)`` after each start (progress of long multi-starts).
 
     Returns
     -------
@@ -444,7 +450,7 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
     nodes = obj.quadrature[0] if obj.quadrature else 0
     while True:
         problem = _Problem(model, obj, band, eta_star, conditions, lbz, ubz, z_ref, nodes, excitations)
-        best, runs, iterations = _search(problem, params, free, starts, rtol, max_refine)
+        best, runs, iterations = _search(problem, params, free, starts, rtol, max_refine, on_start)
         z = best["z"]
         cps, certs, certified_value = problem.certify(z)
         value = best["value"]

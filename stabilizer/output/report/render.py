@@ -4,14 +4,17 @@ One Jinja2 template serves both outputs: the HTML is self-contained (CSS and SVG
 inline, no network requests) and WeasyPrint turns the same HTML into the PDF. All files
 of a report are written to temporaries first and renamed together at the end, so a
 failure leaves no partial output behind.
+
+Everything a vessel file or the command line brings is untrusted: the templates autoescape
+every value (only the SVG the tool drew and its own CSS are marked safe), WeasyPrint fetches
+nothing but ``data:`` URLs (:func:`safe_url_fetcher`), and the PDF carries no attachments
+(OWASP; WeasyPrint's security notes).
 """
 
 from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -20,7 +23,8 @@ import numpy as np
 from ...analysis.tuning import OBJECTIVES
 from ...io.results import json_ready
 
-__all__ = ["render_html", "write_report", "fmt", "render_pdf", "write_all", "render_paper", "write_paper"]
+__all__ = ["render_html", "write_report", "fmt", "render_pdf", "write_all", "render_paper", "write_paper",
+           "safe_url_fetcher"]
 
 TEMPLATES = Path(__file__).with_name("templates")
 
@@ -46,7 +50,8 @@ def fmt(value, digits: int = 4) -> str:
 def _environment():
     import jinja2
 
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), autoescape=jinja2.select_autoescape(),
+    # every template is HTML (named *.html.j2, which select_autoescape() would not escape): escape all
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), autoescape=True,
                              undefined=jinja2.StrictUndefined)
     env.globals["fmt"] = fmt
     return env
@@ -120,15 +125,45 @@ def render_html(report) -> str:
     )
 
 
+def safe_url_fetcher():
+    """A WeasyPrint URL fetcher that serves ``data:`` URLs only: no file is read and no request is
+    made for anything a report names (``file:``, ``http:``, …); a refused URL is skipped."""
+    import weasyprint.urls as urls
+
+    def refuse(url):
+        raise ValueError(f"stabilizer reports fetch no URLs: {str(url)[:80]!r} refused")
+
+    base = getattr(urls, "URLFetcher", None)
+    if base is None:  # WeasyPrint < 68: a function
+        def fetch(url, *args, **kwargs):
+            if not str(url).lower().startswith("data:"):
+                refuse(url)
+            return urls.default_url_fetcher(url, *args, **kwargs)
+
+        return fetch
+
+    class DataOnly(base):
+        def fetch(self, url, headers=None):
+            if not str(url).lower().startswith("data:"):
+                refuse(url)
+            return super().fetch(url, headers)
+
+    return DataOnly(allowed_protocols=("data",), allow_redirects=False, timeout=1)
+
+
 def render_pdf(html: str, target) -> None:
-    """HTML → PDF with WeasyPrint (needs Debian's pango and harfbuzz libraries)."""
+    """HTML → PDF with WeasyPrint (needs Debian's pango and harfbuzz libraries); fetches nothing
+    (:func:`safe_url_fetcher`) and embeds no attachment."""
     import logging
 
     from weasyprint import HTML
 
-    logging.getLogger("weasyprint").setLevel(logging.ERROR)
+    logging.getLogger("weasyprint").setLevel(logging.CRITICAL)
     logging.getLogger("fontTools").setLevel(logging.ERROR)
-    HTML(string=html, base_url=str(TEMPLATES)).write_pdf(str(target))
+    document = HTML(string=html, base_url=str(TEMPLATES), url_fetcher=safe_url_fetcher()).render()
+    if hasattr(document.metadata, "attachments"):
+        document.metadata.attachments = []
+    document.write_pdf(str(target))
 
 
 def _json_default(obj):
@@ -144,30 +179,12 @@ def _json_default(obj):
 
 
 def write_all(stem, outputs: dict) -> list[str]:
-    """Write ``stem + suffix`` for every ``suffix: write(path)`` in ``outputs``, atomically
-    as a set: all to temporaries first, then renamed; on any error none is left behind."""
-    stem = Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    temps = {}
-    try:
-        for suffix, write in outputs.items():
-            fd, tmp = tempfile.mkstemp(prefix=f".{stem.name}-", suffix=suffix, dir=stem.parent)
-            os.close(fd)
-            temps[suffix] = Path(tmp)
-            write(temps[suffix])
-        umask = os.umask(0)
-        os.umask(umask)
-        written = []
-        for suffix, tmp in temps.items():
-            os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes files private; outputs follow the umask
-            target = stem.with_name(stem.name + suffix)
-            os.replace(tmp, target)
-            written.append(str(target))
-        return written
-    finally:
-        for tmp in temps.values():
-            if tmp.exists():
-                tmp.unlink()
+    """Write ``stem + suffix`` for every ``suffix: write(path)`` in ``outputs``, all or nothing
+    (:func:`stabilizer.io.atomic.atomic_write_set`: temporaries first; on any error the old set
+    stays)."""
+    from ...io.atomic import atomic_write_set
+
+    return atomic_write_set(stem, outputs)
 
 
 def _json_writer(data):

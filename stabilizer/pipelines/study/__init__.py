@@ -84,7 +84,7 @@ def _sha256(path) -> str:
     return digest.hexdigest()
 
 
-def plan_study(path, settings: StudySettings, *, sheet=None, skip_invalid=False):
+def plan_study(path, settings: StudySettings, *, sheet=None, skip_invalid=False, external_tables=False):
     """(VesselFile, cases) of a study: read and validate the file, then plan every case.
 
     Raises
@@ -95,7 +95,7 @@ def plan_study(path, settings: StudySettings, *, sheet=None, skip_invalid=False)
     from ... import __version__
     from ...io import load_vessels
 
-    loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid)
+    loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid, external_tables=external_tables)
     return loaded, plan_cases(loaded.vessels, loaded.rows, settings, __version__)
 
 
@@ -142,14 +142,39 @@ def run_study(path, directory, settings: StudySettings | None = None, *, sheet=N
     StudyInterrupted
         On Ctrl-C; the finished cases are checkpointed and a rerun resumes.
     """
-    from ... import __version__
-    from ...io.atomic import atomic_write_text
-
     settings = settings or StudySettings()
     loaded, cases = planned if planned is not None else plan_study(path, settings, sheet=sheet,
                                                                   skip_invalid=skip_invalid)
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
+    lock = _lock(directory)
+    try:
+        return _run_locked(path, directory, settings, loaded, cases, workers, scheduler, progress)
+    finally:
+        lock.close()
+
+
+def _lock(directory: Path):
+    """An exclusive lock on the study directory (``DIR/.lock``) for the whole run, or OptionError when
+    another study holds it (two studies on one directory would interleave their tables)."""
+    import fcntl
+
+    from ...errors import OptionError
+
+    handle = open(directory / ".lock", "a+")  # noqa: SIM115 - held open for the run
+    try:
+        fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        handle.close()
+        raise OptionError(f"option --out: another study is running in {directory} (it holds {directory / '.lock'}); "
+                          "wait for it to finish, or give another --out") from None
+    return handle
+
+
+def _run_locked(path, directory: Path, settings, loaded, cases, workers, scheduler, progress) -> StudyResult:
+    from ... import __version__
+    from ...io.atomic import atomic_write_text
+
     sha = _sha256(path)
     manifest = {"tool": "stabilizer study", "version": __version__, "source": str(path), "sha256": sha,
                 "sheet": loaded.sheet, "settings": settings.to_dict(), "cases": len(cases),

@@ -60,7 +60,7 @@ def run_case(case: Case) -> list[dict]:
                                                        "Tp columns or the study --sea-state")
     try:
         mapping = map_vessel(case.vessel, case.model)
-    except (ValueError, RuntimeError, ArithmeticError) as exc:
+    except Exception as exc:  # noqa: BLE001 - a case's failure is its record
         return all_records(status="failed", message=f"{type(exc).__name__}: {exc}")
     model = mapping.model
     all_records(model=model.family)
@@ -72,7 +72,7 @@ def run_case(case: Case) -> list[dict]:
         design = design_vessel(mapping, objective=case.objective, band=case.band, vary=case.vary,
                                sea=seaways[0] if objective.spectral else None, detune=False,
                                gm_loss_max=case.gm_loss_max)
-    except (ValueError, RuntimeError, ArithmeticError) as exc:
+    except Exception as exc:  # noqa: BLE001 - a case's failure is its record
         return all_records(status="failed", message=f"{type(exc).__name__}: {exc}")
     result, physical = design.result, design.physical
     p = result.params
@@ -99,7 +99,7 @@ def run_case(case: Case) -> list[dict]:
             for label, params in (("bare", model.bare(p)), ("tuned", p)):
                 sigma = math.sqrt(linear_variance(model, params, ex))
                 stats[label] = roll_statistics(sigma, criterion_deg=limit)
-        except (ValueError, RuntimeError, ArithmeticError) as exc:
+        except Exception as exc:  # noqa: BLE001 - a case's failure is its record
             rec["message"] = (rec["message"] + "; " if rec["message"] else "") + f"sea-state statistics: {exc}"
             continue
         bare, tuned = stats["bare"].sigma_roll_deg, stats["tuned"].sigma_roll_deg

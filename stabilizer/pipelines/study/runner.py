@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import time
 from collections import deque
 from concurrent.futures import FIRST_COMPLETED, wait
@@ -77,23 +78,73 @@ def make_executor(workers: int | None = None, scheduler: str | None = None):
         If dask.distributed is not installed or the scheduler cannot be reached.
     """
     if scheduler is not None:
+        check_scheduler_address(scheduler)
         try:
-            from distributed import Client
+            from distributed import Client  # noqa: F401 - checked before the connection thread
         except ImportError:
             raise RuntimeError("--scheduler needs dask.distributed: pip install 'stabilizer[cluster]'") from None
-        try:
-            client = Client(scheduler, timeout="10s")
-        except (OSError, TimeoutError) as exc:
-            raise RuntimeError(f"cannot connect to the dask scheduler {scheduler}: {exc}") from None
+        client = _connect(scheduler)
         n = max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()))
         executor = client.get_executor()
         executor._stabilizer_client = client  # closed with the executor (see _shutdown)
         return executor, n, f"dask scheduler {scheduler} ({n} worker threads)"
     from concurrent.futures import ProcessPoolExecutor
 
-    n = workers or os.cpu_count() or 1
+    n = capped_workers(workers, 1 << 30)[0]
     return ProcessPoolExecutor(max_workers=n, initializer=_worker_setup, initargs=(os.getpid(),)), n, \
         f"process pool ({n} workers)"
+
+
+#: seconds to wait for a dask scheduler's answer (a listener that accepts and says nothing is no scheduler)
+CONNECT_TIMEOUT = 15.0
+
+_ADDRESS = re.compile(r"^(?:(tcp|tls|ucx|ws|wss)://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9._-]+):(\d{1,5})$")
+
+
+def check_scheduler_address(address: str) -> None:
+    """A dask scheduler address ``[tcp://]HOST:PORT``, or RuntimeError saying what is valid."""
+    match = _ADDRESS.match(address.strip()) if isinstance(address, str) else None
+    if match is None or not 0 < int(match.group(3)) < 65536:
+        raise RuntimeError(f"invalid scheduler address {address!r}: expected tcp://HOST:PORT with a port "
+                           "1–65535, e.g. tcp://10.0.0.5:8786")
+
+
+def _connect(scheduler: str):
+    """A dask Client, connected within :data:`CONNECT_TIMEOUT` seconds (in a helper thread, so a
+    peer that accepts the connection and never answers cannot hang the study)."""
+    import threading
+
+    from distributed import Client
+
+    box = {}
+
+    def connect():
+        try:
+            box["client"] = Client(scheduler, timeout=f"{CONNECT_TIMEOUT:g}s")
+        except Exception as exc:  # noqa: BLE001 - reported below, whatever dask raised
+            box["error"] = exc
+
+    thread = threading.Thread(target=connect, name="stabilizer-dask-connect", daemon=True)
+    thread.start()
+    thread.join(CONNECT_TIMEOUT + 5.0)
+    if thread.is_alive():
+        raise RuntimeError(f"no answer from a dask scheduler at {scheduler} within {CONNECT_TIMEOUT + 5.0:g} s "
+                           "(is it a dask scheduler, and is it running?)")
+    if "error" in box:
+        exc = box["error"]
+        raise RuntimeError(f"cannot connect to the dask scheduler {scheduler}: {type(exc).__name__}: {exc}")
+    return box["client"]
+
+
+def capped_workers(workers: int | None, cases: int) -> tuple[int, str | None]:
+    """(workers to start, a note or None): at most the CPUs and the cases to compute."""
+    cpus = os.cpu_count() or 1
+    wanted = workers or cpus
+    n = max(1, min(wanted, cpus, max(cases, 1)))
+    if workers is not None and n < workers:
+        return n, (f"--workers {workers} capped at {n} (the {'cases to compute' if cases < cpus else 'CPUs'}: "
+                   f"{min(cpus, max(cases, 1))}); more processes than that only compete")
+    return n, None
 
 
 def _worker_setup(parent: int) -> None:
@@ -129,7 +180,7 @@ def _first_guess(case: Case) -> float:
     from ...analysis.tuning import get_objective
     from ...models.registry import resolve
 
-    hint = resolve(case.vessel.system).cost_hint
+    hint = resolve(case.vessel.system, case.model, prefer="ship").cost_hint
     return hint * (3 if get_objective(case.objective).spectral else 1)
 
 
