@@ -112,12 +112,26 @@ def atomic_write_text(path, text: str, *, fsync: bool = False) -> None:
     atomic_write(path, write, fsync=fsync)
 
 
+def _keep(directory: str, target: Path) -> str:
+    """A second name for ``target``'s current content (a hard link, else a copy), for a rollback."""
+    backup = _temporary(directory, target.name, ".old")
+    try:
+        os.unlink(backup)
+        os.link(target, backup)
+    except OSError:
+        import shutil
+
+        shutil.copy2(target, backup)
+    return backup
+
+
 def atomic_write_set(stem, outputs: dict) -> list[str]:
     """Write ``stem + suffix`` for every ``suffix: write(path)`` of ``outputs``, all or nothing.
 
-    Every file is written to a temporary first; then the old files are moved aside and the new
-    ones moved in. If any step fails, the files already moved in are removed and the old ones
-    put back, so the set is either entirely the old one or entirely the new one.
+    Every file is written to a temporary first; then each new file is renamed over its target
+    (atomically), the old content kept under a second name. If any step fails, the targets already
+    replaced get their old content back (or are removed if they are new), so the set is either
+    entirely the old one or entirely the new one.
 
     Raises
     ------
@@ -142,20 +156,22 @@ def atomic_write_set(stem, outputs: dict) -> list[str]:
             _publish_mode(temps[suffix])
         for suffix, tmp in temps.items():
             target = targets[suffix]
-            if os.path.lexists(target):
-                backups[suffix] = _temporary(directory, target.name, ".old")
-                os.replace(target, backups[suffix])
-            os.replace(tmp, target)
+            if os.path.lexists(target):  # keep the old file's content beside it (the target stays in place)
+                backups[suffix] = _keep(directory, target)
+            os.replace(tmp, target)  # atomic: on failure the target is still the old file
             placed.append(suffix)
     except BaseException:
-        for suffix in placed:  # undo: the new files out, the old ones back
+        for suffix in placed:  # undo: the old files back over the new ones (or the new ones out)
             try:
-                os.unlink(targets[suffix])
+                if suffix in backups:
+                    os.replace(backups.pop(suffix), targets[suffix])
+                else:
+                    os.unlink(targets[suffix])
             except OSError:
                 pass
-        for suffix, backup in backups.items():
+        for backup in backups.values():  # kept content of targets never replaced
             try:
-                os.replace(backup, targets[suffix])
+                os.unlink(backup)
             except OSError:
                 pass
         raise

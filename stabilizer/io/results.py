@@ -46,7 +46,7 @@ def write_table(frame, path, sheet: str = "results") -> str:
     else:
         safe = frame.copy()
         for column in safe.columns:
-            if safe[column].dtype == object:
+            if safe[column].map(lambda v: isinstance(v, str)).any():  # object or string dtype alike
                 safe[column] = safe[column].map(spreadsheet_text)
         atomic_write(path, lambda tmp: safe.to_csv(tmp, index=False, lineterminator="\n"))
     return path

@@ -213,13 +213,14 @@ def read_table(path: str | os.PathLike, sheet: str | None = None, sheet_from: st
 MAX_INPUT_BYTES = 64 * 1024 * 1024
 
 
-def read_regular_file(path, limit: int = MAX_INPUT_BYTES) -> bytes:
+def read_regular_file(path, limit: int | None = None) -> bytes:
     """The bytes of a regular file of at most ``limit`` bytes, or :class:`InputError` saying what
     the path is instead. The file is opened without blocking and checked before it is read, so a
     FIFO, a device (``/dev/zero``) or a socket is refused rather than waited on or read forever."""
     import errno
     import stat
 
+    limit = MAX_INPUT_BYTES if limit is None else limit
     file = str(path)
     try:
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
@@ -310,7 +311,13 @@ def _csv_problem(exc, text: str, line: int, delimiter: str, file: str) -> Proble
     lines = text.splitlines()
     header = next(csv.reader([lines[0]], delimiter=delimiter)) if lines else []
     raw = lines[line - 1] if 0 < line <= len(lines) else ""
-    pieces = raw.split(delimiter)
+    try:  # read the offending line once more without the limit, to find the cell
+        csv.field_size_limit(max(limit, len(raw) + 1))
+        pieces = next(csv.reader([raw], delimiter=delimiter), [])
+    except csv.Error:
+        pieces = raw.split(delimiter)
+    finally:
+        csv.field_size_limit(limit)
     index = next((i for i, piece in enumerate(pieces) if len(piece) > limit), None)
     column = (header[index] if index is not None and index < len(header) else
               f"column {index + 1}" if index is not None else None)

@@ -39,7 +39,7 @@ def write_comparison(comparison, out) -> list[str]:
     files = []
     for name, frame in (("comparison.csv", comparison.to_frame()), ("summary.csv", pd.DataFrame(comparison.summary()))):
         path = os.path.join(out, name)
-        safe = frame.apply(lambda col: col.map(spreadsheet_text) if col.dtype == object else col)
+        safe = frame.apply(lambda col: col.map(spreadsheet_text) if col.map(lambda v: isinstance(v, str)).any() else col)
         atomic_write(path, lambda tmp, f=safe: f.to_csv(tmp, index=False))
         files.append(path)
     axes = comparison.plot()

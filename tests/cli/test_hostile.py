@@ -1,0 +1,436 @@
+"""Hostile input and faults (issue: nothing leaks, nothing hangs, nothing is lost). Each test is one
+case of the issue; each failed on the code before the fix."""
+
+import csv
+import fcntl
+import http.server
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from stabilizer.cli import main
+from stabilizer.errors import InputError
+from stabilizer.io import load_vessels
+
+ROOT = Path(__file__).resolve().parents[2]
+TRAWLER = (ROOT / "vessels" / "trawler.csv").read_text()
+HEADER, ROW = TRAWLER.splitlines()[:2]
+PARAMS = ["--system", "I", "--eps", "0.02", "--mu", "0.01", "--alpha", "1", "--kappa0", "0.05", "--kappa", "0.1",
+          "--Q", "1"]
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def vessel_file(tmp_path, name="ship", notes=None, extra_header="", extra="", rows=None, file="ship.csv"):
+    """The trawler with another name (and notes, and extra columns)."""
+    cells = next(csv.reader([ROW]))
+    cells[0] = name
+    if notes is not None:
+        cells[-1] = notes
+    line = ",".join('"' + c.replace('"', '""') + '"' for c in cells)
+    path = tmp_path / file
+    body = [line + extra] + list(rows or [])
+    path.write_text(HEADER + extra_header + "\n" + "\n".join(body) + "\n")
+    return path
+
+
+class Counter(http.server.BaseHTTPRequestHandler):
+    hits = []
+
+    def do_GET(self):  # noqa: N802 - http.server API
+        Counter.hits.append(self.path)
+        self.send_response(200)
+        self.end_headers()
+        self.wfile.write(b"secret")
+
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture
+def http_server():
+    server = http.server.HTTPServer(("127.0.0.1", 0), Counter)
+    Counter.hits = []
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+# -- 1, 2: the report embeds nothing, fetches nothing, escapes everything ------------------------------
+@pytest.mark.skipif(shutil.which("pdfdetach") is None, reason="poppler-utils (pdfdetach) not installed")
+def test_report_escapes_names_fetches_no_url_and_embeds_no_file(tmp_path, capsys, http_server):
+    attach = '<link rel="attachment" href="file:///etc/passwd">'
+    image = f'<img src="{http_server}/leak">'
+    script = "<script>alert(1)</script>"
+    path = vessel_file(tmp_path, name=f"ship {attach}{script}", notes=f"{image} /proc/self/environ",
+                       rows=[])
+    code, _, _ = run(capsys, "design", path, "--out", tmp_path / "r", "--quiet", "--no-nonlinear")
+    assert code == 0
+    html = (tmp_path / "r.html").read_text()
+    for payload in (attach, image, script):
+        assert payload not in html
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;" in html and "&lt;link rel=" in html
+    detach = subprocess.run(["pdfdetach", "-list", str(tmp_path / "r.pdf")], capture_output=True, text=True)
+    assert detach.returncode == 0 and "0 embedded files" in detach.stdout
+    assert Counter.hits == []  # no request reached the server
+    pdf = (tmp_path / "r.pdf").read_bytes()
+    assert b"root:x:0:0" not in pdf
+
+
+def test_the_pdf_url_fetcher_serves_data_urls_only():
+    from stabilizer.output.report.render import safe_url_fetcher
+
+    fetcher = safe_url_fetcher()
+    fetch = getattr(fetcher, "fetch", fetcher)
+    for url in ("file:///etc/passwd", "http://127.0.0.1:1/x", "https://example.org/", "ftp://x/y"):
+        with pytest.raises(ValueError, match="fetch no URLs"):
+            fetch(url)
+    fetch("data:text/plain;base64,aGk=")  # allowed
+
+
+def test_skip_invalid_rows_and_failures_are_escaped_in_the_report(tmp_path, capsys):
+    bad = ROW.replace(",0.05,", ",<b>x</b>,", 1)
+    path = vessel_file(tmp_path, name="good", rows=[bad.replace("Stern trawler, tank 0.1 m above G", "bad <i>")])
+    code, _, _ = run(capsys, "design", path, "--out", tmp_path / "r", "--quiet", "--no-pdf", "--no-nonlinear",
+                     "--skip-invalid")
+    html = (tmp_path / "r.html").read_text()
+    assert code == 0 and "<b>x</b>" not in html and "&lt;b&gt;x&lt;/b&gt;" in html
+
+
+def test_study_summary_is_escaped_and_its_tables_hold_no_formulas(tmp_path, capsys):
+    import openpyxl
+
+    name = '=HYPERLINK("http://evil/","<script>x</script>")'
+    path = vessel_file(tmp_path, name=name)
+    code, _, _ = run(capsys, "study", path, "--out", tmp_path / "s", "--workers", "1", "--quiet")
+    assert code == 0
+    summary = (tmp_path / "s" / "summary.html").read_text()
+    assert "<script>x</script>" not in summary
+    cell = openpyxl.load_workbook(tmp_path / "s" / "results.xlsx")["results"]["C2"]
+    assert cell.value == name and cell.data_type == "s"  # text, not a formula
+    row = next(csv.DictReader(open(tmp_path / "s" / "results.csv", encoding="utf-8")))
+    assert row["vessel"] == "'" + name  # OWASP: a leading = + - @ is neutralised
+
+
+def test_csv_records_neutralise_formula_leads():
+    from stabilizer.io.results import spreadsheet_text
+
+    for text in ("=1+1", "+1", "-1+A1", "@SUM(A1)", "\tx", "\rx"):
+        assert spreadsheet_text(text) == "'" + text
+    assert spreadsheet_text("ship") == "ship" and spreadsheet_text(-1.5) == -1.5
+
+
+# -- 4: file references -----------------------------------------------------------------------------
+def test_moment_table_paths_stay_in_the_vessel_folder(tmp_path, capsys):
+    outside = tmp_path / "outside.csv"
+    outside.write_text("root:x:0:0:root:/root:/bin/bash\n1,2\n")
+    inner = tmp_path / "vessels"
+    inner.mkdir()
+    (inner / "link.csv").symlink_to(outside)
+    for reference in (str(outside), "../outside.csv", "link.csv"):
+        path = vessel_file(inner, extra_header=",moment_table", extra=f",{reference}")
+        code, out, err = run(capsys, "map", path)
+        assert code == 2 and "--allow-external-tables" in err and "root:x" not in err, err
+    code, _, err = run(capsys, "map", path, "--allow-external-tables")
+    assert code == 2 and "root:x" not in err  # followed, but its content is not echoed
+    assert "unknown column" in err
+
+
+def cli(*argv, timeout=30):
+    """The command in a fresh process, killed after ``timeout`` s (a blocking read must not hang the suite)."""
+    proc = subprocess.run([sys.executable, "-m", "stabilizer.cli", *map(str, argv)], capture_output=True, text=True,
+                          timeout=timeout)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def test_fifo_device_and_directory_are_refused_without_blocking(tmp_path, capsys):
+    fifo = tmp_path / "t.csv"
+    os.mkfifo(fifo)
+    for target, words in ((fifo, "FIFO"), (Path("/dev/zero"), "unsupported file type")):
+        code, _, err = cli("map", target)
+        assert code == 2 and words in err
+    link = tmp_path / "zero.csv"
+    link.symlink_to("/dev/zero")
+    code, _, err = run(capsys, "map", link)
+    assert code == 2 and "a device, not a regular file" in err
+    (tmp_path / "dir.csv").mkdir()
+    code, _, err = run(capsys, "map", tmp_path / "dir.csv")
+    assert code == 2 and "is a directory" in err
+    path = vessel_file(tmp_path, extra_header=",moment_table", extra=",t.csv")
+    code, _, err = cli("map", path)
+    assert code == 2 and "FIFO" in err
+
+
+def test_input_size_is_capped(tmp_path, monkeypatch):
+    from stabilizer.io import tables
+
+    path = vessel_file(tmp_path)
+    monkeypatch.setattr(tables, "MAX_INPUT_BYTES", 100)
+    with pytest.raises(InputError, match="input files are read up to"):
+        tables.read_table(path)
+
+
+# -- 5: terminal escapes ----------------------------------------------------------------------------
+def test_terminal_escapes_in_names_are_printed_escaped(tmp_path, capsys):
+    name = "evil\x1b[2J\x1b]0;pwned\x07\u202eabc"
+    path = vessel_file(tmp_path, name=name)
+    code, out, _ = run(capsys, "map", path)
+    assert code == 0 and "\x1b" not in out and "\u202e" not in out and "\\u001b[2J" in out
+    code, out, _ = run(capsys, "map", path, "--json")
+    assert json.loads(out)["vessels"][0]["name"] == name  # JSON escapes decode to the same name
+    assert "\x1b" not in out
+
+
+# -- 6: one bad row ---------------------------------------------------------------------------------
+def test_zero_wave_moment_is_bad_input_naming_the_column(tmp_path, capsys):
+    cells = next(csv.reader([ROW]))
+    cells[7] = "0"
+    path = tmp_path / "z.csv"
+    path.write_text(HEADER + "\n" + ",".join(f'"{c}"' for c in cells) + "\n")
+    for command in ("map", "tune", "design"):
+        code, out, err = run(capsys, command, path)
+        assert code == 2 and "wave_moment" in err and "must be > 0" in err and "Traceback" not in err
+
+
+def test_a_crash_in_one_row_fails_that_row_alone(tmp_path, capsys, monkeypatch):
+    from stabilizer.pipelines import design as pipeline
+
+    real = pipeline.design_vessel
+
+    def flaky(mapping, **kwargs):
+        if mapping.vessel.name == "bad":
+            raise ZeroDivisionError("float division by zero")
+        return real(mapping, **kwargs)
+
+    path = vessel_file(tmp_path, name="good", rows=[ROW.replace("Stern trawler, tank 0.1 m above G", "bad")])
+    monkeypatch.setattr(pipeline, "design_vessel", flaky)
+    import stabilizer.pipelines.report as report
+
+    monkeypatch.setattr(report, "design_vessel", flaky)
+    code, out, err = run(capsys, "tune", path, "--json")
+    doc = json.loads(out)
+    assert code == 1 and [v["name"] for v in doc["vessels"]] == ["good"]
+    assert doc["failed"] == [{"name": "bad", "status": "failed", "message": "ZeroDivisionError: float division by zero"}]
+    code, out, err = run(capsys, "design", path, "--out", tmp_path / "r", "--quiet", "--no-pdf", "--no-nonlinear",
+                         "--no-robust")
+    report_json = json.loads((tmp_path / "r.json").read_text())
+    assert code == 1 and "Traceback" not in err
+    good, bad = report_json["rows"]
+    assert good["failure"] is None and good["tuning"]["status"] == "optimal"
+    assert "ZeroDivisionError" in bad["failure"]
+
+
+# -- 7: the study folder -----------------------------------------------------------------------------
+def test_a_locked_study_folder_is_refused(tmp_path, capsys):
+    path = vessel_file(tmp_path)
+    out = tmp_path / "s"
+    out.mkdir()
+    with open(out / ".lock", "a+") as handle:
+        fcntl.flock(handle.fileno(), fcntl.LOCK_EX)
+        code, _, err = run(capsys, "study", path, "--out", out, "--workers", "1", "--quiet")
+    assert code == 2 and "another study is running" in err
+
+
+def test_a_study_folder_with_other_options_is_refused_naming_them(tmp_path, capsys):
+    path = vessel_file(tmp_path)
+    out = tmp_path / "s"
+    assert run(capsys, "study", path, "--out", out, "--workers", "1", "--quiet")[0] == 0
+    code, _, err = run(capsys, "study", path, "--out", out, "--workers", "1", "--quiet", "--objective", "mean")
+    assert code == 2 and "holds a study with other options" in err and "objectives ['minimax'] there" in err
+    assert run(capsys, "study", path, "--out", out, "--workers", "1", "--quiet")[0] == 0  # same options: resumes
+
+
+# -- 8, 9: temporaries, all or nothing ---------------------------------------------------------------
+def test_stale_temporaries_are_cleaned_and_live_ones_kept(tmp_path, capsys):
+    from stabilizer.io.atomic import STALE_SECONDS
+
+    dead = tmp_path / ".r.html.part-999999-abcdefgh.html"
+    legacy = tmp_path / ".r-abcd1234.json"
+    live = tmp_path / f".r.html.part-{os.getppid()}-abcdefgh.html"
+    for p in (dead, legacy, live):
+        p.write_text("x" * 1000)
+    old = time.time() - STALE_SECONDS - 60
+    os.utime(legacy, (old, old))
+    path = vessel_file(tmp_path)
+    assert run(capsys, "design", path, "--out", tmp_path / "r", "--quiet", "--no-pdf", "--no-nonlinear")[0] == 0
+    assert not dead.exists() and not legacy.exists() and live.exists()
+
+
+def test_a_report_set_is_replaced_all_or_nothing(tmp_path):
+    from stabilizer.io.atomic import atomic_write_set
+
+    stem = tmp_path / "r"
+    atomic_write_set(stem, {".html": lambda p: p.write_text("old html"), ".json": lambda p: p.write_text("old")})
+
+    def boom(p):
+        raise OSError("disk full")
+
+    with pytest.raises(OSError, match="disk full"):
+        atomic_write_set(stem, {".html": lambda p: p.write_text("new html"), ".json": boom})
+    assert (tmp_path / "r.html").read_text() == "old html" and (tmp_path / "r.json").read_text() == "old"
+    # a failure while the files are being moved in: the ones already moved are rolled back
+    real = os.replace
+    calls = []
+
+    def flaky(src, dst):
+        calls.append(dst)
+        if str(dst).endswith("r.json"):
+            raise OSError("device went away")
+        return real(src, dst)
+
+    os.replace = flaky
+    try:
+        with pytest.raises(OSError, match="went away"):
+            atomic_write_set(stem, {".html": lambda p: p.write_text("new html"), ".json": lambda p: p.write_text("n")})
+    finally:
+        os.replace = real
+    assert (tmp_path / "r.html").read_text() == "old html" and (tmp_path / "r.json").read_text() == "old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.html", "r.json"]  # no temporaries left
+
+
+def test_a_target_that_is_a_directory_stops_before_any_work(tmp_path, capsys):
+    path = vessel_file(tmp_path)
+    (tmp_path / "r.html").write_text("keep me")
+    (tmp_path / "r.pdf").mkdir()
+    start = time.monotonic()
+    code, _, err = run(capsys, "design", path, "--out", tmp_path / "r", "--quiet")
+    assert code == 2 and "r.pdf' is a directory" in err and time.monotonic() - start < 3
+    assert (tmp_path / "r.html").read_text() == "keep me"
+
+
+# -- 10: --out ---------------------------------------------------------------------------------------
+def test_out_parents_are_created_a_file_parent_and_a_long_name_are_clear_errors(tmp_path, capsys):
+    path = vessel_file(tmp_path)
+    code, _, _ = run(capsys, "design", path, "--out", tmp_path / "a" / "b" / "r", "--quiet", "--no-pdf",
+                     "--no-nonlinear")
+    assert code == 0 and (tmp_path / "a" / "b" / "r.html").exists()
+    code, _, _ = run(capsys, "curve", *PARAMS, "--eta", "0.9:1.1:3", "--csv", tmp_path / "c" / "d" / "x.csv")
+    assert code == 0 and (tmp_path / "c" / "d" / "x.csv").exists()
+    for argv in (["design", path, "--out", path / "r"], ["curve", *PARAMS, "--eta", "1:1:1", "--csv", path / "x.csv"],
+                 ["validate", *PARAMS, "--eta", "1:1:1", "--out", path / "v"]):
+        code, _, err = run(capsys, *argv)
+        assert code == 2 and "is a file, not a directory" in err and "Traceback" not in err, err
+    start = time.monotonic()
+    code, _, err = run(capsys, "design", path, "--out", tmp_path / ("x" * 240))
+    assert code == 2 and "bytes long" in err and time.monotonic() - start < 3
+
+
+# -- 11: the scheduler ------------------------------------------------------------------------------
+def test_a_malformed_scheduler_address_is_exit_2(tmp_path, capsys):
+    path = vessel_file(tmp_path)
+    for address in ("tcp://", "not an address", "tcp://host:99999"):
+        code, _, err = run(capsys, "study", path, "--out", tmp_path / "s", "--scheduler", address, "--quiet")
+        assert code == 2 and "option --scheduler" in err and "Traceback" not in err
+
+
+@pytest.mark.slow
+def test_a_silent_scheduler_times_out_with_exit_2(tmp_path, capsys):
+    pytest.importorskip("distributed")
+    listener = socket.socket()
+    listener.bind(("127.0.0.1", 0))
+    listener.listen(8)  # accepts (the kernel does), never answers
+    path = vessel_file(tmp_path)
+    start = time.monotonic()
+    code, _, err = run(capsys, "study", path, "--out", tmp_path / "s", "--quiet",
+                       "--scheduler", f"tcp://127.0.0.1:{listener.getsockname()[1]}")
+    listener.close()
+    assert code == 2 and "option --scheduler" in err and time.monotonic() - start < 60
+
+
+# -- 12: caps ---------------------------------------------------------------------------------------
+def test_caps_a_user_would_not_hit_by_accident(tmp_path, capsys):
+    code, _, err = run(capsys, "curve", *PARAMS, "--eta", "0.5:1.5:10000000")
+    assert code == 2 and "a whole N from 1 to 100000" in err
+    code, _, err = run(capsys, "periodic", *PARAMS, "--eta", "0.5:1.5:20000")
+    assert code == 2 and "up to 10000 frequencies" in err
+    code, _, err = run(capsys, "tune", *PARAMS, "--starts", "1000000")
+    assert code == 2 and "from 1 to 1000" in err
+    code, _, err = run(capsys, "tune", *PARAMS, "--starts", "40", "--json")
+    assert code == 0 and "stabilizer tune: starts" in err  # progress on stderr
+    path = vessel_file(tmp_path)
+    code, _, err = run(capsys, "study", path, "--out", tmp_path / "s", "--workers", "100000", "--quiet")
+    assert code == 0 and "--workers 100000 capped at 1" in err
+
+
+# -- 13: absurd parameters --------------------------------------------------------------------------
+@pytest.mark.parametrize("option, value, words", [
+    ("--mu", "1e308", "from 0 to 1"), ("--kappa", "1e308", "from 0 to 100"), ("--eps", "1e308", "from 0 to 10"),
+    ("--Q", "1e300", "at most 100"), ("--kappa0", "50", "from 0 to 10"), ("--alpha", "-1e300", "from −10⁶ to 10⁶")])
+def test_absurd_parameters_are_refused(capsys, option, value, words):
+    argv = [a for a in PARAMS]
+    argv[argv.index(option) + 1] = value
+    code, _, err = run(capsys, "curve", *argv, "--eta", "0.9:1.1:3")
+    assert code == 2 and f"option {option}" in err and words in err
+
+
+def test_tune_needs_an_excitation(capsys):
+    argv = [a for a in PARAMS]
+    argv[argv.index("--eps") + 1] = "0"
+    code, _, err = run(capsys, "tune", *argv)
+    assert code == 2 and "option --eps" in err and "ε > 0" in err and "Traceback" not in err
+
+
+# -- 14: one frequency --------------------------------------------------------------------------------
+def test_periodic_orbits_and_validation_at_one_frequency(tmp_path, capsys):
+    code, out, _ = run(capsys, "periodic", *PARAMS, "--eta", "1:1:1", "--json")
+    (orbit,) = json.loads(out)["solutions"]
+    assert code == 0 and orbit["eta"] == 1.0 and orbit["stable"]
+    code, out, _ = run(capsys, "validate", *PARAMS, "--eta", "1:1:1", "--out", tmp_path / "v", "--json")
+    assert code == 0 and json.loads(out)["summary"]
+
+
+# -- 15: messages -------------------------------------------------------------------------------------
+def test_messages_name_the_place_and_what_is_valid(tmp_path, capsys):
+    loop = tmp_path / "loop.csv"
+    loop.symlink_to(tmp_path / "loop.csv")
+    code, _, err = run(capsys, "map", loop)
+    assert code == 2 and "symbolic-link loop" in err
+    code, _, err = run(capsys, "curve", *[("-inf" if a == "0.02" else a) for a in PARAMS], "--eta", "1:1:1")
+    assert code == 2 and "--eps" in err and "'-inf'" in err and "expected one argument" not in err
+    cells = next(csv.reader([ROW]))
+    cells[-1] = "x" * (1 << 20)
+    big = tmp_path / "big.csv"
+    big.write_text(HEADER + "\n" + ",".join(f'"{c}"' for c in cells) + "\n")
+    code, _, err = run(capsys, "map", big)
+    assert code == 2 and "row 2, column 'notes'" in err and "longer than" in err
+
+
+def test_an_xlsx_formula_with_an_empty_result_says_so(tmp_path, capsys):
+    import re
+    import zipfile
+
+    import openpyxl
+
+    rows = list(csv.reader(TRAWLER.splitlines()))
+    book = openpyxl.Workbook()
+    for row in rows:
+        book.active.append([float(c) if re.fullmatch(r"[0-9.]+", c) else c for c in row])
+    plain = tmp_path / "plain.xlsx"
+    book.save(plain)
+    with zipfile.ZipFile(plain) as z:
+        files = {n: z.read(n) for n in z.namelist()}
+    sheet = files["xl/worksheets/sheet1.xml"].decode()
+    files["xl/worksheets/sheet1.xml"] = re.sub(r'<c r="D2"[^>]*>.*?</c>', '<c r="D2" t="str"><f>IF(1,"","")</f><v></v></c>',
+                                               sheet).encode()
+    path = tmp_path / "formula.xlsx"
+    with zipfile.ZipFile(path, "w") as z:
+        for n, data in files.items():
+            z.writestr(n, data)
+    code, _, err = run(capsys, "map", path)
+    assert code == 2 and "cell D2" in err and "saved result is an empty text" in err
+    assert "without a saved result" not in err
+    with pytest.raises(InputError, match="saved result is an empty text"):
+        load_vessels(path)
