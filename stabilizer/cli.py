@@ -24,7 +24,7 @@ class _Parser(argparse.ArgumentParser):
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
-        self._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+        self._negative_number_matcher = re.compile(r"^-(\d|\.\d|inf|nan)", re.I)  # -3:1, -1e-3, -inf: values
 
     def error(self, message):  # noqa: D102 - argparse API
         raise UsageError(f"{self.prog}: error: {message} (see '{self.prog} --help')")
@@ -43,8 +43,9 @@ def _type(name):
     return parse
 
 
-_finite, _eta_range, _range, _band, _vary, _float_list, _objectives, _sea_state, _positive_int, _starts = map(_type, (
-    "finite", "eta_range", "range", "band", "vary", "float_list", "objectives", "sea_state", "positive_int", "starts"))
+(_finite, _eta_range, _range, _band, _vary, _float_list, _objectives, _sea_state, _positive_int, _starts, _fraction,
+ _angle) = map(_type, ("finite", "eta_range", "range", "band", "vary", "float_list", "objectives", "sea_state",
+                       "positive_int", "starts", "fraction", "angle"))
 
 
 # -- option groups (each declared once) ------------------------------------------------------
@@ -85,9 +86,9 @@ FAMILY = ("--model", "dynamics: ship (the hull rolls about G with its own inerti
 TABLES = ("--allow-external-tables", "follow moment_table paths outside the vessel file's folder", {**T, "dest": "external"})
 INPUT += (FAMILY, TABLES)
 LIMITS = (("--gm-loss-max", "accepted free-surface GM loss ΔGM/GM = μj/Q² (ship model), e.g. 0.15",
-           {**F, "metavar": "F", "dest": "gm_loss_max"}),
+           {"type": _fraction, "metavar": "F", "dest": "gm_loss_max"}),
           ("--roll-max", "with --vary ...,mass: the least mass whose peak roll meets this [deg]",
-           {**F, "metavar": "DEG", "dest": "roll_max"}))
+           {"type": _angle, "metavar": "DEG", "dest": "roll_max"}))
 CSV = ("--csv", "also write the table to this CSV file", {"metavar": "FILE"})
 BAND_VARY = (("--band", "frequency band η1:η2 (default 0.8:1.2); for harmonic, the one frequency η",
               {"type": _band, "default": (0.8, 1.2), "metavar": "A:B"}),
@@ -129,7 +130,7 @@ COMMANDS = {
     "seaway": ("roll statistics in irregular seas: bare, tuned for the sea state, and pass/fail", (
         FILE, *_sea(white=False), ("--criterion", CRITERION + " (default merchant ship)", RULE),
         ("--duration", "exposure for the most probable maximum (default 3 h)", {**F, "default": 3.0, "metavar": "H"}),
-        ("--angle", "also the probability of exceeding this roll angle", {**F, "metavar": "DEG"}),
+        ("--angle", "also the probability of exceeding this roll angle", {"type": _angle, "metavar": "DEG"}),
         ("--monte-carlo", "also N Monte Carlo realisations of the full equations (System II always uses 16)",
          {"type": _positive_int, "default": 0, "metavar": "N", "dest": "monte_carlo"}),
         ("--seed", "seed of the Monte Carlo phases (default 0)", {"type": int, "default": 0}),
@@ -201,8 +202,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status. Output is terminal-safe (control and format
-    characters of vessel names escaped, :func:`~stabilizer.output.progress.terminal_safe`)."""
+    """Run the command line; returns the exit status. Output is terminal-safe (``terminal_safe``)."""
     from .output.progress import TerminalSafe
 
     args, streams = None, (sys.stdout, sys.stderr)

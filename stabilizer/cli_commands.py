@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import os
 import sys
+from pathlib import Path
 
 from .cli import parameter_options
 from .errors import OptionError
@@ -52,12 +53,6 @@ def _out(args, data, text, records=None):
     return 0
 
 
-def _command_line(args):
-    """The command line as typed, for the report's provenance."""
-    return "stabilizer " + " ".join(sys.argv[1:]) if sys.argv and sys.argv[0].endswith("stabilizer") else \
-        f"stabilizer {args.command} {args.file}"
-
-
 def cmd_map(args) -> int:
     from .output import text
 
@@ -77,8 +72,9 @@ def _inputs(args, positive=False, min_points=1):
     model, params, mapping = inputs.model_inputs(args.system, given, mapping=row and inputs.map_row(row, args.model),
                                                  source=args.vessel, family=args.model)
     eta = inputs.frequencies(args.eta, model, positive=positive, min_points=min_points)
+    inputs.check_simulation(getattr(args, "max_periods", None))
     if getattr(args, "csv", None) is not None:
-        output_file(args.csv, "--csv")
+        output_file(args.csv, "--csv", inputs=(args.vessel,))
     return model, params, mapping, eta
 
 
@@ -142,7 +138,8 @@ def cmd_seaway(args) -> int:
 
     args.hs = args.linearity[0] if args.linearity and args.hs is None else args.hs  # the Hs list replaces --hs
     inputs.check_seaway(spectrum=args.spectrum, given=_sea(args, given=True), linearity=args.linearity,
-                        scatter=args.scatter, duration=args.duration, criterion=args.criterion)
+                        scatter=args.scatter, duration=args.duration, criterion=args.criterion,
+                        monte_carlo=args.monte_carlo)
     sea, mappings = _sea(args), _mappings(args)
     run = assess_rows(mappings, sea, seas=inputs.own_sea_states(mappings, args.loaded, args.file) if sea is None else
                       None, criterion=args.criterion, duration_h=args.duration, angle=args.angle,
@@ -150,20 +147,20 @@ def cmd_seaway(args) -> int:
                       linearity=args.linearity, scatter_file=args.scatter, source=args.file,
                       progress=_say("seaway", args.json and not sys.stderr.isatty()))
     print("\n".join(text.seaway_skipped(run)), file=sys.stderr) if run.skipped else None
-    return _out(args, run.to_dict() | ({} if run.linearity else _invalid(args)), lambda: text.seaway(run, args.angle))
+    _out(args, run.to_dict() | ({} if run.linearity else _invalid(args)), lambda: text.seaway(run, args.angle))
+    return 1 if print("\n".join(text.failures("seaway", run.failed)), file=sys.stderr) or run.failed else 0
 
 
 def cmd_tune(args) -> int:
     from .output import text
+    from .output.progress import ProgressBar
     from .pipelines.design import design_rows, tune_parameters
 
     band = inputs.check_tune(objective=args.objective, band=args.band, spectrum=args.spectrum,
                              given=_sea(args, given=True), scatter=args.scatter, file=args.file, robust=args.robust,
                              name=args.name, system=args.system, stroke_max=args.stroke_max, Q_range=args.Q_range,
-                             kappa_range=args.kappa_range)
+                             kappa_range=args.kappa_range, alpha_range=args.alpha_range)
     ranges = {"Q": args.Q_range, "kappa": args.kappa_range, "alpha": args.alpha_range}
-    from .output.progress import ProgressBar
-
     common = dict(objective=args.objective, band=band, vary=args.vary, starts=args.starts, gm_loss_max=args.gm_loss_max,
                   roll_max=args.roll_max, on_start=ProgressBar("stabilizer tune: starts") if args.starts >= 32 else None)
     if args.file is None:
@@ -188,7 +185,8 @@ def cmd_design(args) -> int:
     from .io.paths import output_stem
 
     band = inputs.check_band(args.objective, args.band)
-    stem = output_stem(args.out, os.path.join("reports", os.path.splitext(os.path.basename(args.file))[0]))
+    stem = output_stem(args.out, os.path.join("reports", os.path.splitext(os.path.basename(args.file))[0]),
+                       inputs=(args.file,))
     inputs.check_design(args.spectrum, args.criterion)
     seaway = _sea(args)
     _load(args, args.file)  # bad input: exit 2 before any work
@@ -198,7 +196,7 @@ def cmd_design(args) -> int:
 
     say = _say("design", args.quiet)
     report = build_design(args.file, objective=args.objective, band=band, vary=args.vary, robust=args.robust,
-                          nonlinear=args.nonlinear, command=_command_line(args),
+                          nonlinear=args.nonlinear, command=text.command_line(sys.argv, args.command, args.file),
                           progress=say, seaway=seaway, criterion=args.criterion, sheet=args.sheet,
                           skip_invalid=args.skip_invalid, family=args.model, gm_loss_max=args.gm_loss_max,
                           roll_max=args.roll_max, external_tables=args.external)
@@ -221,7 +219,7 @@ def cmd_study(args) -> int:
     loaded, cases = plan_study(args.file, settings, sheet=args.sheet, skip_invalid=args.skip_invalid,
                                external_tables=args.external)
     _load(args, args.file, loaded)
-    directory = args.out or os.path.join("reports", f"{os.path.splitext(os.path.basename(args.file))[0]}-study")
+    directory = args.out if args.out is not None else os.path.join("reports", f"{Path(args.file).stem}-study")
     workers, note = inputs.check_study(settings, workers=args.workers, scheduler=args.scheduler, loaded=args.loaded,
                                        directory=directory, source=args.file, cases=cases)
     print(f"stabilizer study: note: {note}", file=sys.stderr) if note else None
@@ -234,7 +232,7 @@ def cmd_study(args) -> int:
         return print(text.study_interrupted(exc, directory), file=sys.stderr) or 130
     except RuntimeError as exc:  # the dask scheduler
         raise OptionError(f"option --scheduler: {exc}") from None
-    files = write_study(result, directory, _command_line(args))
+    files = write_study(result, directory, text.command_line(sys.argv, args.command, args.file))
     _out(args, {"directory": directory, "files": files, **result.to_dict()}, lambda: text.study_summary(result, files))
     print("\n".join(f"stabilizer study: {line}" for line in text.study_failures(result)), file=sys.stderr) \
         if result.failures else None
@@ -244,9 +242,7 @@ def cmd_study(args) -> int:
 def cmd_template(args) -> int:
     from .io.template import column_guide, write_template
 
-    if os.path.exists(args.file) and not args.force:
-        raise OptionError(f"{args.file}: the file exists; choose another name or pass --force to overwrite it")
-    path = write_template(args.file)
+    path = write_template(args.file, force=args.force)
     return _out(args, {"file": path, "columns": column_guide()},
                 f"wrote {path}: {len(column_guide())} columns (fill one row per vessel or loading condition)")
 

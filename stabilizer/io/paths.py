@@ -58,27 +58,52 @@ def _name_ok(path: str, option: str, suffixes=("",)) -> None:
                           f"most {limit - TEMP_RESERVE - max(len(s) for s in suffixes)} bytes")
 
 
-def output_file(path: str, option: str) -> str:
-    """A file to write (``--csv``): not a directory, in a writable directory (created if missing)."""
+def _target_ok(target: str, option: str, inputs) -> None:
+    """An existing target must be a regular file (a device or FIFO is not replaced by a rename), and
+    no target may be one of the command's input files."""
+    import stat
+
+    if os.path.lexists(target):
+        try:
+            mode = os.stat(target).st_mode
+        except OSError:
+            mode = None
+        if mode is not None and not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+            raise OptionError(f"option {option}: {target!r} is a device, FIFO or socket, not a regular file: outputs "
+                              "are written to files")
+    for source in inputs:
+        if source is not None and os.path.exists(source) and os.path.exists(target) and os.path.samefile(source, target):
+            raise OptionError(f"option {option}: {target!r} is the input file {source!r}; writing it would destroy "
+                              "the data: give another name")
+
+
+def output_file(path: str, option: str, inputs=()) -> str:
+    """A file to write (``--csv``): not a directory, a device or an input file, in a writable
+    directory (created if missing)."""
     if os.path.isdir(path):
         raise OptionError(f"option {option}: {path!r} is a directory; give a file name")
+    _target_ok(path, option, inputs)
     _name_ok(path, option)
     _parent_ok(os.path.dirname(os.path.abspath(path)), option)
     return path
 
 
 def output_stem(out: str | None, default: str, option: str = "--out",
-                suffixes=(".html", ".json", ".pdf")) -> str:
-    """The path without extension of a report set (``--out``; ``.html`` is dropped); missing
-    folders are created. No target (``stem + suffix``) may be a directory."""
+                suffixes=(".html", ".json", ".pdf"), inputs=()) -> str:
+    """The path without extension of a report set (``--out``; a ``.html``, ``.pdf`` or ``.json``
+    extension is dropped); missing folders are created. No target (``stem + suffix``) may be a
+    directory, a device or one of the ``inputs``."""
     stem = out if out is not None else default
-    stem = stem[:-5] if stem.endswith(".html") else stem
+    if not stem.strip():
+        raise OptionError(f"option {option}: an empty path; give a path without extension, e.g. reports/ship")
+    stem = next((stem[: -len(s)] for s in suffixes if stem.endswith(s) and len(stem) > len(s)), stem)
     if os.path.isdir(stem):
         raise OptionError(f"option {option}: {stem!r} is a directory; give a path without extension, e.g. reports/ship")
     for suffix in suffixes:
         if os.path.isdir(stem + suffix):
             raise OptionError(f"option {option}: {stem + suffix!r} is a directory, so the report cannot be written "
                               "there; remove it or give another path")
+        _target_ok(stem + suffix, option, inputs)
     _name_ok(stem, option, suffixes)
     _parent_ok(os.path.dirname(os.path.abspath(stem)), option)
     return stem
@@ -86,6 +111,8 @@ def output_stem(out: str | None, default: str, option: str = "--out",
 
 def output_directory(path: str, option: str = "--out") -> str:
     """A directory to write into (created with its parents if missing)."""
+    if not str(path).strip():
+        raise OptionError(f"option {option}: an empty path; give a directory")
     if os.path.exists(path) and not os.path.isdir(path):
         raise OptionError(f"option {option}: {path!r} exists and is not a directory")
     _name_ok(os.path.abspath(path), option, ("",))

@@ -16,6 +16,9 @@ import numpy as np
 from ..errors import InputError, Problem
 from .tables import _present, parse_number, read_table
 
+#: the most sea states (cells with a probability) of a scatter diagram
+MAX_SEA_STATES = 400
+
 __all__ = ["read_scatter"]
 
 
@@ -49,23 +52,30 @@ def read_scatter(path, sheet: str | None = None):
     header = list(table.header)
     while header and not _present(header[-1]):
         header.pop()
-    tp = [number(c, table.header_row, j, lambda v: v > 0, "a peak period Tp must be > 0 s")
-          for j, c in enumerate(header[1:], start=1)]
+    from ..waves.spectra import HS_RANGE, TP_RANGE
+
+    tp = [number(c, table.header_row, j, lambda v: TP_RANGE[0] <= v <= TP_RANGE[1],
+                 f"a peak period Tp from {TP_RANGE[0]:g} to {TP_RANGE[1]:g} s") for j, c in enumerate(header[1:], start=1)]
     hs, rows = [], []
     for row_number, row in table.rows:
-        hs.append(number(row[0] if row else "", row_number, 0, lambda v: v > 0, "a wave height Hs must be > 0 m"))
+        hs.append(number(row[0] if row else "", row_number, 0, lambda v: HS_RANGE[0] < v <= HS_RANGE[1],
+                         f"a wave height Hs above 0 and at most {HS_RANGE[1]:g} m"))
         cells = list(row[1:])
         extra = [c for c in cells[len(tp):] if _present(c)]
         if extra:
             problems.append(Problem(f"the row has {len(tp) + len(extra)} probabilities but the header has "
                                     f"{len(tp)} periods", **table.where(row_number)))
         cells = (cells + [None] * len(tp))[: len(tp)]
-        rows.append([0.0 if not _present(c) else number(c, row_number, j, lambda v: v >= 0,
-                                                       "a probability or count must be ≥ 0")
+        rows.append([0.0 if not _present(c) else number(c, row_number, j, lambda v: 0 <= v <= 1e12,
+                                                       "a probability or count from 0 to 10¹²")
                      for j, c in enumerate(cells, start=1)])
     P = np.array(rows, dtype=float).reshape(len(hs), len(tp))
     if not problems and not P.sum() > 0:
         problems.append(Problem("the scatter diagram's probabilities are all zero", **table.where()))
+    if not problems and np.count_nonzero(P) > MAX_SEA_STATES:
+        problems.append(Problem(f"the scatter diagram has {np.count_nonzero(P)} sea states with a probability; at most "
+                                f"{MAX_SEA_STATES} are assessed (each is a tuning and a statistics run): merge classes",
+                                **table.where()))
     if problems:
         raise InputError(problems)
     return np.array(hs), np.array(tp), P / P.sum()

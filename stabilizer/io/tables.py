@@ -40,8 +40,10 @@ SPREADSHEETS = (".xlsx", ".xlsm", ".xls", ".ods")
 FORMATS = (".csv", ".txt") + SPREADSHEETS + (".json", ".yaml", ".yml")
 
 _HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[(.*)\])?\s*$")
-_NUMBER = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
-_DECIMAL_COMMA = re.compile(r"^[+-]?(\d+,\d*|,\d+)([eE][+-]?\d+)?$")
+_NUMBER = re.compile(r"^[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?$")  # ASCII digits only
+_DECIMAL_COMMA = re.compile(r"^[+-]?([0-9]+,[0-9]*|,[0-9]+)([eE][+-]?[0-9]+)?$")
+#: the most columns of a table and the most cells of a workbook sheet's used area
+MAX_COLUMNS, MAX_CELLS = 1000, 2_000_000
 _EXCEL_ERRORS = {"#DIV/0!", "#N/A", "#NAME?", "#NULL!", "#NUM!", "#REF!", "#VALUE!", "#GETTING_DATA", "#SPILL!",
                  "#CALC!", "#FIELD!", "#BLOCKED!", "#CONNECT!", "#UNKNOWN!", "#BUSY!"}
 _LIBREOFFICE_ERROR = re.compile(r"^Err:\d{3}$")
@@ -156,7 +158,10 @@ def parse_number(cell, decimal_comma: bool = False):
     if isinstance(cell, bool):
         return "TRUE/FALSE, not a number"
     if isinstance(cell, (int, float)):
-        value = float(cell)
+        try:
+            value = float(cell)
+        except OverflowError:
+            return "a number beyond the range of floating point (more than 10³⁰⁸)"
         return value if math.isfinite(value) else "not a finite number"
     if isinstance(cell, (datetime.date, datetime.time, datetime.timedelta)):
         return "a date or time, not a number: format the cell as a number"
@@ -168,6 +173,8 @@ def parse_number(cell, decimal_comma: bool = False):
     if decimal_comma and _DECIMAL_COMMA.match(text):
         text = text.replace(",", ".")
     if not _NUMBER.match(text):
+        if re.search(r"\d", text) and not text.isascii():
+            return "digits other than 0–9 (write the number with ASCII digits, e.g. 12)"
         if _DECIMAL_COMMA.match(text):
             return ("a decimal comma in a comma-separated file: write the number with a decimal point, e.g. "
                     "3.69, or save the file with semicolons")
@@ -293,7 +300,10 @@ def _csv(text: str, file: str) -> Table:
     first = next((line for line in text.splitlines() if line.strip()), "")
     delimiter = ","
     if first:
-        counts = {d: len(next(csv.reader([first], delimiter=d))) for d in (",", ";", "\t")}
+        try:
+            counts = {d: len(next(csv.reader([first], delimiter=d))) for d in (",", ";", "\t")}
+        except csv.Error as exc:
+            raise InputError([_csv_problem(exc, text, 1, ",", file)]) from None
         delimiter = max(counts, key=lambda d: (counts[d], d == ","))
     reader = csv.reader(io.StringIO(text, newline=""), delimiter=delimiter)
     try:
@@ -309,15 +319,17 @@ def _csv_problem(exc, text: str, line: int, delimiter: str, file: str) -> Proble
         return Problem(f"is not a well-formed CSV file (line {line}): {exc}", file=file)
     limit = csv.field_size_limit()
     lines = text.splitlines()
-    header = next(csv.reader([lines[0]], delimiter=delimiter)) if lines else []
     raw = lines[line - 1] if 0 < line <= len(lines) else ""
-    try:  # read the offending line once more without the limit, to find the cell
-        csv.field_size_limit(max(limit, len(raw) + 1))
+    try:  # read the header and the offending line once more without the limit, to find the cell
+        csv.field_size_limit(max(limit, len(text) + 1))
+        header = next(csv.reader([lines[0]], delimiter=delimiter), []) if lines else []
         pieces = next(csv.reader([raw], delimiter=delimiter), [])
     except csv.Error:
-        pieces = raw.split(delimiter)
+        header, pieces = [], raw.split(delimiter)
     finally:
         csv.field_size_limit(limit)
+    if line == 1:
+        header = []  # the long cell is in the header itself
     index = next((i for i, piece in enumerate(pieces) if len(piece) > limit), None)
     column = (header[index] if index is not None and index < len(header) else
               f"column {index + 1}" if index is not None else None)
@@ -329,6 +341,9 @@ def _table(file, sheet, kind, rows, **extra) -> Table:
     where = {"file": file} if sheet is None else {"file": file, "sheet": sheet}
     if not rows:
         raise InputError([Problem("the file is empty: expected a header row and one row per entry", **where)])
+    if len(rows[0][1]) > MAX_COLUMNS:
+        raise InputError([Problem(f"the header has {len(rows[0][1])} columns; a vessel or table file has at most "
+                                  f"{MAX_COLUMNS}", **where)])
     (header_row, header), data = rows[0], rows[1:]
     return Table(file, sheet, kind, header, data, header_row=header_row, **extra)
 
@@ -343,6 +358,8 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
                                   "needs the name .csv)", file=file)])
     from python_calamine import CalamineWorkbook
 
+    if suffix in (".xlsx", ".xlsm"):
+        _check_xlsx_extent(raw, file)  # before calamine, which allocates the whole used area
     try:
         book = CalamineWorkbook.from_filelike(io.BytesIO(raw))
         names = list(book.sheet_names)
@@ -358,7 +375,16 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
         raise InputError([Problem(f"{sheet_from}: no sheet {sheet!r} in the workbook; its sheets are {hint}",
                                   file=file)])
     try:
-        cells = book.get_sheet_by_name(sheet).to_python(skip_empty_area=False)
+        area = book.get_sheet_by_name(sheet)
+        end_row, end_col = area.end if area.end is not None else (0, 0)
+        if (end_row + 1) * (end_col + 1) > MAX_CELLS or end_col + 1 > MAX_COLUMNS:
+            raise InputError([Problem(f"sheet {sheet!r} has cells as far as {column_letter(end_col)}{end_row + 1} "
+                                      f"({(end_row + 1) * (end_col + 1):,} cells); a vessel sheet has at most "
+                                      f"{MAX_COLUMNS} columns and {MAX_CELLS:,} cells: clear the stray cells",
+                                      file=file)])
+        cells = area.to_python(skip_empty_area=False)
+    except InputError:
+        raise
     except Exception as exc:
         raise InputError([Problem(f"sheet {sheet!r} cannot be read ({type(exc).__name__}: {str(exc)[:200]})",
                                   file=file)]) from None
@@ -369,6 +395,38 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
     elif suffix == ".ods":
         errors = lambda: _ods_errors(raw, sheet)  # noqa: E731
     return _table(file, sheet, "spreadsheet", rows, _errors=errors)
+
+
+_CELL_REF = re.compile(rb'<c\s[^>]*?r="([A-Z]{1,3})([0-9]{1,7})"')
+
+
+def _check_xlsx_extent(raw: bytes, file: str) -> None:
+    """InputError when a worksheet of the XLSX has a cell beyond :data:`MAX_COLUMNS` columns or
+    :data:`MAX_CELLS` cells of used area (one stray far cell would make the reader allocate the
+    whole rectangle up to it)."""
+    import zipfile
+
+    try:
+        book = zipfile.ZipFile(io.BytesIO(raw))
+    except zipfile.BadZipFile:
+        return  # not a readable workbook: the reader says so
+    with book:
+        for info in book.infolist():
+            if not (info.filename.startswith("xl/worksheets/") and info.filename.endswith(".xml")):
+                continue
+            if info.file_size > MAX_INPUT_BYTES:
+                raise InputError([Problem(f"a worksheet of {info.file_size / 2**20:.0f} MiB uncompressed; input files "
+                                          f"are read up to {MAX_INPUT_BYTES / 2**20:.0f} MiB", file=file)])
+            rows = cols = 0
+            for letters, digits in _CELL_REF.findall(book.read(info)):
+                col = 0
+                for ch in letters:
+                    col = col * 26 + ch - 64
+                rows, cols = max(rows, int(digits)), max(cols, col)
+            if cols > MAX_COLUMNS or rows * cols > MAX_CELLS:
+                raise InputError([Problem(f"a sheet has cells as far as {column_letter(cols - 1)}{rows} ({rows * cols:,} "
+                                          f"cells); a vessel sheet has at most {MAX_COLUMNS} columns and {MAX_CELLS:,} "
+                                          "cells: clear the stray cells", file=file)])
 
 
 def _zip_member_has(raw: bytes, prefix: str, needles) -> bool:
@@ -475,11 +533,15 @@ def _records(text: str, file: str, suffix: str) -> Table:
         except json.JSONDecodeError as exc:
             raise InputError([Problem(f"is not valid JSON: {exc.msg} at line {exc.lineno}, column {exc.colno}",
                                       file=file)]) from None
+        except RecursionError:
+            raise InputError([Problem("is not a vessel file: its JSON nests too deeply", file=file)]) from None
+        except ValueError as exc:  # e.g. an integer of more digits than Python converts
+            raise InputError([Problem(f"is not valid JSON for a vessel file: {exc}", file=file)]) from None
     else:
         import yaml
 
         try:
-            doc = yaml.safe_load(text)
+            doc = yaml.load(text, Loader=_strict_yaml_loader())  # noqa: S506 - a SafeLoader subclass
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None)
             at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
@@ -508,22 +570,55 @@ def _records(text: str, file: str, suffix: str) -> Table:
     if not isinstance(doc, list):
         raise InputError([Problem(f"found a {type(doc).__name__} where the list of records belongs: {shape}",
                                   file=file)])
-    problems, header = [], []
+    problems, header = [], {}
+    records = []
     for i, record in enumerate(doc, start=1):
         if not isinstance(record, dict):
             problems.append(Problem(f"a {type(record).__name__}, not a record (a mapping of column to value)",
                                     file=file, item=f"entry {i}"))
             continue
-        for key in record:
-            if str(key) not in header:
-                header.append(str(key))
+        values = {}
+        for key, value in record.items():
+            header.setdefault(str(key), None)
+            values.setdefault(str(key), value)
+            if isinstance(value, (dict, list, tuple, set)):
+                problems.append(Problem(f"a {'mapping' if isinstance(value, dict) else 'list'}, not a number or text",
+                                        file=file, item=f"entry {i}", column=str(key)))
+        if len(header) > MAX_COLUMNS:
+            raise InputError([Problem(f"the records have more than {MAX_COLUMNS} different keys; a vessel has at most "
+                                      f"{MAX_COLUMNS} columns", file=file)])
+        records.append((i, values))
     if problems:
         raise InputError(problems)
-    rows = [(i, [_record_value(record, key) for key in header]) for i, record in enumerate(doc, start=1)]
+    header = list(header)
+    rows = [(i, [values.get(key) for key in header]) for i, values in records]
     if not rows:
         raise InputError([Problem("the list of vessels is empty: add one entry per vessel or loading condition",
                                   file=file)])
     return Table(file, None, "records", header, rows, header_row=0, units=dict(units))
+
+
+def _strict_yaml_loader():
+    """A YAML SafeLoader for vessel files: no aliases (``*name``: a few bytes can expand to
+    gigabytes, the "billion laughs"), and numbers as in YAML 1.2 and JSON — no base-60
+    (``15:50`` is text, not 950), no underscores, no ``0x``/``0o``."""
+    import yaml
+
+    class Strict(yaml.SafeLoader):
+        def compose_node(self, parent, index):
+            if self.check_event(yaml.AliasEvent):
+                event = self.peek_event()
+                raise yaml.constructor.ConstructorError(
+                    None, None, "an alias (*name): vessel files may not repeat content by reference", event.start_mark)
+            return super().compose_node(parent, index)
+
+    Strict.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag not in (
+        "tag:yaml.org,2002:int", "tag:yaml.org,2002:float")] for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+    number = re.compile(r"^[-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?$|^[-+]?\.(inf|Inf|INF)$|^\.(nan|NaN|NAN)$")
+    whole = re.compile(r"^[-+]?[0-9]+$")
+    Strict.add_implicit_resolver("tag:yaml.org,2002:int", whole, list("-+0123456789"))
+    Strict.add_implicit_resolver("tag:yaml.org,2002:float", number, list("-+0123456789."))
+    return Strict
 
 
 def _record_value(record: dict, key: str):

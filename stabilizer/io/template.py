@@ -10,6 +10,7 @@ tabulated roll moment M(ω) that a row can use by writing ``#RAO`` in ``moment_t
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 from ..errors import InputError, Problem
@@ -45,14 +46,20 @@ def column_guide() -> list[dict]:
     return out
 
 
-def write_template(path) -> str:
+def write_template(path, force: bool = False) -> str:
     """Write the empty template to ``path`` (format from its extension); returns the path.
 
     Raises
     ------
     InputError
         For an extension that is not a template format, or a directory that does not exist.
+    OptionError
+        When ``path`` exists and ``force`` is false.
     """
+    from ..errors import OptionError
+
+    if os.path.exists(path) and not force:
+        raise OptionError(f"{path}: the file exists; choose another name or pass --force to overwrite it")
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in TEMPLATE_FORMATS:

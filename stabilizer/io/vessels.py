@@ -9,6 +9,7 @@ written, the value, and what would be valid.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import os
 import re
@@ -293,6 +294,8 @@ def _row_values(row, columns, table: Table, row_number):
         else:
             number = parse_number(cell, table.decimal_comma)
             number = number * factor if not isinstance(number, str) else number
+            if not isinstance(number, str) and not math.isfinite(number):
+                number = "a number beyond any plausible value once in SI units (check the unit in the header)"
         if isinstance(number, str):
             problems.append(Problem(number, value=_display(cell), **where))
             continue
@@ -325,10 +328,13 @@ def _quantity(cell, kind, key):
             return number
         return (f"no unit: write the key as '{key} [unit]', give it in 'units', or write the value with its unit, "
                 f"e.g. '{number:g} {TEMPLATE_UNITS[kind]}'")
-    number = parse_number(match.group(1), decimal_comma=True)
+    if "," in match.group(1):  # JSON and YAML write numbers with a decimal point; a comma is ambiguous
+        return "a comma in the number: JSON and YAML numbers use a decimal point, e.g. '4.1 m'"
+    number = parse_number(match.group(1))
     if isinstance(number, str):
         return number
     try:
-        return number * to_si(match.group(2), kind)
+        value = number * to_si(match.group(2), kind)
+        return value if math.isfinite(value) else "a number beyond any plausible value once in SI units"
     except UnitProblem as exc:
         return str(exc)

@@ -341,3 +341,9 @@ def study_interrupted(exc, directory) -> str:
 
     return (f"stabilizer study: interrupted: {exc.done} of {exc.total} cases are checkpointed in "
             f"{os.path.join(directory, 'cases')}; rerun the same command to resume")
+
+
+def command_line(argv, command: str, file) -> str:
+    """The command line as typed (for a report's provenance), or its gist when not run as ``stabilizer``."""
+    return "stabilizer " + " ".join(argv[1:]) if argv and str(argv[0]).endswith("stabilizer") else \
+        f"stabilizer {command} {file}"

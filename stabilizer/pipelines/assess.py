@@ -320,9 +320,11 @@ class SeawayRun:
     scatter_file: str | None = None
     skipped: list = field(default_factory=list)
     linearity: dict | None = None
+    failed: list = field(default_factory=list)  # (name, RowFailure) of rows whose computing failed
 
     def to_dict(self) -> dict:
-        """The ``stabilizer seaway --json`` contract of the run's kind."""
+        """The ``stabilizer seaway --json`` contract of the run's kind (with ``failed``: the rows whose
+        computing failed, ``{"name", "status": "failed", "message"}``)."""
         if self.scatter is not None:
             return {"spectrum": self.sea.seaways[0].spectrum, "scatter": self.scatter_file, "vessels": self.scatter,
                     "skipped": [{"name": m.vessel.name, "reason": f"{m.model.label}: no linear statistics"}
@@ -331,7 +333,8 @@ class SeawayRun:
             return {"spectrum": self.sea.spectrum, "tp": self.sea.tp, "linearity": self.linearity}
         top = self.sea.to_dict() if self.sea is not None else {"spectrum": None, "hs": None, "tp": None, "gamma": None,
                                                                "sea_states": "each row's own"}
-        return {**top, "duration_h": self.duration_h, "vessels": [r.to_dict() for r in self.assessments]}
+        return {**top, "duration_h": self.duration_h, "vessels": [r.to_dict() for r in self.assessments],
+                "failed": [f.to_dict() for _, f in self.failed]}
 
 
 def assess_rows(mappings, sea=None, *, seas=None, criterion=None, duration_h=3.0, angle=None, monte_carlo=0, seed=0,
@@ -355,6 +358,17 @@ def assess_rows(mappings, sea=None, *, seas=None, criterion=None, duration_h=3.0
         run.linearity = linearity_rows(mappings, sea, linearity, realisations=max(monte_carlo, 32), seed=seed,
                                        progress=progress)
     else:
-        run.assessments = [assess(m, s, angle=angle, monte_carlo=monte_carlo, seed=seed, equivalent=equivalent, **common)
-                           for m, s in zip(mappings, run.seas)]
+        from .design import RowFailure
+
+        for m, s in zip(mappings, run.seas):
+            try:
+                run.assessments.append(assess(m, s, angle=angle, monte_carlo=monte_carlo, seed=seed,
+                                              equivalent=equivalent, **common))
+            except ValueError as exc:  # the row cannot be assessed as asked: bad input
+                from ..errors import OptionError
+
+                raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
+            except Exception as exc:  # noqa: BLE001 - one row's failure is that row's alone
+                run.failed.append((m.vessel.name, RowFailure(m.vessel.name, f"{type(exc).__name__}: {exc}")))
+        run.seas = [s for m, s in zip(mappings, run.seas) if m.vessel.name not in {n for n, _ in run.failed}]
     return run

@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import re
 
 from ..analysis.tuning.objectives import get_objective
 from ..errors import OptionError
@@ -17,8 +18,8 @@ from ..models import registry
 from ..models.parameters import ParameterError
 
 __all__ = ["parse_finite", "parse_eta_range", "parse_range", "parse_band", "parse_vary", "parse_float_list",
-           "parse_objectives", "parse_sea_state", "parse_positive_int", "parse_starts", "model_inputs", "map_row", "check_design", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
-           "sea_options_given", "sea_state", "own_sea_states", "choose_vessel", "frequencies", "check_seaway", "check_tune",
+           "parse_objectives", "parse_sea_state", "parse_positive_int", "parse_starts", "parse_fraction", "parse_angle", "model_inputs", "map_row", "check_design", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
+           "sea_options_given", "sea_state", "own_sea_states", "choose_vessel", "frequencies", "check_seaway", "check_simulation", "check_tune",
            "check_study"]
 
 
@@ -28,6 +29,19 @@ MAX_POINTS = 100_000
 MAX_ORBITS = 10_000
 #: the most starts of one tuning
 MAX_STARTS = 1000
+#: the largest frequency ratio η of a band or curve (far beyond any roll or absorber resonance)
+MAX_ETA = 100.0
+#: the most values of a comma-separated list option (mass ratios, linearity heights)
+MAX_LIST = 50
+#: the most Monte Carlo realisations of one assessment, the most linearity heights, the most periods
+MAX_REALISATIONS, MAX_HEIGHTS, MAX_PERIODS = 500, 8, 100_000
+
+
+def check_simulation(max_periods: int | None) -> None:
+    """The forcing periods of a time-domain run are bounded (:data:`MAX_PERIODS`); None: not given."""
+    if max_periods is not None and max_periods > MAX_PERIODS:
+        raise OptionError(f"option --max-periods: invalid value {max_periods}: at most {MAX_PERIODS} forcing periods "
+                          "(a response not settled by then is reported as not settling)")
 
 
 def resolve_model(system: str | None, family: str | None = None, option: str = "--system"):
@@ -125,13 +139,23 @@ def check_band(objective: str, band) -> tuple:
     return tuple(band)
 
 
-def check_tuning(stroke_max=None, Q_range=None, kappa_range=None) -> None:
-    """A stroke limit must be > 0, the lower bounds of Q and κ too."""
+def check_tuning(stroke_max=None, Q_range=None, kappa_range=None, alpha_range=None) -> None:
+    """A stroke limit must be > 0, the lower bounds of Q and κ too, and every bound a valid value of
+    its parameter (:mod:`stabilizer.models.parameters`)."""
+    from ..models.parameters import Params
+
     if stroke_max is not None and not stroke_max > 0:
         raise OptionError(f"option --stroke-max: invalid value {stroke_max:g}: the stroke limit must be > 0")
     for option, rng in (("--Q-range", Q_range), ("--kappa-range", kappa_range)):
         if rng is not None and not rng[0] > 0:
             raise OptionError(f"option {option}: invalid value '{rng[0]:g}:{rng[1]:g}': the lower bound must be > 0")
+    for name, rng in (("Q", Q_range), ("kappa", kappa_range), ("alpha", alpha_range)):
+        for value in rng or ():
+            try:
+                Params.parameter(name).check(value)
+            except ParameterError as exc:
+                raise OptionError(f"option --{name}-range: invalid value '{rng[0]:g}:{rng[1]:g}': a bound of "
+                                  f"{exc.valid}") from None
 
 
 def map_row(row, family):
@@ -195,9 +219,12 @@ def sea_state(spectrum=None, hs=None, tp=None, t1=None, tz=None, gamma=3.3, scat
     kind = next((k for k, v in periods.items() if v is not None), None)
     if kind is None:
         raise OptionError("one of the options --tp, --t1, --tz is required")
-    for option, value in (("--hs", hs), (f"--{kind}", periods[kind])):
-        if not value > 0:
-            raise OptionError(f"option {option}: invalid value {value:g}: must be > 0")
+    from ..waves.spectra import HS_RANGE, TP_RANGE
+
+    for option, value, (lo, hi), unit in (("--hs", hs, HS_RANGE, "m"), (f"--{kind}", periods[kind], TP_RANGE, "s")):
+        if not (value > 0 and lo <= value <= hi):
+            raise OptionError(f"option {option}: invalid value {value:g}: a sea state has values from {lo:g} to "
+                              f"{hi:g} {unit}" + (" (above 0)" if lo == 0 else ""))
     if spectrum == "jonswap" and check_gamma(gamma):
         raise OptionError(f"option --gamma: invalid value {gamma:g}: {check_gamma(gamma).replace('γ ', '')}")
     return Seaway.from_period(spectrum, hs, periods[kind], kind=kind, gamma=gamma)
@@ -220,11 +247,17 @@ def _bad(text, valid):
     return ValueError(f"invalid value {text!r}: {valid}")
 
 
+_ASCII_NUMBER = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$|^\s*[+-]?(inf|infinity|nan)\s*$",
+                           re.I | re.A)
+
+
 def _numbers(text, sep, valid, count=None):
-    try:
-        values = [float(v) for v in text.split(sep)]
-    except ValueError:
-        raise _bad(text, valid) from None
+    """The numbers in ``text`` split at ``sep``: plain ASCII decimals only (Python's float() would
+    also read '١٢' or '１２', and underscores)."""
+    parts = text.split(sep)
+    if not all(_ASCII_NUMBER.match(v) for v in parts):
+        raise _bad(text, valid)
+    values = [float(v) for v in parts]
     if not all(math.isfinite(v) for v in values) or (count is not None and len(values) not in count):
         raise _bad(text, valid)
     return values
@@ -236,12 +269,12 @@ def parse_finite(text: str) -> float:
 
 def parse_eta_range(text: str):
     """``START:STOP:N`` → (start, stop, n)."""
-    valid = (f"expected START:STOP:N with finite START, STOP ≥ 0 and a whole N from 1 to {MAX_POINTS}, "
+    valid = (f"expected START:STOP:N with START, STOP from 0 to {MAX_ETA:g} and a whole N from 1 to {MAX_POINTS}, "
              "e.g. 0.5:1.5:201")
     parts = text.split(":")
     start, stop = _numbers(":".join(parts[:2]), ":", valid, (2,)) if len(parts) == 3 else (None, None)
-    if start is None or not parts[2].strip().isdigit() or start < 0 or stop < 0 or \
-            not 1 <= int(parts[2]) <= MAX_POINTS:
+    if start is None or not re.fullmatch(r"[0-9]+", parts[2].strip()) or not 0 <= start <= MAX_ETA or \
+            not 0 <= stop <= MAX_ETA or not 1 <= int(parts[2]) <= MAX_POINTS:
         raise _bad(text, valid)
     return start, stop, int(parts[2])
 
@@ -256,10 +289,11 @@ def parse_range(text: str):
 
 def parse_band(text: str):
     """``A:B`` with 0 < A < B, or a single frequency ``A`` > 0 (the harmonic objective)."""
-    valid = "expected A:B with 0 < A < B (e.g. 0.8:1.2), or one frequency A > 0 for --objective harmonic"
+    valid = (f"expected A:B with 0 < A < B ≤ {MAX_ETA:g} (e.g. 0.8:1.2), or one frequency A > 0 for "
+             "--objective harmonic")
     values = _numbers(text, ":", valid, (1, 2))
     values = values * 2 if len(values) == 1 else values
-    if values[0] <= 0 or values[0] > values[1]:
+    if values[0] <= 0 or values[0] > values[1] or values[1] > MAX_ETA:
         raise _bad(text, valid)
     return tuple(values)
 
@@ -278,9 +312,9 @@ def parse_vary(text: str):
 
 
 def parse_float_list(text: str):
-    valid = "expected numbers > 0 separated by commas"
+    valid = f"expected at most {MAX_LIST} numbers > 0 separated by commas"
     values = _numbers(",".join(v for v in text.split(",") if v.strip()), ",", valid) if text.strip(", ") else []
-    if not values or not all(v > 0 for v in values):
+    if not values or not all(v > 0 for v in values) or len(values) > MAX_LIST:
         raise _bad(text, valid)
     return values
 
@@ -304,22 +338,41 @@ def parse_sea_state(text: str):
         raise _bad(text, valid)
     hs, tp, *rest = _numbers(":".join(parts[1:]), ":", valid)
     gamma = rest[0] if rest else 3.3
-    if not (hs > 0 and tp > 0):
-        raise _bad(text, valid)
+    from ..waves.spectra import HS_RANGE, TP_RANGE
+
+    if not (HS_RANGE[0] < hs <= HS_RANGE[1] and TP_RANGE[0] <= tp <= TP_RANGE[1]):
+        raise _bad(text, f"{valid}; a sea state has Hs up to {HS_RANGE[1]:g} m and Tp from {TP_RANGE[0]:g} to "
+                         f"{TP_RANGE[1]:g} s")
     if check_gamma(gamma) or (rest and spectrum != "jonswap"):
         raise _bad(text, "γ is the JONSWAP peak factor, in [1, 10]")
     return spectrum, hs, tp, gamma
 
 
 def parse_positive_int(text: str) -> int:
-    if not text.strip().isdigit() or int(text) < 1:
+    if not re.fullmatch(r"\s*[0-9]+\s*", text) or int(text) < 1:
         raise _bad(text, "expected a whole number ≥ 1")
     return int(text)
 
 
+def parse_fraction(text: str) -> float:
+    """A fraction in (0, 1): an accepted GM loss."""
+    value = _numbers(text, "\0", "expected a fraction of GM between 0 and 1, e.g. 0.15")[0]
+    if not 0 < value < 1:
+        raise _bad(text, "expected a fraction of GM between 0 and 1 (exclusive), e.g. 0.15 for 15 %")
+    return value
+
+
+def parse_angle(text: str) -> float:
+    """A roll angle in (0, 90] degrees."""
+    value = _numbers(text, "\0", "expected an angle in degrees, above 0 and at most 90")[0]
+    if not 0 < value <= 90:
+        raise _bad(text, "expected an angle in degrees, above 0 and at most 90")
+    return value
+
+
 def parse_starts(text: str) -> int:
     """A multi-start count from 1 to :data:`MAX_STARTS`."""
-    if not text.strip().isdigit() or not 1 <= int(text) <= MAX_STARTS:
+    if not re.fullmatch(r"\s*[0-9]+\s*", text) or not 1 <= int(text) <= MAX_STARTS:
         raise _bad(text, f"expected a whole number of starts from 1 to {MAX_STARTS} (each costs about as much as one "
                          "tuning; 4 is the default)")
     return int(text)
@@ -355,8 +408,18 @@ def frequencies(eta, model, *, positive: bool = False, min_points: int = 1):
     return np.linspace(start, stop, n)
 
 
-def check_seaway(*, spectrum, given, linearity, scatter, duration, criterion) -> None:
-    """The sea-state options of an assessment fit together."""
+def check_seaway(*, spectrum, given, linearity, scatter, duration, criterion, monte_carlo=0) -> None:
+    """The sea-state options of an assessment fit together (and their work is bounded)."""
+    if monte_carlo > MAX_REALISATIONS:
+        raise OptionError(f"option --monte-carlo: invalid value {monte_carlo}: at most {MAX_REALISATIONS} realisations "
+                          "(32 give σ to about 2 %)")
+    if linearity and len(linearity) > MAX_HEIGHTS:
+        raise OptionError(f"option --linearity: {len(linearity)} wave heights; at most {MAX_HEIGHTS} (each is a Monte "
+                          "Carlo study of the full equations)")
+    if linearity and not all(v <= 30 for v in linearity):
+        raise OptionError("option --linearity: a sea state has Hs up to 30 m")
+    if duration > 1000:
+        raise OptionError(f"option --duration: invalid value {duration:g}: an exposure of at most 1000 hours")
     if linearity and scatter is not None:
         raise OptionError("option --linearity: the linearity table is for one sea state (--tp), not a scatter diagram "
                           "(--scatter)")
@@ -371,10 +434,10 @@ def check_seaway(*, spectrum, given, linearity, scatter, duration, criterion) ->
 
 
 def check_tune(*, objective, band, spectrum, given, scatter, file, robust, name, system, stroke_max, Q_range,
-               kappa_range) -> tuple:
+               kappa_range, alpha_range=None) -> tuple:
     """The options of a tuning fit together; returns the band."""
     band = check_band(objective, band)
-    check_tuning(stroke_max, Q_range, kappa_range)
+    check_tuning(stroke_max, Q_range, kappa_range, alpha_range)
     rms = get_objective(objective).spectral
     if scatter is not None and not rms:
         raise OptionError(f"option --scatter: a scatter diagram is used by --objective rms only, not --objective "
@@ -419,8 +482,13 @@ def check_study(settings, *, workers, scheduler, loaded, directory, source=None,
             and not any(v.sea_state for v in loaded.vessels):
         raise OptionError("option --objective rms: no sea state: give --sea-state SPECTRUM:HS:TP or Hs and Tp columns "
                           "in the file")
-    if os.path.exists(directory) and not os.path.isdir(directory):
-        raise OptionError(f"option --out: {directory} exists and is not a directory")
+    from ..io.paths import output_directory
+
+    output_directory(directory)
+    for name in ("results.csv", "results.xlsx", "summary.html", "summary.json", "study.json"):
+        target = os.path.join(directory, name)
+        if source is not None and os.path.exists(target) and os.path.samefile(source, target):
+            raise OptionError(f"option --out: the study writes {target!r}, which is the input file; give another --out")
     if workers is not None and scheduler is None:
         from .study.runner import capped_workers
 

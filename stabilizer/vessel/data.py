@@ -85,12 +85,24 @@ def _collector(obj):
     return problems, bad
 
 
+#: lower limits below which a positive value is a unit mistake, not a vessel (SI units)
+PLAUSIBLE_MINIMA = {
+    "displacement": (1000.0, "kg (1 t)"), "roll_inertia": (1000.0, "kg·m²"), "roll_period": (0.5, "s roll period"),
+    "absorber_period": (0.1, "s absorber period"), "Tp": (1.0, "s peak period"), "beam": (0.5, "m beam"),
+}
+
+
 def _plausible(obj, bad) -> None:
     for name, (limit, what) in PLAUSIBLE_LIMITS.items():
         value = getattr(obj, name, None)
         if value is not None and isinstance(value, float) and math.isfinite(value) and value > limit:
             bad(name, f"{value:g} {what} is not plausible for a floating body (valid: up to {limit:g}); check "
                       "the unit in the header (mm written as m, kg as t?)")
+    for name, (limit, what) in PLAUSIBLE_MINIMA.items():
+        value = getattr(obj, name, None)
+        if value is not None and isinstance(value, float) and 0 < value < limit:
+            bad(name, f"{value:g} is below the {limit:g} {what} of any floating body this tool designs for; check "
+                      "the unit in the header (t written as kg, s as min?)")
 
 
 @dataclass(frozen=True)
@@ -147,6 +159,9 @@ class Vessel:
         if self.wave_height is None:
             object.__setattr__(self, "wave_height", 1.0)
         _numbers(self, bad)
+        if isinstance(self.name, str) and any(c < " " or "\x7f" <= c <= "\x9f" for c in self.name):
+            bad("name", "the name holds a control character (a line break, tab or escape): give a name of one line "
+                        "of printable text")
         if problems:
             raise InputError(problems)
 
@@ -351,9 +366,15 @@ def _sea_state(values: dict) -> tuple[Seaway | None, list[Problem]]:
             bad("gamma", problem)
         elif (spectrum or "jonswap") != "jonswap":
             bad("gamma", f"γ is the JONSWAP peak factor; the {spectrum} spectrum has none")
+    if not problems and "Tp" in numbers and numbers["Tp"] < PLAUSIBLE_MINIMA["Tp"][0]:
+        bad("Tp", f"{numbers['Tp']:g} s is below the {PLAUSIBLE_MINIMA['Tp'][0]:g} s of any sea state")
     if problems or len(given) < 2:
         return None, problems
-    return Seaway(spectrum or "jonswap", numbers["Hs"], numbers["Tp"], 3.3 if gamma is None else gamma), []
+    try:
+        return Seaway(spectrum or "jonswap", numbers["Hs"], numbers["Tp"], 3.3 if gamma is None else gamma), []
+    except ValueError as exc:
+        bad("Hs" if str(exc).startswith("hs") else "Tp", str(exc))
+        return None, problems
 
 
 @dataclass(frozen=True)

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import quad
 
-__all__ = ["Seaway", "SPECTRA", "pierson_moskowitz", "ittc", "jonswap", "excitation_spectrum", "tabulated_moment",
+__all__ = ["HS_RANGE", "TP_RANGE", "Seaway", "SPECTRA", "pierson_moskowitz", "ittc", "jonswap", "excitation_spectrum", "tabulated_moment",
            "ScatterDiagram", "MomentTable", "GAMMA_RANGE", "check_gamma"]
 
 SPECTRA = ("pm", "ittc", "jonswap")
@@ -103,6 +103,12 @@ def jonswap(omega, hs, tp, gamma=3.3, normalise=True):
     return c * hs**2 * _jonswap_shape(omega, tp, gamma)
 
 
+#: significant wave heights of a sea state [m] (0 excluded): the highest recorded seas are about 20 m
+HS_RANGE = (0.0, 30.0)
+#: peak periods of a sea state [s]: ocean waves, from a short chop to the longest swell
+TP_RANGE = (1.0, 60.0)
+
+
 @dataclass(frozen=True)
 class Seaway:
     """A sea state: spectrum, significant wave height Hs [m], peak period Tp [s], γ (JONSWAP).
@@ -121,9 +127,10 @@ class Seaway:
     def __post_init__(self):
         if self.spectrum not in SPECTRA:
             raise ValueError(f"unknown spectrum {self.spectrum!r}: valid are pm, ittc, jonswap")
-        for name, value in (("hs", self.hs), ("tp", self.tp)):
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} = {value!r} is invalid: must be a finite number > 0")
+        for name, value, (lo, hi), unit in (("hs", self.hs, HS_RANGE, "m"), ("tp", self.tp, TP_RANGE, "s")):
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and lo <= value <= hi and value > 0):
+                raise ValueError(f"{name} = {value!r} is invalid: a sea state has {name.capitalize()} from {lo:g} to "
+                                 f"{hi:g} {unit}" + (" (above 0)" if lo == 0 else ""))
         problem = check_gamma(self.gamma)
         if problem is not None:
             raise ValueError(f"gamma = {self.gamma!r} is invalid: {problem.replace('γ ', '')}")
@@ -193,6 +200,8 @@ class ScatterDiagram:
     def from_table(cls, spectrum, hs, tp, probabilities, gamma=3.3) -> "ScatterDiagram":
         """Sea states of an Hs × Tp table, keeping the cells with a probability above zero."""
         P = np.asarray(probabilities, float)
+        if not np.all(np.isfinite(P)) or not math.isfinite(float(P.sum())):
+            raise ValueError("the probabilities must be finite numbers with a finite sum (counts or fractions)")
         states, probs = [], []
         for i, h in enumerate(hs):
             for j, t in enumerate(tp):

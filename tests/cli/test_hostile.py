@@ -184,14 +184,20 @@ def test_input_size_is_capped(tmp_path, monkeypatch):
 
 
 # -- 5: terminal escapes ----------------------------------------------------------------------------
-def test_terminal_escapes_in_names_are_printed_escaped(tmp_path, capsys):
-    name = "evil\x1b[2J\x1b]0;pwned\x07\u202eabc"
+def test_terminal_escapes_in_names_and_paths_are_printed_escaped(tmp_path, capsys):
+    name = "evil\u202eabc\u200b"  # a bidirectional override and a zero-width space: accepted, shown escaped
     path = vessel_file(tmp_path, name=name)
     code, out, _ = run(capsys, "map", path)
-    assert code == 0 and "\x1b" not in out and "\u202e" not in out and "\\u001b[2J" in out
+    assert code == 0 and "\u202e" not in out and "\\u202e" in out and "\\u200b" in out
     code, out, _ = run(capsys, "map", path, "--json")
     assert json.loads(out)["vessels"][0]["name"] == name  # JSON escapes decode to the same name
-    assert "\x1b" not in out
+    # control characters in a name are bad input (they would forge lines or drive the terminal)
+    for bad in ("evil\x1b[2J\x1b]0;pwned\x07", "two\nlines", "a\rb"):
+        code, out, err = run(capsys, "map", vessel_file(tmp_path, name=bad))
+        assert code == 2 and "control character" in err and "\x1b" not in err and out == ""
+    # and a hostile file name in an error message is escaped
+    code, _, err = run(capsys, "map", tmp_path / "x\x1b[31mred.csv")
+    assert code == 2 and "\x1b" not in err and "\\u001b[31mred.csv" in err
 
 
 # -- 6: one bad row ---------------------------------------------------------------------------------
@@ -434,3 +440,144 @@ def test_an_xlsx_formula_with_an_empty_result_says_so(tmp_path, capsys):
     assert "without a saved result" not in err
     with pytest.raises(InputError, match="saved result is an empty text"):
         load_vessels(path)
+
+
+# -- found by an adversarial pass over the command line --------------------------------------------
+def test_files_built_to_exhaust_memory_are_refused_quickly(tmp_path, capsys):
+    import openpyxl
+
+    book = openpyxl.Workbook()
+    book.active["A1"], book.active["XFD1048576"] = "name", "x"  # one stray far cell
+    book.save(tmp_path / "far.xlsx")
+    levels = ["[lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
+    anchors = "".join(f"  - &l{i} [{', '.join([f'*l{i - 1}'] * 9)}]\n" for i in range(1, 9))
+    (tmp_path / "bomb.yaml").write_text(f"vessels:\n  - name: x\n    notes:\n      - &l0 {levels[0]}\n{anchors}")
+    (tmp_path / "deep.json").write_text("[" * 100000 + "]" * 100000)
+    record = {k: 1 for k in (f"k{i}" for i in range(1500))}
+    (tmp_path / "keys.json").write_text(json.dumps([record]))
+    for name, words in (("far.xlsx", "cells as far as XFD1048576"), ("bomb.yaml", "an alias"),
+                        ("deep.json", "nests too deeply"), ("keys.json", "more than 1000 different keys")):
+        start = time.monotonic()
+        code, _, err = cli("map", tmp_path / name, timeout=60)
+        assert code == 2 and words in err and "Traceback" not in err and time.monotonic() - start < 30, err
+
+
+def test_outputs_never_replace_inputs_or_devices(tmp_path, capsys):
+    path = vessel_file(tmp_path, file="victim.csv")
+    before = path.read_text()
+    code, _, err = run(capsys, "curve", "--vessel", path, "--kappa", "0.2", "--eta", "0.5:1.5:3", "--csv", path)
+    assert code == 2 and "is the input file" in err
+    records = tmp_path / "victim.json"
+    records.write_text(json.dumps([{"name": "x"}]))
+    code, _, err = run(capsys, "design", records, "--out", tmp_path / "victim", "--no-pdf")
+    assert code == 2 and "is the input file" in err
+    fifo = tmp_path / "out.csv"
+    os.mkfifo(fifo)
+    code, _, err = run(capsys, "curve", *PARAMS, "--eta", "1:1:1", "--csv", fifo)
+    assert code == 2 and "not a regular file" in err
+    assert path.read_text() == before and json.loads(records.read_text()) == [{"name": "x"}]
+    code, _, _ = run(capsys, "design", path, "--out", tmp_path / "named.pdf", "--no-pdf", "--quiet", "--no-nonlinear")
+    assert code == 0 and (tmp_path / "named.html").exists() and not (tmp_path / "named.pdf.html").exists()
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--band", "0.8:1e78"], "0 < A < B ≤ 100"),
+    (["--gm-loss-max", "-1"], "between 0 and 1"),
+    (["--roll-max", "-1"], "above 0 and at most 90"),
+    (["--kappa-range", "1e-300:1e300"], "option --kappa-range: invalid value"),
+    (["--starts", "٣"], "from 1 to 1000"),
+    (["--Q", "١"], "expected a finite number"),
+])
+def test_option_values_out_of_range_are_exit_2_naming_the_option(capsys, argv, words):
+    base = [a for a in PARAMS]
+    if argv[0] in base:
+        base[base.index(argv[0]) + 1] = argv[1]
+        argv = []
+    code, _, err = run(capsys, "tune", *base, *argv)
+    assert code == 2 and words in err and "Traceback" not in err, err
+
+
+def test_a_negative_range_is_a_value_and_superscript_digits_are_not_numbers(tmp_path, capsys):
+    path = vessel_file(tmp_path)
+    code, out, err = run(capsys, "tune", path, "--vary", "Q,kappa,alpha", "--alpha-range", "-3:1", "--json")
+    assert code == 0 and -3 <= json.loads(out)["vessels"][0]["alpha"] <= 1
+    code, _, err = run(capsys, "curve", *PARAMS, "--eta", "0.5:1.5:²")
+    assert code == 2 and "a whole N from 1 to 100000" in err
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--spectrum", "pm", "--hs", "1e300", "--tp", "10"], "option --hs"),
+    (["--spectrum", "pm", "--hs", "2", "--t1", "1e-300"], "option --t1"),
+    (["--spectrum", "jonswap", "--hs", "2", "--tp", "10", "--angle", "1e300"], "argument --angle"),
+    (["--spectrum", "jonswap", "--hs", "2", "--tp", "10", "--monte-carlo", "100000"], "at most 500 realisations"),
+    (["--spectrum", "jonswap", "--tp", "10", "--linearity", ",".join(["1"] * 9)], "at most 8"),
+])
+def test_sea_state_options_are_bounded(tmp_path, capsys, argv, words):
+    code, _, err = run(capsys, "seaway", vessel_file(tmp_path), *argv)
+    assert code == 2 and words in err and "Traceback" not in err, err
+
+
+@pytest.mark.parametrize("content, words", [
+    ("Hs [m],7,9\n1e300,1,1\n", "a wave height Hs above 0 and at most 30 m"),
+    ("Hs [m],1e-300,9\n1,1,1\n", "a peak period Tp from 1 to 60 s"),
+    ("Hs [m],7,9\n1,1e308,1e308\n2,1e308,1e308\n", "a probability or count from 0 to 10¹²"),
+    ("Hs [m]," + ",".join(str(5 + i * 0.1) for i in range(100)) + "\n"
+     + "".join(f"{1 + i * 0.01}," + ",".join(["1"] * 100) + "\n" for i in range(5)), "at most 400 are assessed"),
+])
+def test_a_scatter_diagram_is_validated_and_bounded(tmp_path, capsys, content, words):
+    scatter = tmp_path / "scatter.csv"
+    scatter.write_text(content)
+    code, _, err = run(capsys, "seaway", vessel_file(tmp_path), "--spectrum", "jonswap", "--scatter", scatter)
+    assert code == 2 and words in err and "Traceback" not in err, err
+
+
+def test_cells_with_foreign_digits_sexagesimal_yaml_commas_and_nesting_are_refused(tmp_path, capsys):
+    for value, words in (("١٢", "digits other than 0–9"), ("１２", "digits other than 0–9")):
+        cells = next(csv.reader([ROW]))
+        cells[3] = value  # KG [m]
+        path = tmp_path / "digits.csv"
+        path.write_text(HEADER + "\n" + ",".join(f'"{c}"' for c in cells) + "\n")
+        code, _, err = run(capsys, "map", path)
+        assert code == 2 and words in err and "column 'KG [m]'" in err
+    base = {"name": "x", "system": "I", "displacement [t]": 950, "KG [m]": 4.1, "KM [m]": 4.72,
+            "roll_inertia [t*m^2]": 15200, "roll_period [s]": 10.19, "wave_moment [kN*m]": 80.9,
+            "absorber_mass [t]": 3.4, "absorber_KG [m]": 4.2, "roll_damping_ratio [-]": 0.05}
+    yaml_file = tmp_path / "v.yaml"
+    lines = [f"{k}: {v}" for k, v in {**base, "displacement [t]": "15:50"}.items()]
+    yaml_file.write_text("- " + "\n  ".join(lines) + "\n")
+    code, _, err = run(capsys, "map", yaml_file)
+    assert code == 2 and "displacement" in err and "950" not in err  # base-60 is text, not 950
+    for changes, words in (({"KG": "4,1 m"}, "a comma in the number"), ({"name": {"a": 1}}, "a mapping, not")):
+        record = {k: v for k, v in base.items() if not any(k.startswith(c) for c in changes)}
+        record.update(changes)
+        path = tmp_path / "v.json"
+        path.write_text(json.dumps([record]))
+        code, _, err = run(capsys, "map", path)
+        assert code == 2 and words in err, err
+
+
+def test_implausibly_small_and_overflowing_values_say_so(tmp_path, capsys):
+    cells = next(csv.reader([ROW]))
+    for index, value, words in ((2, "1e-320", "below the 1000 kg (1 t)"), (2, "1e308", "beyond any plausible value")):
+        cells_ = list(cells)
+        cells_[index] = value
+        path = tmp_path / "v.csv"
+        path.write_text(HEADER + "\n" + ",".join(f'"{c}"' for c in cells_) + "\n")
+        code, _, err = run(capsys, "map", path)
+        assert code == 2 and "displacement" in err and words in err, err
+
+
+def test_damaged_study_checkpoints_are_recomputed(tmp_path, capsys):
+    path = vessel_file(tmp_path)
+    out = tmp_path / "s"
+    assert run(capsys, "study", path, "--out", out, "--workers", "1", "--quiet")[0] == 0
+    table = (out / "results.csv").read_text()
+    (checkpoint,) = list((out / "cases").glob("*.json"))
+    for damage in ("[]", json.dumps({"key": checkpoint.stem, "records": [{"status": "optimal"}, 7]}), None):
+        checkpoint.unlink()
+        if damage is None:
+            os.mkfifo(checkpoint)
+        else:
+            checkpoint.write_text(damage)
+        code, _, err = cli("study", path, "--out", out, "--workers", "1", "--quiet", timeout=120)
+        assert code == 0 and "Traceback" not in err and (out / "results.csv").read_text() == table

@@ -50,9 +50,9 @@ def test_every_problem_is_located(tmp_path):
     assert all(line.startswith(str(bad)) for line in lines)
     text = "\n".join(lines)
     assert "row 1, column 'column 3': value 'ten'" in text  # a period that is not a number
-    assert "row 1, column 'column 4': value '-3': a peak period Tp must be > 0 s" in text
+    assert "row 1, column 'column 4': value '-3': a peak period Tp from 1 to 60 s" in text
     assert "row 3, column 'column 1': value 'x'" in text  # a height that is not a number
-    assert "row 4, column 'column 2': value '-0.1': a probability or count must be ≥ 0" in text
+    assert "row 4, column 'column 2': value '-0.1': a probability or count from 0 to 10¹²" in text
     assert "row 4: the row has 4 probabilities but the header has 3 periods" in text
     assert len(lines) == 5
 
@@ -60,7 +60,7 @@ def test_every_problem_is_located(tmp_path):
 @pytest.mark.parametrize("text, words", [
     ("Hs \\ Tp,8,10\n", "needs a header of Tp values and at least one row"),
     ("Hs \\ Tp,8,10\n1,0,0\n2,,\n", "probabilities are all zero"),
-    ("Hs \\ Tp,8,10\n0,0.5,0.5\n", "a wave height Hs must be > 0 m"),
+    ("Hs \\ Tp,8,10\n0,0.5,0.5\n", "a wave height Hs above 0 and at most 30 m"),
 ])
 def test_degenerate_tables(tmp_path, text, words):
     with pytest.raises(InputError, match=words):

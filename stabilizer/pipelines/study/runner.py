@@ -200,14 +200,22 @@ def checkpoint_path(directory: Path, key: str) -> Path:
 
 def load_checkpoint(directory: Path, case: Case) -> list[dict] | None:
     """The records of a finished case, or None if it has no (readable, matching) checkpoint."""
+    from ...errors import InputError
+    from ...io.tables import read_regular_file
+
     path = checkpoint_path(directory, case.key)
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+    if not os.path.lexists(path):
         return None
-    if doc.get("key") != case.key or not isinstance(doc.get("records"), list):
+    try:  # a regular file only (a FIFO would block), of a sane size, that parses to our record shape
+        doc = json.loads(read_regular_file(path, limit=16 * 2**20).decode("utf-8"))
+    except (InputError, OSError, ValueError, RecursionError):
         return None
-    return doc["records"]
+    if not isinstance(doc, dict) or doc.get("key") != case.key or not isinstance(doc.get("records"), list):
+        return None
+    records = doc["records"]
+    if not records or not all(isinstance(r, dict) and "status" in r for r in records):
+        return None  # damaged: computed again
+    return records
 
 
 def _write_checkpoint(directory: Path, key: str, records: list[dict], seconds: float) -> str:
