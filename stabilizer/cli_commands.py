@@ -167,14 +167,15 @@ def cmd_tune(args) -> int:
         given = {par.name: getattr(args, par.dest) for par in parameter_options()}
         done = tune_parameters(inputs.resolve_model(args.system, args.model), given, stroke_max=args.stroke_max, ranges=ranges,
                                excitation=_sea(args), **common)
-        _out(args, done.to_dict(), lambda: text.tuning(done.result) + "\n" + text.detuning(done.detuning))
+        _out(args, done.to_dict(), lambda: text.parameter_tuning(done))
     else:
         mappings, rms = _mappings(args), args.objective == "rms"
         if rms and args.spectrum is None:
             inputs.own_sea_states(mappings, args.loaded, args.file)
         done = design_rows(mappings, stroke_max_m=args.stroke_max, sea=_sea(args) if rms else None, robust=args.robust,
-                           source=args.file, progress=_say("tune", always=False),
-                           **{f"{k}_range": v for k, v in ranges.items()}, **common)
+                           source=args.file, progress=_say("tune", always=False), **common,
+                           on_row=ProgressBar("stabilizer tune: rows") if len(mappings) >= 32 else None,
+                           **{f"{k}_range": v for k, v in ranges.items()})
         _out(args, done.to_dict() | _invalid(args), lambda: text.vessel_designs(done.designs, done.robust))
     failed = text.failures("tune", done.results())
     print("\n".join(failed), file=sys.stderr) if failed else None

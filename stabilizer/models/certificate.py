@@ -28,7 +28,11 @@ a level X, if for every η in the band P(X) > 0, P'(X) ≥ 0 and 3c3X + c2 ≥ 0
 only non-negative coefficients in s (c3 ≥ 0) and, by Descartes' rule of signs, no positive root:
 no root of eq. (19) reaches X anywhere in the band. Multiplied by |d2|⁴ these three are
 polynomials in u = η²; their positivity on the band is proven by their Bernstein coefficients,
-with subdivision. The stroke r of System II is sampled and refined (a lower bound, not proven).
+with subdivision. Where this quick test fails, the complete one: (1 − t)³P(X + Xt/(1 − t)) in the
+tensor Bernstein form in (t, u), positive on [0, 1] × band exactly when no root reaches X
+(:func:`positive_on_box`). Both run in floats, then in exact rational arithmetic. An undamped
+mode in the band (a pole on the imaginary axis) leaves a linear model's bracket open. The
+stroke r of System II is sampled and refined (a lower bound, not proven).
 
 The polynomial route of earlier versions (the real roots of N'M − NM') is kept to propose
 candidate peaks (:func:`exact_linear_peaks`); it loses roots where N and M share a factor (μ = 0)
@@ -39,12 +43,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 
 import numpy as np
 from numpy.polynomial import polynomial as P
 
 __all__ = ["Certificate", "certify", "certify_linear", "certify_refined", "exact_linear_peaks", "refined_peaks",
-           "hamiltonian_bracket", "positive_on", "TOLERANCE", "DELTA"]
+           "hamiltonian_bracket", "positive_on", "positive_on_box", "TOLERANCE", "DELTA"]
 
 #: the relative width at which a bracket counts as closed
 TOLERANCE = 1e-9
@@ -54,6 +59,9 @@ DELTA = 5e-10
 #: near a tangency the computed real part of a genuine crossing is ~√(machine ε); every flagged
 #: one is confirmed or dismissed by maximising g around it)
 AXIS = 1e-6
+#: |Re λ| ≤ UNDAMPED·max(1, |λ|) for an eigenvalue λ of A (a pole): an undamped mode. In the band it
+#: makes |G| unbounded, so no bracket is closed (the Hamiltonian test needs iηI − A invertible)
+UNDAMPED = 1e-12
 
 
 @dataclass(frozen=True)
@@ -266,12 +274,17 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60):
         ``upper`` is inf when the iteration did not close the bracket.
     """
     eta1, eta2 = float(band[0]), float(band[1])
-    points = sorted({eta1, eta2, *(float(e) for e in candidates if eta1 <= e <= eta2)})
+    poles = np.linalg.eigvals(A)
+    undamped = [float(abs(p.imag)) for p in poles if abs(p.real) <= UNDAMPED * max(1.0, abs(p))
+                and eta1 <= abs(p.imag) <= eta2]
+    points = sorted({eta1, eta2, *undamped, *(float(e) for e in candidates if eta1 <= e <= eta2)})
     values = [g(e) for e in points]
     k = int(np.argmax(values))
     lower, at = values[k], points[k]
     if not math.isfinite(lower):
         return lower, at, lower, [at]
+    if undamped:  # a pole on the imaginary axis in the band: |G| is unbounded there, and the
+        return lower, at, math.inf, [at]  # test (which needs iηI − A invertible) proves nothing
     if lower == 0.0:
         return 0.0, at, 0.0, []
 
@@ -392,38 +405,57 @@ def certify_refined(model, params, band) -> Certificate:
 
 # -- positivity on an interval: Bernstein coefficients (System II's proof) -----------------------
 def _shift_scale(coeffs, lo, hi):
-    """Power coefficients in t of p(lo + (hi − lo)t) from those in u (low → high)."""
-    out = np.zeros(1)
+    """Power coefficients in t of p(lo + (hi − lo)t) from those in u (low → high); exact when the
+    coefficients and the ends are :class:`~fractions.Fraction` (object arrays)."""
+    out = np.array([coeffs[0] * 0])
     for c in coeffs[::-1]:  # Horner in polynomials of t
-        out = P.polyadd(P.polymul(out, [lo, hi - lo]), [c])
+        out = P.polyadd(P.polymul(out, np.array([lo, hi - lo])), np.array([c]))
     return out
 
 
 def _bernstein(coeffs_t):
-    """Bernstein coefficients on [0, 1] of a polynomial with power coefficients in t."""
+    """Bernstein coefficients on [0, 1] of a polynomial with power coefficients in t (exact for
+    Fractions)."""
     n = len(coeffs_t) - 1
-    return np.array([sum(math.comb(i, k) / math.comb(n, k) * coeffs_t[k] for k in range(i + 1)) for i in range(n + 1)])
+    exact = isinstance(coeffs_t[0], Fraction)
+    ratio = (lambda i, k: Fraction(math.comb(i, k), math.comb(n, k))) if exact else \
+        (lambda i, k: math.comb(i, k) / math.comb(n, k))
+    return np.array([sum((ratio(i, k) * coeffs_t[k] for k in range(1, i + 1)), coeffs_t[0])
+                     for i in range(n + 1)])
 
 
 def _de_casteljau(b):
-    """Bernstein coefficients of the halves [0, ½] and [½, 1]."""
-    left, right, work = [b[0]], [b[-1]], np.array(b, dtype=float)
+    """Bernstein coefficients of the halves [0, ½] and [½, 1] (exact for Fractions)."""
+    half = Fraction(1, 2) if isinstance(b[0], Fraction) else 0.5
+    left, right, work = [b[0]], [b[-1]], np.array(b)
     for _ in range(len(b) - 1):
-        work = 0.5 * (work[:-1] + work[1:])
+        work = half * (work[:-1] + work[1:])
         left.append(work[0])
         right.append(work[-1])
     return np.array(left), np.array(right[::-1])
 
 
+def exact(values) -> np.ndarray:
+    """Floats as exact :class:`~fractions.Fraction` (an object array), for the exact proofs."""
+    return np.array([Fraction(float(v)) for v in np.atleast_1d(values)], dtype=object)
+
+
 def positive_on(coeffs, lo, hi, *, strict=True, max_depth=48) -> bool:
     """True when the polynomial (power coefficients in u, low → high) is > 0 (``strict``) or ≥ 0 on
     [lo, hi], proven by its Bernstein coefficients (all positive ⇒ positive), subdividing where
-    they are not; False when not proven (or a value is not positive)."""
-    coeffs = np.trim_zeros(np.asarray(coeffs, dtype=float), "b")
+    they are not; False when not proven (or a value is not positive).
+
+    Float coefficients are proven with a margin for the rounding of the arithmetic (so a positive
+    minimum below about 10⁻¹³ of the coefficients cannot be proven); Fraction coefficients (see
+    :func:`exact`) exactly, with no margin."""
+    coeffs = np.trim_zeros(np.asarray(coeffs, dtype=object if _is_exact(coeffs) else float), "b")
     if coeffs.size == 0:
         return not strict
-    scale = float(np.max(np.abs(coeffs))) * max(1.0, abs(lo), abs(hi)) ** (coeffs.size - 1)
-    margin = 64 * np.finfo(float).eps * scale * coeffs.size  # rounding of the coefficients' arithmetic
+    if isinstance(coeffs[0], Fraction):
+        lo, hi, margin = Fraction(lo), Fraction(hi), 0
+    else:
+        scale = float(np.max(np.abs(coeffs))) * max(1.0, abs(lo), abs(hi)) ** (coeffs.size - 1)
+        margin = 64 * np.finfo(float).eps * scale * coeffs.size  # rounding of the coefficients' arithmetic
     stack = [(_bernstein(_shift_scale(coeffs, lo, hi)), 0)]
     while stack:
         b, depth = stack.pop()
@@ -431,7 +463,7 @@ def positive_on(coeffs, lo, hi, *, strict=True, max_depth=48) -> bool:
             return False  # an endpoint value is not (provably) positive
         if b[-1] <= margin if strict else b[-1] < -margin:
             return False
-        if np.all(b > margin) or (not strict and np.all(b >= -margin)):
+        if all(x > margin for x in b) or (not strict and all(x >= -margin for x in b)):
             continue
         if depth >= max_depth:
             return False
@@ -440,10 +472,68 @@ def positive_on(coeffs, lo, hi, *, strict=True, max_depth=48) -> bool:
     return True
 
 
+def _halves(b, axis):
+    """de Casteljau along ``axis`` of an array of Bernstein coefficients: the two halves."""
+    b = np.moveaxis(np.asarray(b), axis, 0)
+    half = Fraction(1, 2) if isinstance(b.flat[0], Fraction) else 0.5
+    left, right, work = [b[0]], [b[-1]], b
+    for _ in range(len(b) - 1):
+        work = half * (work[:-1] + work[1:])
+        left.append(work[0])
+        right.append(work[-1])
+    return np.moveaxis(np.array(left), 0, axis), np.moveaxis(np.array(right[::-1]), 0, axis)
+
+
+def positive_on_box(rows, lo, hi, *, max_cells=4000) -> bool:
+    """True when F(t, u) = Σₖ βₖ(u)·Bₖ(t) > 0 on [0, 1] × [lo, hi], proven by the tensor Bernstein
+    coefficients of F (all positive ⇒ positive), subdividing in t or u where they are not; False
+    when not proven within ``max_cells`` subdivisions (or a corner value is not positive).
+
+    ``rows`` are the coefficients βₖ of the Bernstein basis Bₖ of degree len(rows) − 1 in t, each
+    a polynomial in u (power coefficients, low → high): floats (with the rounding margin of
+    :func:`positive_on`) or Fractions (exact). Bernstein subdivision converges for a polynomial
+    that is positive on the closed box, so the test is complete there, given the cells."""
+    exact = any(_is_exact(r) for r in rows)
+    width = max(len(np.trim_zeros(np.asarray(r, dtype=object), "b")) for r in rows) or 1
+    zero, kind = (Fraction(0), object) if exact else (0.0, float)
+
+    def pad(r):  # to the common degree (the power coefficients of a lower degree, zeros above)
+        return np.array([*np.asarray(r, dtype=kind), *[zero] * width][:width], dtype=kind)
+
+    padded = [pad(r) for r in rows]
+    if exact:
+        lo, hi, margin = Fraction(lo), Fraction(hi), 0
+    else:
+        scale = max(float(np.max(np.abs(r))) for r in padded) * max(1.0, abs(lo), abs(hi)) ** (width - 1)
+        margin = 64 * np.finfo(float).eps * scale * width * len(rows)
+    B = np.array([_bernstein(pad(_shift_scale(r, lo, hi))) for r in padded], dtype=kind)
+    stack, cells = [(B, 0)], 0
+    while stack:
+        b, depth = stack.pop()
+        if not all(x > margin for x in (b[0, 0], b[0, -1], b[-1, 0], b[-1, -1])):
+            return False  # a corner is a value of F: not (provably) positive
+        if all(x > margin for x in b.flat):
+            continue
+        cells += 1
+        if cells > max_cells:
+            return False
+        k, i = np.unravel_index(int(np.argmin(np.array([float(x) for x in b.flat]))), b.shape)
+        inner_t, inner_u = 0 < k < b.shape[0] - 1, 0 < i < b.shape[1] - 1
+        axis = 1 if inner_u and (not inner_t or depth % 2) else 0  # split where the low coefficient is inner
+        stack += [(half, depth + 1) for half in _halves(b, axis)]
+    return True
+
+
+def _is_exact(coeffs) -> bool:
+    return any(isinstance(c, Fraction) for c in np.atleast_1d(np.asarray(coeffs, dtype=object)))
+
+
 def cases_cover(conditions, lo, hi, *, max_depth=16) -> bool:
     """True when every point of [lo, hi] satisfies one of ``conditions`` (each a list of
     polynomials, power coefficients in u, all proven positive by :func:`positive_on`), proven on
-    pieces of a subdivision; False when not proven."""
+    pieces of a subdivision; False when not proven. Exact with Fraction coefficients."""
+    if any(_is_exact(c) for case in conditions for c in case):
+        lo, hi = Fraction(lo), Fraction(hi)
     stack = [(lo, hi, 0)]
     while stack:
         a, b, depth = stack.pop()
@@ -451,7 +541,7 @@ def cases_cover(conditions, lo, hi, *, max_depth=16) -> bool:
             continue
         if depth >= max_depth:
             return False
-        mid = 0.5 * (a + b)
+        mid = (a + b) / 2
         stack += [(a, mid, depth + 1), (mid, b, depth + 1)]
     return True
 

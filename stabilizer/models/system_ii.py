@@ -20,6 +20,7 @@ criterion on the cubic (dP/dx < 0 is unstable) is available as a second route,
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 from dataclasses import dataclass
 
 import numpy as np
@@ -250,7 +251,7 @@ class SystemII(Model):
         sampling and Brent refinement, and (with ``check``) an upper bound proven by Descartes'
         rule on the band (:func:`level_polynomials`; see :mod:`stabilizer.models.certificate`),
         at the tightest of the levels 1 + 5e-10, 1e-6, 1e-3 times the peak that float arithmetic
-        can prove. The stroke is sampled and refined (a lower bound, not proven)."""
+        can prove, else that exact rational arithmetic can prove. The stroke is sampled and refined (a lower bound, not proven)."""
         import dataclasses
 
         from .certificate import DELTA, _closed, certify_refined
@@ -261,9 +262,12 @@ class SystemII(Model):
         u1, u2 = float(band[0]) ** 2, float(band[1]) ** 2
         proven, upper = False, math.inf
         if not (params.kappa == 0 and u1 <= params.Q**2 / 4 <= u2):  # an undamped resonance: no proof
-            for delta in (DELTA, 1e-6, 1e-3):  # the tightest level that can be proven
-                if _no_root_above(params, (cert.peak_R * (1.0 + delta)) ** 2, u1, u2):
-                    proven, upper = True, cert.peak_R * (1.0 + delta)
+            # the tightest level that can be proven: in floats (fast), else in exact arithmetic, which
+            # proves the small positive margins near a sharp peak that floats' rounding hides
+            for delta in (DELTA, 1e-6, 1e-3):
+                level = cert.peak_R * (1.0 + delta)
+                if any(_no_root_above(params, level * level, u1, u2, exact=exact) for exact in (False, True)):
+                    proven, upper = True, math.nextafter(level, math.inf)  # √(level²) ≤ next float
                     break
         return dataclasses.replace(
             cert, method="descartes", upper_R=upper, certified=proven and _closed(cert.peak_R, upper),
@@ -362,22 +366,32 @@ class SystemII(Model):
         return ev
 
 
-def _no_root_above(params, X, u1, u2) -> bool:
-    """Proof that eq. (19) has no root ≥ X for any u = η² in [u1, u2]: with
-    P(X + s) = c3s³ + bs² + cs + d, d = P(X) > 0, and on every piece of the band either b, c ≥ 0 or
-    4c3c − b² > 0 (then c3s² + bs + c > 0 for s > 0, so P(X + s) > d > 0)."""
+def _no_root_above(params, X, u1, u2, exact=False) -> bool:
+    """Proof that eq. (19) has no root ≥ X for any u = η² in [u1, u2].
+
+    With P(X + s) = c3s³ + bs² + cs + d (d = P(X), b = 3c3X + c2, c = P'(X), all times |d2|⁴):
+    first the quick sufficient test — d > 0 and, on every piece of the band, either b, c ≥ 0 or
+    4c3c − b² > 0 (then c3s² + bs + c > 0 for s > 0, so P(X + s) > d > 0); else the complete one:
+    with s = X·t/(1 − t), (1 − t)³P(X + s) = Σₖ βₖBₖ(t) with the Bernstein coefficients
+    β = (d, cX/3, bX²/3, c3X³), positive on [0, 1) × [u1, u2] exactly when no root reaches X,
+    proven by :func:`~stabilizer.models.certificate.positive_on_box` (its t = 1 edge, c3 > 0,
+    adds only μ > 0 and κ > 0).
+    """
     from numpy.polynomial import polynomial as P
 
-    from .certificate import cases_cover, positive_on
+    from .certificate import cases_cover, positive_on, positive_on_box
 
-    value, slope, curve, c3 = level_polynomials(params, X, with_c3=True)
-    if not positive_on(value, u1, u2, max_depth=24):
+    value, slope, curve, c3 = level_polynomials(params, X, with_c3=True, exact=exact)
+    if not positive_on(value, u1, u2, max_depth=64 if exact else 24):
         return False
-    separated = P.polysub(4.0 * P.polymul(c3, slope), P.polymul(curve, curve))
-    return cases_cover([[curve, slope], [separated]], u1, u2)
+    separated = P.polysub(4 * P.polymul(c3, slope), P.polymul(curve, curve))
+    if cases_cover([[curve, slope], [separated]], u1, u2):
+        return True
+    S = Fraction(float(X)) if exact else X
+    return positive_on_box([value, slope * S / 3, curve * S * S / 3, c3 * S**3], u1, u2)
 
 
-def level_polynomials(params, X, with_c3=False):
+def level_polynomials(params, X, with_c3=False, exact=False):
     """The coefficients (in u = η², low → high) of P(X)·|d2|⁴, P'(X)·|d2|⁴ and (3c3X + c2)·|d2|⁴ of
     eq. (19) at the level X = R², for the proof that no root reaches X (Descartes' rule on
     P(X + s) = c3s³ + (3c3X + c2)s² + P'(X)s + P(X)).
@@ -386,25 +400,32 @@ def level_polynomials(params, X, with_c3=False):
     − h₊²d_r/8 and (b·|d2|²)² = h₊⁴κ²u/16 (eq. 20):
     c3|d2|⁴ = μ̄²[(a|d2|²)² + (b|d2|²)²], c2|d2|² = 2μ̄[(1 − u)a|d2|² + κ0κ u h₊²/4],
     c1 = (1 − u)² + κ0²u, c0 = −ε².
+
+    With ``exact`` the coefficients are :class:`~fractions.Fraction` (object arrays), computed
+    without rounding from the exact values of the parameter groups and of X.
     """
     from numpy.polynomial import polynomial as P
 
     p = params
     mb, q2, arm, Q, kappa, kappa0, eps = p.mu_bar, p.q2, p.arm, p.Q, p.kappa, p.kappa0, p.eps
-    hm, hp = np.array([q2, -2.0 * arm]), np.array([q2, 2.0 * arm])
-    dr = np.array([Q * Q, -4.0])
-    den = P.polyadd(P.polymul(dr, dr), [0.0, 4.0 * kappa * kappa])
+    if exact:  # the same polynomials in exact rational arithmetic, from the floats' exact values
+        mb, q2, arm, Q, kappa, kappa0, eps, X = (Fraction(float(v)) for v in (mb, q2, arm, Q, kappa, kappa0, eps, X))
+    one, zero = np.array([mb * 0 + 1]), mb * 0  # 1 and 0 of the arithmetic in use (float or Fraction)
+    hm, hp = np.array([q2, -2 * arm]), np.array([q2, 2 * arm])
+    dr = np.array([Q * Q, zero - 4])
+    den = P.polyadd(P.polymul(dr, dr), np.array([zero, 4 * kappa * kappa]))
     hp2 = P.polymul(hp, hp)
-    Ad = P.polysub(-P.polymul(P.polymul(hm, hm), den) / (4.0 * Q * Q), P.polymul(hp2, dr) / 8.0)
-    Bd2 = P.polymul(P.polymul(hp2, hp2), [0.0, kappa * kappa / 16.0])
+    Ad = P.polysub(-P.polymul(P.polymul(hm, hm), den) / (4 * Q * Q), P.polymul(hp2, dr) / 8)
+    Bd2 = P.polymul(P.polymul(hp2, hp2), np.array([zero, kappa * kappa / 16]))
     c3 = mb * mb * P.polyadd(P.polymul(Ad, Ad), Bd2)
-    c2 = 2.0 * mb * P.polyadd(P.polymul([1.0, -1.0], Ad), kappa0 * kappa / 4.0 * P.polymul([0.0, 1.0], hp2))
-    c1 = P.polyadd(P.polymul([1.0, -1.0], [1.0, -1.0]), [0.0, kappa0 * kappa0])
+    c2 = 2 * mb * P.polyadd(P.polymul(np.array([one[0], -one[0]]), Ad),
+                            kappa0 * kappa / 4 * P.polymul(np.array([zero, one[0]]), hp2))
+    c1 = P.polyadd(np.array([one[0], -2 * one[0], one[0]]), np.array([zero, kappa0 * kappa0]))
     den2 = P.polymul(den, den)
     c2d, c1d = P.polymul(c2, den), P.polymul(c1, den2)
     value = P.polysub(P.polyadd(P.polyadd(X**3 * c3, X**2 * c2d), X * c1d), eps * eps * den2)
-    slope = P.polyadd(P.polyadd(3.0 * X**2 * c3, 2.0 * X * c2d), c1d)
-    curve = P.polyadd(3.0 * X * c3, c2d)
+    slope = P.polyadd(P.polyadd(3 * X**2 * c3, 2 * X * c2d), c1d)
+    curve = P.polyadd(3 * X * c3, c2d)
     return (value, slope, curve, c3) if with_c3 else (value, slope, curve)
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import math
 
-__all__ = ["mapping", "curve", "table", "tuning", "physical", "detuning", "simulation", "periodic", "comparison",
+__all__ = ["mapping", "curve", "table", "tuning", "parameter_tuning", "physical", "detuning", "simulation", "periodic", "comparison",
            "assessment", "scatter_assessment", "linearity", "design_summary", "study_summary", "sea_text",
            "vessel_designs", "study_failures", "json_text", "seaway"]
 
@@ -128,7 +128,10 @@ def tuning(r) -> str:
         f"  {design}",
         f"  objective {r.value:.8g}; certified {r.certified_value:.8g}",
         f"  peak R {r.certified_peak_R:.6g} rad ({math.degrees(r.certified_peak_R):.4g}°) at η = "
-        f"{r.certified_peak_eta:.5g}, certified over the continuous band (grid: {r.peak_R:.6g})",
+        f"{r.certified_peak_eta:.5g}, " + ("certified over the continuous band" if r.certificate.get("certified") else
+                                           "best evaluated (a lower bound; its bracket is not closed)")
+        + f" (grid: {r.peak_R:.6g})",
+        *([f"  GM loss {100 * r.get('gm_loss'):.2f} % (ΔGM/GM = μj/Q²)"] if r.get("gm_loss") else []),
         f"  {r.iterations} IPOPT iterations, {len(r.starts)} starts, IPOPT status {r.ipopt_status}",
     ]
     return "\n".join(lines)
@@ -168,12 +171,19 @@ def physical(d, indent="  ") -> str:
 
 
 def detuning(rows) -> str:
-    """The detuning table."""
+    """The detuning table; a row not proven or statically unstable says so."""
     lines = ["  detuning        Q          κ     peak R   change"]
     for row in rows:
+        flags = ([] if row.get("certified", True) else ["not proven: a lower bound"]) + \
+            ([] if row.get("stable", True) else ["statically unstable (GM loss ≥ 100 %): the peak means nothing"])
         lines.append(f"  {row['case']:<9} {row['Q']:>8.5g} {row['kappa']:>10.5g} {row['peak_R']:>10.5g} "
-                     f"{row['change_pct']:>+7.2f} %")
+                     f"{row['change_pct']:>+7.2f} %" + (f"   {'; '.join(flags)}" if flags else ""))
     return "\n".join(lines)
+
+
+def parameter_tuning(done) -> str:
+    """A tuning from parameter values (:class:`~stabilizer.pipelines.design.ParameterTuning`)."""
+    return "\n".join([tuning(done.result), detuning(done.detuning), *(f"  warning: {w}" for w in done.warnings)])
 
 
 def vessel_designs(designs, robust=None) -> str:
@@ -186,7 +196,8 @@ def vessel_designs(designs, robust=None) -> str:
     if robust is not None:
         text = [f"robust design for all {len(robust.rows)} rows\n" + tuning(robust.result)]
         for cond in robust.rows:
-            text.append(f"  {cond['name']}:\n" + physical(cond["physical"], indent="    "))
+            text.append(f"  {cond['name']}:\n" + physical(cond["physical"], indent="    ")
+                        + "".join(f"\n    warning: {w}" for w in cond.get("warnings", ())))
         blocks.append("\n".join(text))
     return "\n\n".join(blocks)
 

@@ -218,21 +218,27 @@ def least_mass(model, start, roll_max: float, *, vary, bounds, gm_loss_max=None,
     calls = []
 
     def excess(mu):
-        r = tune(model, start.replace(mu=mu), vary=others, bounds=bounds.replace(mu=(mu, mu)),
-                 gm_loss_max=gm_loss_max, **kwargs)
-        calls.append((mu, r))
+        known = [r for m, r in calls if m == mu]
+        if known:
+            r = known[0]
+        else:
+            r = tune(model, start.replace(mu=mu), vary=others, bounds=bounds.replace(mu=(mu, mu)),
+                     gm_loss_max=gm_loss_max, **kwargs)
+            calls.append((mu, r))
         return r.certified_peak_R / roll_max - 1.0 if r.status in ("optimal", "acceptable") else math.inf
 
     top = best.mu
     if excess(lo) <= 0.0:
         mu = lo
+    elif excess(top) > 0.0:  # re-tuned at the joint optimum's own mass, a hair worse than it: no bracket
+        mu = top
     else:
         mu = brentq(excess, lo, top, rtol=rtol, xtol=1e-12) * (1.0 + rtol)
         mu = min(mu, top)
     found = [r for m, r in calls if m == mu]
     result = found[0] if found else tune(model, start.replace(mu=mu), vary=others, bounds=bounds.replace(mu=(mu, mu)),
                                          gm_loss_max=gm_loss_max, **kwargs)
-    if result.certified_peak_R > roll_max * (1.0 + 1e-9):
+    if result.status not in ("optimal", "acceptable") or result.certified_peak_R > roll_max * (1.0 + 1e-9):
         result = best  # the bracket's top meets the target by construction
     result["vary"] = tuple(vary)
     result["mass_search"] = {"roll_max": roll_max, "tunings": len(calls) + 1, "mu_bracket": [lo, top]}
@@ -390,9 +396,18 @@ class PhysicalDesign:
     absorber_mass: float = 0.0
     gm_loss: float | None = None
     GM_fluid: float | None = None
+    unproven: tuple = ()  # the peaks ("tuned", "bare", "reference") whose bracket is not closed
 
     def to_dict(self) -> dict:
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return {k: list(v) if k == "unproven" else getattr(self, k) for k, v in
+                ((k, getattr(self, k)) for k in self.__dataclass_fields__)}
+
+
+def proven_peak(model, params, band):
+    """The certificate of the band peak: the fast route (the proof alone), and where its bracket
+    is not closed the full one (dense sampling refined by Brent proposes more candidates)."""
+    cert = model.certify(params, band, check=False)
+    return cert if cert.certified else model.certify(params, band)
 
 
 def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
@@ -403,9 +418,10 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
     cert = model.certify(params, band)
     _, r_worst = model.largest_response(params, [cert.peak_eta])
     stroke = float(r_worst[0]) * mapping.GM
-    bare = model.certify(model.bare(params), band, check=False).peak_R
     ref = reference_params(mapping, kappa=params.kappa)
-    ref_peak = model.certify(ref, band, check=False).peak_R
+    certs = {"tuned": cert, "bare": proven_peak(model, model.bare(params), band),
+             "reference": proven_peak(model, ref, band)}
+    bare, ref_peak = certs["bare"].peak_R, certs["reference"].peak_R
     H = v.wave_height
     linear = model.linear
     return PhysicalDesign(
@@ -426,6 +442,7 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
         u_tube=_u_tube(mapping, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM, mass),
         model=model.family, absorber_mass=mass / 1e3, gm_loss=None if loss is None else float(loss),
         GM_fluid=None if loss is None else mapping.GM * (1.0 - float(loss)),
+        unproven=tuple(k for k, c in certs.items() if not c.certified),
     )
 
 
@@ -445,17 +462,25 @@ def _u_tube(mapping, T_a, stroke, stroke_max, mass) -> dict | None:
 
 
 def detuning(model, params, band) -> list[dict]:
-    """Certified peak R with Q off by ±2 %, ±5 % and κ off by ±20 % (see :data:`DETUNING`)."""
+    """Certified peak R with Q off by ±2 %, ±5 % and κ off by ±20 % (see :data:`DETUNING`); each
+    row says whether its bracket is closed (``certified``) and whether the detuned absorber is
+    statically stable (``stable``: a GM loss below 100 %, Q² > μj on the ship model).
+
+    A statically unstable row's peak is that of the linear equations, which then describe a
+    vessel that capsizes to a list: it means nothing, and the row says so.
+    """
     from ..models.registry import get_model
 
     model = get_model(model)
-    tuned = model.certify(params, band, check=False).peak_R
+    tuned = proven_peak(model, params, band).peak_R
     rows = []
     for label, fq, fk in DETUNING:
         p = params.replace(Q=params.Q * fq, kappa=params.kappa * fk)
-        cert = model.certify(p, band, check=False)
+        cert = proven_peak(model, p, band)
+        loss = model.gm_loss(p)
         rows.append({"case": label, "Q": p.Q, "kappa": p.kappa, "peak_R": cert.peak_R, "peak_eta": cert.peak_eta,
-                     "change_pct": 100.0 * (cert.peak_R / tuned - 1.0) if tuned > 0 else math.nan})
+                     "change_pct": 100.0 * (cert.peak_R / tuned - 1.0) if tuned > 0 else math.nan,
+                     "certified": bool(cert.certified), "stable": loss is None or float(loss) < 1.0})
     return rows
 
 
@@ -552,22 +577,35 @@ WIDE_BAND = (0.3, 3.0)
 
 
 def design_warnings(mapping: VesselMapping, params, band, physical: PhysicalDesign) -> list[str]:
+    """:func:`tuning_warnings` for a vessel row's design, with its GM and roll period."""
+    return tuning_warnings(mapping.model, params, band, GM=mapping.GM, roll_period=mapping.vessel.roll_period,
+                           unproven=physical.unproven)
+
+
+def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=()) -> list[str]:
     """What a designer must know about a tuned design, each saying which model it holds for:
 
     * a free-surface loss of GM above 20 % — intact-stability criteria (IMO 2008 IS Code, part A)
       must hold with the tank's free-surface effect, so the loss is GM the vessel no longer has;
     * a roll outside the tuning band (η 0.3–3) above the in-band peak — a minimax design can
       move a coupled mode just outside the band; tuning for the rms roll over a wave spectrum
-      weighs every frequency by the sea.
+      weighs every frequency by the sea;
+    * peaks whose bracket is not closed (``unproven``: "tuned", "bare", "reference").
+
+    ``GM`` [m] and ``roll_period`` [s] (a vessel's) add the fluid GM and the wave periods.
     """
     from ..models.ship import GM_LOSS_WARNING
 
-    model, v, out = mapping.model, mapping.vessel, []
-    label = f"{model.family} model"
-    if physical.gm_loss is not None and physical.gm_loss > GM_LOSS_WARNING:
-        out.append(f"{label}: the absorber costs {100 * physical.gm_loss:.1f} % of GM (ΔGM/GM = μj/Q², fluid GM "
-                   f"{physical.GM_fluid:.3f} m of {mapping.GM:.3f} m), more than {100 * GM_LOSS_WARNING:.0f} %: "
-                   "intact-stability criteria must hold with the tank's free-surface effect")
+    out, label, loss = [], f"{model.family} model", model.gm_loss(params)
+    if loss is not None and float(loss) > GM_LOSS_WARNING:
+        fluid = "" if GM is None else f", fluid GM {GM * (1.0 - float(loss)):.3f} m of {GM:.3f} m"
+        out.append(f"{label}: the absorber costs {100 * float(loss):.1f} % of GM (ΔGM/GM = μj/Q²{fluid}), more than "
+                   f"{100 * GM_LOSS_WARNING:.0f} %: intact-stability criteria must hold with the tank's free-surface "
+                   "effect")
+    if unproven:
+        out.append(f"{label}: the band peak of the {', '.join(unproven)} absorber{'s' if len(unproven) > 1 else ''} "
+                   "is the best value evaluated; its proven upper bound does not close the bracket to 1e-9 "
+                   "(see the certificate), so the reduction rests on a lower bound")
     if band[0] == band[1]:
         return out
     inside = model.certify(params, band, check=False).peak_R
@@ -575,10 +613,10 @@ def design_warnings(mapping: VesselMapping, params, band, physical: PhysicalDesi
         if a < b:
             cert = model.certify(params, (a, b), check=False)
             if cert.peak_R > inside * (1.0 + 1e-6):
+                period = "" if roll_period is None else f" (wave period {roll_period / cert.peak_eta:.3g} s)"
                 out.append(f"{label}: outside the tuning band the roll reaches {math.degrees(cert.peak_R):.3g}° at "
-                           f"η = {cert.peak_eta:.3f} (wave period {v.roll_period / cert.peak_eta:.3g} s), above the "
-                           f"in-band peak {math.degrees(inside):.3g}°: widen the band, or tune for the rms roll over "
-                           "a wave spectrum (--objective rms)")
+                           f"η = {cert.peak_eta:.3f}{period}, above the in-band peak {math.degrees(inside):.3g}°: "
+                           "widen the band, or tune for the rms roll over a wave spectrum (--objective rms)")
     return out
 
 
@@ -588,7 +626,7 @@ class RobustDesign:
 
     mappings: list
     result: TuningResult
-    rows: list  # per row: {"name", "Q", "kappa", "alpha", "physical"}
+    rows: list  # per row: {"name", "Q", "kappa", "alpha", "physical", "warnings"}
 
     def to_dict(self) -> dict:
         """The tuning's fields and ``conditions``: every row's design in physical terms."""
@@ -622,8 +660,11 @@ def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0
     """
     r = tune_robust(mappings, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
                     alpha_range=alpha_range, eta_star=eta_star, starts=starts, gm_loss_max=gm_loss_max)
-    rows = [dict(name=m.vessel.name, Q=p.Q, kappa=p.kappa, alpha=getattr(p, "alpha", None),
-                 physical=physical_design(m, p, band).to_dict()) for m, p in zip(mappings, r.condition_params)]
+    rows = []
+    for m, p in zip(mappings, r.condition_params):
+        physical = physical_design(m, p, band)
+        rows.append(dict(name=m.vessel.name, Q=p.Q, kappa=p.kappa, alpha=getattr(p, "alpha", None),
+                         physical=physical.to_dict(), warnings=design_warnings(m, p, band, physical)))
     return RobustDesign(mappings=list(mappings), result=r, rows=rows)
 
 
@@ -633,9 +674,10 @@ class ParameterTuning:
 
     result: TuningResult
     detuning: list
+    warnings: list = field(default_factory=list)  # see :func:`tuning_warnings`
 
     def to_dict(self) -> dict:
-        return {**self.result.to_dict(), "detuning": self.detuning}
+        return {**self.result.to_dict(), "detuning": self.detuning, "warnings": list(self.warnings)}
 
     def results(self) -> list:
         return [("", self.result)]
@@ -681,7 +723,10 @@ def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2),
             result = tune(model, params, vary=vary, **kwargs)
     except ValueError as exc:
         raise OptionError(str(exc)) from None
-    return ParameterTuning(result, detuning(model, result.params, band))
+    band_ = (band[0], band[0]) if objective == "harmonic" else band
+    unproven = () if result.certificate["certified"] else ("tuned",)
+    return ParameterTuning(result, detuning(model, result.params, band),
+                           tuning_warnings(model, result.params, band_, unproven=unproven))
 
 
 @dataclass
@@ -724,11 +769,12 @@ class RowFailure:
 
 def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), Q_range=None,
                 kappa_range=None, alpha_range=None, stroke_max_m=None, starts=4, sea=None, robust=False,
-                source="", progress=None, gm_loss_max=None, roll_max=None, on_start=None) -> DesignSet:
+                source="", progress=None, gm_loss_max=None, roll_max=None, on_start=None, on_row=None) -> DesignSet:
     """:func:`design_vessel` for every row, and :func:`design_robust` over them if asked.
 
     ``sea`` as for :func:`design_vessel` (None: each row's own sea state for the rms objective);
-    ``gm_loss_max`` and ``roll_max`` [deg] as for :func:`tune_vessel`.
+    ``gm_loss_max`` and ``roll_max`` [deg] as for :func:`tune_vessel`; ``on_row(done, total)``
+    is called as each row finishes (a progress bar).
 
     Raises
     ------
@@ -750,6 +796,8 @@ def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "k
             raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
         except Exception as exc:  # noqa: BLE001 - a failure in one row's computing is that row's alone
             failed.append(RowFailure(m.vessel.name, f"{type(exc).__name__}: {str(exc).strip() or 'no message'}"))
+        if on_row is not None:
+            on_row(i + 1, len(mappings))
     shared = None
     if robust:
         say(f"robust tuning over {len(mappings)} conditions")

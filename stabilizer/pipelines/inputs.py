@@ -81,6 +81,7 @@ def model_inputs(system: str | None, given: dict, *, mapping=None, source: str =
     if system is None and mapping is None:
         raise OptionError(f"option --system is required ({', '.join(registry.systems())}) unless --vessel gives it")
     spec = model.params_type.SPEC
+    _only_own(model, given)
     given = {par.name: given.get(par.name) for par in spec}
     if mapping is not None:
         mapping = dataclasses.replace(mapping, model=model)
@@ -102,6 +103,20 @@ def model_inputs(system: str | None, given: dict, *, mapping=None, source: str =
     return model, params, mapping
 
 
+def _only_own(model, given: dict) -> None:
+    """An OptionError for a parameter given that ``model`` does not have (it would be ignored)."""
+    own = {par.name for par in model.params_type.SPEC}
+    foreign = [name for name, value in given.items() if value is not None and name not in own]
+    if not foreign:
+        return
+    option = {par.name: par.cli_option for par in registry.parameter_options()}
+    others = [m for m in map(registry.get_model, registry.names()) if m.system == model.system
+              and set(foreign) <= {par.name for par in m.params_type.SPEC}]
+    hint = f" (the {others[0].family} model has it: add --model {others[0].family})" if others else ""
+    raise OptionError(f"option {', '.join(option.get(n, n) for n in foreign)}: {model.label} ({model.family} model) has no such "
+                      f"parameter{hint}; its parameters are {', '.join(p.cli_option for p in model.params_type.SPEC)}")
+
+
 def tuning_start(model, given: dict, vary, bounds):
     """The start of a tuning from parameter values: the design values not given come from the
     model's nominal rule and defaults, or the middle of the bounds when varied.
@@ -112,6 +127,7 @@ def tuning_start(model, given: dict, vary, bounds):
         For a missing non-design value, a missing fixed design value, or an invalid value.
     """
     spec = model.params_type.SPEC
+    _only_own(model, given)
     values = {par.name: given.get(par.name) for par in spec}
     missing = [par.cli_option for par in spec if par.name not in model.design and values[par.name] is None]
     if missing:

@@ -30,7 +30,18 @@ def run(capsys, *argv):
 
 
 def numbers_equal(old, new, path=""):
-    """Every number and string of ``old`` is in ``new`` (new keys may be added; warnings may grow)."""
+    """Every number and string of ``old`` is in ``new`` (new keys may be added; warnings may grow; a
+    certificate may only get stronger: the same lower bounds, and an upper bound proven where there
+    was none — System II's exact-arithmetic proof came after the golden files)."""
+    if path.endswith("/certificate"):
+        for key in ("R", "r"):
+            assert new[key][0] == pytest.approx(old[key][0], rel=1e-9), f"{path}/{key}"
+            if old[key][1] is not None:
+                assert new[key][1] == pytest.approx(old[key][1], rel=1e-9), f"{path}/{key}"
+            elif new[key][1] is not None:
+                assert new[key][0] <= new[key][1] <= new[key][0] * (1 + 1e-9), f"{path}/{key}"
+        assert new["certified"] or not old["certified"], path
+        return
     if isinstance(old, dict):
         for key, value in old.items():
             assert key in new, f"{path}/{key} is gone"
@@ -205,3 +216,73 @@ def test_study_has_a_model_column(capsys, tmp_path):
 
     rows = list(csv.DictReader(open(tmp_path / "s" / "results.csv", encoding="utf-8")))
     assert [r["model"] for r in rows] == ["paper", "paper"] and rows[0]["gm_loss"] != ""
+
+
+def test_parameter_mode_warns_of_gm_loss_and_roll_outside_the_band(capsys):
+    """A heavy tank from parameter values (μj = 0.8): the tuning says, in text and JSON, that it
+    costs most of GM and that a coupled mode outside the band rolls more than the in-band peak."""
+    argv = ["tune", "--system", "I", "--model", "ship", "--inertia-ratio", "40", "--eps", "0.01", "--mu", "0.02",
+            "--alpha", "0", "--kappa0", "0.1", "--kappa", "0.3", "--Q", "1"]
+    code, out, _ = run(capsys, *argv, "--json")
+    doc = json.loads(out)
+    assert code == 0 and doc["gm_loss"] > 0.5
+    assert any(w.startswith("ship model:") and "of GM" in w for w in doc["warnings"])
+    assert any("outside the tuning band" in w and "η = 0.3" in w for w in doc["warnings"])
+    code, out, _ = run(capsys, *argv)
+    assert code == 0 and "GM loss" in out and out.count("warning: ship model:") >= 2
+
+
+def test_robust_design_warns_for_the_installed_tank(capsys, tmp_path):
+    """The robust (shared) absorber gets the same design warnings as a single row, per condition."""
+    import csv
+
+    head, row = list(csv.reader(open(SHIP, encoding="utf-8")))[:2]
+    light = list(row)
+    light[0], light[2] = "paper ship light", str(float(row[2]) * 0.9)
+    path = tmp_path / "two.csv"
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        csv.writer(f).writerows([head, row, light])
+    code, out, _ = run(capsys, "tune", str(path), "--robust", "--json")
+    doc = json.loads(out)
+    assert code in (0, 1) and doc["robust"] is not None
+    conditions = doc["robust"]["conditions"]
+    assert len(conditions) == 2 and all("warnings" in c for c in conditions)
+    assert any(any("of GM" in w for w in c["warnings"]) for c in conditions)  # the paper ship's big tank
+
+
+def test_a_parameter_the_model_does_not_have_is_refused(capsys):
+    """--inertia-ratio belongs to the ship model: with the paper model it would be silently ignored."""
+    code, _, err = run(capsys, "curve", *PARAMS, "--inertia-ratio", "40", "--eta", "1:1:1")
+    assert code == 2 and "option --inertia-ratio" in err and "--model ship" in err and "Traceback" not in err
+    code, _, err = run(capsys, "curve", "--vessel", SHIP, "--model", "paper", "--inertia-ratio", "40", "--kappa", "0.1",
+                       "--eta", "1:1:1")
+    assert code == 2 and "option --inertia-ratio" in err
+
+
+def test_detuning_rows_say_when_the_detuned_tank_is_statically_unstable(capsys):
+    """A design at the static limit (GM loss near 100 %): the Q − 5 % row is unstable (Q² < μj) and
+    says so, in JSON and text."""
+    argv = ["tune", "--system", "I", "--model", "ship", "--inertia-ratio", "40", "--eps", "0.01", "--mu", "0.024",
+            "--alpha", "0", "--kappa0", "0.1", "--kappa", "0.3", "--Q", "0.985", "--vary", "kappa"]
+    code, out, _ = run(capsys, *argv, "--json")
+    rows = {r["case"]: r for r in json.loads(out)["detuning"]}
+    assert rows["Q −5 %"]["stable"] is False and rows["tuned"]["stable"] is True
+    assert all(r["certified"] for r in rows.values())
+    _, out, _ = run(capsys, *argv)
+    assert "statically unstable" in out
+
+
+def test_study_reports_the_tuned_mass_when_it_is_varied(capsys, tmp_path):
+    """--vary mass: the table's mu and absorber_mass_t are the tuned ones (mass_ratio stays the row's)."""
+    trawler = str(ROOT / "vessels" / "trawler.csv")
+    code, _, _ = run(capsys, "study", trawler, "--vary", "Q,kappa,mass", "--gm-loss-max", "0.1", "--out",
+                     str(tmp_path / "s"), "--workers", "1", "--quiet")
+    import csv
+
+    (row,) = list(csv.DictReader(open(tmp_path / "s" / "results.csv", encoding="utf-8")))
+    code_t, out, _ = run(capsys, "tune", trawler, "--vary", "Q,kappa,mass", "--gm-loss-max", "0.1", "--json")
+    (tuned,) = json.loads(out)["vessels"]
+    assert code == code_t == 0
+    assert float(row["mu"]) == pytest.approx(tuned["mu"], rel=1e-9)
+    assert float(row["mu"]) != pytest.approx(float(row["mass_ratio"]), rel=1e-3)
+    assert float(row["absorber_mass_t"]) == pytest.approx(tuned["physical"]["absorber_mass"], rel=1e-9)

@@ -473,8 +473,8 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
     losses = [model.gm_loss(cp) for cp in cps]
     gm_loss = None if losses[0] is None else max(float(x) for x in losses)
     gm_ok = gm_loss is None or all(float(x) <= c.gm_loss * (1 + rtol) for x, c in zip(losses, conditions))
-    # a linear model's peak is certified only with its bracket closed; System II's proof is reported
-    proven = all(c.certified for c in certs) or not model.linear
+    # a peak is certified only with its bracket closed (the Hamiltonian test, System II's Descartes proof)
+    proven = all(c.certified for c in certs)
     status, message = _status(best["status"], matched, stroke_ok and gm_ok, proven, obj.name, value, certified_value,
                               conditions, band, certs)
     values = dict(zip(design, (float(v) for v in z)))
@@ -500,6 +500,9 @@ def _unique(values, tol=1e-9):
     return out
 
 
+_PROOF = {"hamiltonian": "Hamiltonian test", "descartes": "Descartes/Bernstein bound of eq. (19)"}
+
+
 def _status(ipopt, matched, limits_ok, check_ok, objective, value, certified, conditions, band, certs):
     band_text = f"{band[0]:g}–{band[1]:g}"
     if ipopt == "Infeasible_Problem_Detected":
@@ -518,9 +521,10 @@ def _status(ipopt, matched, limits_ok, check_ok, objective, value, certified, co
         return "not certified", (f"the certified stroke r = {worst:.6g} or the GM loss exceeds its limit; "
                                  "increase n_band or max_refine")
     if not check_ok:
-        lo, hi = max(((c.peak_R, c.upper_R) for c in certs if not c.certified), default=(math.nan, math.nan))
+        lo, hi, how = max(((c.peak_R, c.upper_R, c.method) for c in certs if not c.certified),
+                          default=(math.nan, math.nan, ""))
         return "not certified", (f"the bracket of the band peak [{lo:.12g}, {hi:.12g}] is not closed to 1e-9 relative "
-                                 "(the Hamiltonian test found no proof)")
+                                 f"(the {_PROOF.get(how, how)} found no proof)")
     if not matched:
         return "not certified", (f"the certified {objective} value {certified:.8g} differs from the grid "
                                  f"objective {value:.8g}; increase n_band or max_refine")

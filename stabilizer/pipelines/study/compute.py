@@ -20,7 +20,7 @@ COLUMNS = (
     "case", "row", "vessel", "system", "model", "mass_ratio", "objective", "band_low", "band_high",
     "spectrum", "Hs_m", "Tp_s", "gamma",
     "status", "message",
-    "Q", "kappa", "alpha", "T_a_s", "damping_kNs_per_m", "zeta_a", "KG_B_m",
+    "Q", "kappa", "alpha", "mu", "absorber_mass_t", "T_a_s", "damping_kNs_per_m", "zeta_a", "KG_B_m",
     "roll_deg", "bare_roll_deg", "reduction_pct", "reduction_reference_pct", "stroke_m", "worst_period_s", "gm_loss",
     "objective_value", "iterations",
     "sigma_bare_deg", "sigma_tuned_deg", "sigma_reduction_pct", "criterion_deg", "pass_bare", "pass_tuned",
@@ -77,7 +77,8 @@ def run_case(case: Case) -> list[dict]:
     result, physical = design.result, design.physical
     p = result.params
     all_records(status=result.status, message=result.message if result.status != "optimal" else "",
-                Q=p.Q, kappa=p.kappa, alpha=p.alpha, gm_loss=physical.gm_loss, T_a_s=physical.T_a, damping_kNs_per_m=physical.damping,
+                Q=p.Q, kappa=p.kappa, alpha=p.alpha, mu=p.mu, absorber_mass_t=physical.absorber_mass,
+                gm_loss=physical.gm_loss, T_a_s=physical.T_a, damping_kNs_per_m=physical.damping,
                 zeta_a=physical.zeta_a, KG_B_m=physical.KG_B, roll_deg=physical.roll_deg,
                 bare_roll_deg=physical.bare_roll_deg, reduction_pct=physical.reduction_bare,
                 reduction_reference_pct=physical.reduction_reference, stroke_m=physical.stroke,
