@@ -5,6 +5,11 @@ never a partial file. A set of files (a report's HTML, PDF and JSON) is replaced
 nothing (:func:`atomic_write_set`). Temporaries are named ``.NAME.part-PID-XXXXXXXX``; those a
 killed process left behind (its PID no longer running, or, without a PID, older than an hour)
 are removed the next time the same file is written (:func:`clean_stale`).
+
+No output replaces a file the process has read as input (:func:`remember_input`, called by the
+input reader): a moment table or a scatter diagram named inside a vessel file is protected as
+much as the vessel file. An output path that is a symbolic link is written through to the file it
+names (the link stays), unless it leads into ``/proc``, ``/dev`` or ``/sys``.
 """
 
 from __future__ import annotations
@@ -15,7 +20,8 @@ import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["atomic_write", "atomic_write_text", "atomic_write_set", "clean_stale", "STALE_SECONDS"]
+__all__ = ["atomic_write", "atomic_write_text", "atomic_write_set", "clean_stale", "remember_input", "output_target",
+           "STALE_SECONDS"]
 
 #: a temporary without a PID (an older version's) counts as stale after this many seconds
 STALE_SECONDS = 3600.0
@@ -66,6 +72,55 @@ def clean_stale(directory, base: str) -> list[str]:
     return removed
 
 
+#: (device, inode) → path of every file this process has read as input
+_INPUTS: dict = {}
+#: where a link may not lead an output
+SYSTEM_DIRECTORIES = ("/proc", "/dev", "/sys")
+
+
+def remember_input(info: os.stat_result, path) -> None:
+    """Record a file read as input (its ``fstat``), so that no output replaces it."""
+    _INPUTS[(info.st_dev, info.st_ino)] = os.fspath(path)
+
+
+def output_target(path) -> str:
+    """The file an output ``path`` really writes: ``path``, or the file a symbolic link names.
+
+    Raises
+    ------
+    OptionError
+        If the path is a file this process read as input, or a link into ``/proc``, ``/dev`` or
+        ``/sys`` (``/dev/stdout`` and the like: outputs are files, not streams).
+    """
+    from ..errors import OptionError
+
+    path = os.fspath(path)
+    target = path
+    if os.path.islink(path):
+        hop = os.path.abspath(path)
+        for _ in range(40):  # every hop of the link chain (/dev/stdout → /proc/self/fd/1 → …)
+            if any(hop == d or hop.startswith(d + os.sep) for d in SYSTEM_DIRECTORIES):
+                raise OptionError(f"output {path!r} is a link through {hop!r}, a system path: outputs are written "
+                                  "to regular files; give a file name")
+            if not os.path.islink(hop):
+                break
+            hop = os.path.normpath(os.path.join(os.path.dirname(hop), os.readlink(hop)))
+        target = os.path.realpath(path)
+    try:
+        info = os.stat(target)
+    except OSError:
+        return target
+    source = _INPUTS.get((info.st_dev, info.st_ino))
+    try:  # still that file (not a new one that got a deleted input's inode number)
+        same = source is not None and os.path.samefile(source, target)
+    except OSError:
+        same = False
+    if same:
+        raise OptionError(f"output {path!r} is the input file {source!r} that this command read; writing it would "
+                          "destroy the data: give another output name")
+    return target
+
+
 def _temporary(directory: str, base: str, suffix: str) -> str:
     fd, tmp = tempfile.mkstemp(prefix=f".{base}.part-{os.getpid()}-", suffix=suffix, dir=directory)
     os.close(fd)
@@ -84,7 +139,7 @@ def atomic_write(path, write, *, fsync: bool = False) -> None:
     ``fsync`` flushes the data to disk before the rename (for checkpoints that must survive
     a crash of the machine, not only of the process).
     """
-    path = os.fspath(path)
+    path = output_target(path)
     directory = os.path.dirname(os.path.abspath(path))
     base = os.path.basename(path)
     clean_stale(directory, base)
@@ -104,9 +159,10 @@ def atomic_write(path, write, *, fsync: bool = False) -> None:
 
 
 def atomic_write_text(path, text: str, *, fsync: bool = False) -> None:
-    """Write ``text`` (UTF-8) to ``path`` atomically."""
+    """Write ``text`` (UTF-8; a lone surrogate, from an undecodable file name, as its escape) to
+    ``path`` atomically."""
     def write(tmp):
-        with open(tmp, "w", encoding="utf-8", newline="") as handle:
+        with open(tmp, "w", encoding="utf-8", errors="backslashreplace", newline="") as handle:
             handle.write(text)
 
     atomic_write(path, write, fsync=fsync)
@@ -139,25 +195,24 @@ def atomic_write_set(stem, outputs: dict) -> list[str]:
         If a target is a directory (checked before anything is written).
     """
     stem = Path(stem)
-    directory = str(stem.parent)
     stem.parent.mkdir(parents=True, exist_ok=True)
-    targets = {suffix: stem.with_name(stem.name + suffix) for suffix in outputs}
+    targets = {suffix: Path(output_target(stem.with_name(stem.name + suffix))) for suffix in outputs}
     for target in targets.values():
         if target.is_dir():
             raise IsADirectoryError(f"{target} is a directory, so the report cannot be written there")
-        clean_stale(directory, target.name)
+        clean_stale(str(target.parent), target.name)
     temps: dict = {}
     backups: dict = {}
     placed: list = []
     try:
         for suffix, write in outputs.items():
-            temps[suffix] = _temporary(directory, targets[suffix].name, suffix)
+            temps[suffix] = _temporary(str(targets[suffix].parent), targets[suffix].name, suffix)
             write(Path(temps[suffix]))
             _publish_mode(temps[suffix])
         for suffix, tmp in temps.items():
             target = targets[suffix]
             if os.path.lexists(target):  # keep the old file's content beside it (the target stays in place)
-                backups[suffix] = _keep(directory, target)
+                backups[suffix] = _keep(str(target.parent), target)
             os.replace(tmp, target)  # atomic: on failure the target is still the old file
             placed.append(suffix)
     except BaseException:

@@ -27,9 +27,13 @@ from .units import UnitProblem, to_si
 from .tables import SPREADSHEETS, Table, _present, parse_header, parse_number, read_table
 from .tables import cell_text as _text
 
-__all__ = ["read_moment_table", "resolve_reference", "FREQUENCY_COLUMNS"]
+__all__ = ["read_moment_table", "resolve_reference", "FREQUENCY_COLUMNS", "VOCABULARY"]
 
 #: frequency columns: name -> (kind for the unit check, how the value becomes ω [rad/s])
+#: the table columns' own names, which messages about another file may quote (nothing else of it)
+VOCABULARY = frozenset({"omega [rad/s]", "frequency [Hz]", "period [s]", "moment [kN*m/m]", "name", "omega",
+                        "frequency", "period", "moment"})
+
 FREQUENCY_COLUMNS = {
     "omega": ("rate", lambda x: x),
     "frequency": ("rate", lambda x: 2.0 * math.pi * x),
@@ -59,8 +63,11 @@ def resolve_reference(reference: str, vessel_file: str, vessel_sheet: str | None
     if not path_text.strip():
         return "an empty file name: give the table's file, e.g. rao.csv, or #SHEET of this workbook"
     if not anywhere:
-        folder = base.resolve()
-        target = (path if path.is_absolute() else base / path).resolve()
+        try:
+            folder = base.resolve()
+            target = (path if path.is_absolute() else base / path).resolve()
+        except (RuntimeError, OSError):  # a symbolic-link loop (RuntimeError before Python 3.13)
+            return "a symbolic-link loop (too many levels of symbolic links): the reference leads to no file"
         if path.is_absolute() or not target.is_relative_to(folder):
             return (f"the table must be in the vessel file's folder ({folder}) or below it; a path outside it "
                     "(absolute, or through ..) is read only with --allow-external-tables")

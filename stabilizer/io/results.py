@@ -77,4 +77,8 @@ def _cell(value):
     value = json_ready(value)
     if isinstance(value, float) and not math.isfinite(value):
         return None
+    if isinstance(value, str):  # characters XML 1.0 cannot hold (control codes) shown as escapes
+        from openpyxl.cell.cell import ILLEGAL_CHARACTERS_RE
+
+        value = ILLEGAL_CHARACTERS_RE.sub(lambda m: m.group(0).encode("unicode_escape").decode("ascii"), value)
     return value

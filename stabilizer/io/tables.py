@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import InputError, Problem
+from .atomic import remember_input
 
 __all__ = ["Table", "read_table", "read_regular_file", "parse_number", "parse_header", "cell_text", "SPREADSHEETS",
            "FORMATS", "column_letter", "MAX_INPUT_BYTES"]
@@ -220,10 +221,12 @@ def read_table(path: str | os.PathLike, sheet: str | None = None, sheet_from: st
 MAX_INPUT_BYTES = 64 * 1024 * 1024
 
 
-def read_regular_file(path, limit: int | None = None) -> bytes:
+def read_regular_file(path, limit: int | None = None, *, data: bool = True) -> bytes:
     """The bytes of a regular file of at most ``limit`` bytes, or :class:`InputError` saying what
     the path is instead. The file is opened without blocking and checked before it is read, so a
-    FIFO, a device (``/dev/zero``) or a socket is refused rather than waited on or read forever."""
+    FIFO, a device (``/dev/zero``) or a socket is refused rather than waited on or read forever.
+    A ``data`` file (the default; not the tool's own state, such as a checkpoint) is remembered,
+    so that no output of this process replaces it (:func:`~stabilizer.io.atomic.remember_input`)."""
     import errno
     import stat
 
@@ -259,6 +262,8 @@ def read_regular_file(path, limit: int | None = None) -> bytes:
         os.set_blocking(fd, True)
         with os.fdopen(fd, "rb", closefd=False) as handle:
             raw = handle.read(limit + 1)
+        if data:
+            remember_input(info, path)
     except OSError as exc:
         raise InputError([Problem(f"cannot be read: {exc.strerror or exc} (is it open in another program, "
                                   "or are its permissions too strict?)", file=file)]) from None
@@ -383,6 +388,7 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
                                       f"{MAX_COLUMNS} columns and {MAX_CELLS:,} cells: clear the stray cells",
                                       file=file)])
         cells = area.to_python(skip_empty_area=False)
+        _check_cell_lengths(cells, file, sheet)
     except InputError:
         raise
     except Exception as exc:
@@ -397,36 +403,92 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
     return _table(file, sheet, "spreadsheet", rows, _errors=errors)
 
 
-_CELL_REF = re.compile(rb'<c\s[^>]*?r="([A-Z]{1,3})([0-9]{1,7})"')
+#: an XML start tag of a cell, a row or a sheet's dimension (any namespace prefix) and its attributes
+_CELL_TAG = re.compile(rb"<(?:[A-Za-z_][\w.-]*:)?(c|row|dimension)\b([^>]*)>")
+#: an attribute r= or ref= with either quote, spaces allowed around '='
+_REF_ATTR = re.compile(rb"""(?:^|\s)(r|ref)\s*=\s*(["'])(.*?)\2""", re.S)
+_A1 = re.compile(r"^\$?([A-Za-z]{1,3})\$?([0-9]{1,7})$")
+#: the longest text a cell of a vessel or table file may hold (as a CSV cell: Python's csv default)
+MAX_CELL_CHARS = 131072
+
+
+def _damaged(file: str, exc: Exception) -> InputError:
+    return InputError([Problem(f"is a damaged workbook: {type(exc).__name__}: {str(exc)[:200]}", file=file)])
+
+
+def _read_member(book, info, file: str) -> bytes:
+    """A zip member's bytes, read up to :data:`MAX_INPUT_BYTES` whatever size it declares."""
+    with book.open(info) as stream:
+        data = stream.read(MAX_INPUT_BYTES + 1)
+    if len(data) > MAX_INPUT_BYTES:
+        raise InputError([Problem(f"the workbook part {info.filename!r} unpacks to more than "
+                                  f"{MAX_INPUT_BYTES / 2**20:.0f} MiB; input files are read up to that size "
+                                  "(a vessel workbook is a few kB)", file=file)])
+    return data
 
 
 def _check_xlsx_extent(raw: bytes, file: str) -> None:
-    """InputError when a worksheet of the XLSX has a cell beyond :data:`MAX_COLUMNS` columns or
-    :data:`MAX_CELLS` cells of used area (one stray far cell would make the reader allocate the
-    whole rectangle up to it)."""
+    """InputError when the XLSX is damaged, unpacks to more than :data:`MAX_INPUT_BYTES` per part
+    or in all, or has a cell (or a declared dimension) beyond :data:`MAX_COLUMNS` columns or
+    :data:`MAX_CELLS` cells of used area: one stray far cell would make the reader allocate the
+    whole rectangle up to it, which no handler can catch. Every XML part is scanned (a sheet can
+    live anywhere the workbook's relationships say), with any namespace prefix, quote or spacing,
+    and character references decoded."""
+    import html
     import zipfile
+    import zlib
 
     try:
         book = zipfile.ZipFile(io.BytesIO(raw))
     except zipfile.BadZipFile:
         return  # not a readable workbook: the reader says so
+    except (zlib.error, EOFError, ValueError, OSError) as exc:
+        raise _damaged(file, exc) from None
+    total = 0
     with book:
         for info in book.infolist():
-            if not (info.filename.startswith("xl/worksheets/") and info.filename.endswith(".xml")):
+            try:
+                data = _read_member(book, info, file)
+            except InputError:
+                raise
+            except (zipfile.BadZipFile, zlib.error, EOFError, ValueError, OSError, RuntimeError,
+                    NotImplementedError) as exc:
+                raise _damaged(file, exc) from None
+            total += len(data)
+            if total > MAX_INPUT_BYTES:
+                raise InputError([Problem(f"the workbook unpacks to more than {MAX_INPUT_BYTES / 2**20:.0f} MiB; "
+                                          "input files are read up to that size (a vessel workbook is a few kB)",
+                                          file=file)])
+            if not info.filename.lower().endswith((".xml", ".rels")) and b"<" not in data[:64]:
                 continue
-            if info.file_size > MAX_INPUT_BYTES:
-                raise InputError([Problem(f"a worksheet of {info.file_size / 2**20:.0f} MiB uncompressed; input files "
-                                          f"are read up to {MAX_INPUT_BYTES / 2**20:.0f} MiB", file=file)])
             rows = cols = 0
-            for letters, digits in _CELL_REF.findall(book.read(info)):
-                col = 0
-                for ch in letters:
-                    col = col * 26 + ch - 64
-                rows, cols = max(rows, int(digits)), max(cols, col)
-            if cols > MAX_COLUMNS or rows * cols > MAX_CELLS:
-                raise InputError([Problem(f"a sheet has cells as far as {column_letter(cols - 1)}{rows} ({rows * cols:,} "
-                                          f"cells); a vessel sheet has at most {MAX_COLUMNS} columns and {MAX_CELLS:,} "
-                                          "cells: clear the stray cells", file=file)])
+            for tag, attrs in _CELL_TAG.findall(data):
+                for name, _, value in _REF_ATTR.findall(attrs):
+                    text = html.unescape(value.decode("utf-8", "replace"))
+                    if tag == b"row" and name == b"r":
+                        rows = max(rows, int(text)) if text.strip().isdigit() else rows
+                        continue
+                    for corner in text.split(":") if tag == b"dimension" else [text]:
+                        m = _A1.match(corner.strip())
+                        if m:
+                            col = 0
+                            for ch in m.group(1).upper():
+                                col = col * 26 + ord(ch) - 64
+                            rows, cols = max(rows, int(m.group(2))), max(cols, col)
+            if cols > MAX_COLUMNS or rows * max(cols, 1) > MAX_CELLS:
+                raise InputError([Problem(f"a sheet has cells as far as {column_letter(max(cols, 1) - 1)}{rows} "
+                                          f"({rows * max(cols, 1):,} cells); a vessel sheet has at most {MAX_COLUMNS} "
+                                          f"columns and {MAX_CELLS:,} cells: clear the stray cells", file=file)])
+
+
+def _check_cell_lengths(cells, file: str, sheet: str) -> None:
+    """InputError naming the first workbook cell longer than :data:`MAX_CELL_CHARS` characters."""
+    for r, row in enumerate(cells):
+        for c, value in enumerate(row):
+            if isinstance(value, str) and len(value) > MAX_CELL_CHARS:
+                raise InputError([Problem(f"a cell of {len(value):,} characters; a cell may hold at most "
+                                          f"{MAX_CELL_CHARS} here: no vessel datum is that long (is it a pasted "
+                                          "file?)", file=file, sheet=sheet, row=r + 1, column=column_letter(c))])
 
 
 def _zip_member_has(raw: bytes, prefix: str, needles) -> bool:
@@ -528,8 +590,21 @@ def _records(text: str, file: str, suffix: str) -> Table:
     if suffix == ".json":
         import json
 
+        def unique(pairs):  # a key given twice would silently lose its first value
+            keys = [k for k, _ in pairs]
+            twice = sorted({k for k in keys if keys.count(k) > 1})
+            if twice:
+                raise ValueError(f"the key {twice[0]!r} appears twice in one object: give each key once")
+            return dict(pairs)
+
+        def finite(literal):
+            value = float(literal)
+            if not math.isfinite(value):
+                raise ValueError(f"the number {literal[:40]} is beyond the range of a float (about 1.8e308)")
+            return value
+
         try:
-            doc = json.loads(text)
+            doc = json.loads(text, object_pairs_hook=unique, parse_float=finite)
         except json.JSONDecodeError as exc:
             raise InputError([Problem(f"is not valid JSON: {exc.msg} at line {exc.lineno}, column {exc.colno}",
                                       file=file)]) from None

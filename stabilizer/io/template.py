@@ -52,9 +52,10 @@ def write_template(path, force: bool = False) -> str:
     Raises
     ------
     InputError
-        For an extension that is not a template format, or a directory that does not exist.
+        For an extension that is not a template format.
     OptionError
-        When ``path`` exists and ``force`` is false.
+        When ``path`` exists and ``force`` is false, or is not a path a file can be written to
+        (its missing folders are made).
     """
     from ..errors import OptionError
 
@@ -65,8 +66,9 @@ def write_template(path, force: bool = False) -> str:
     if suffix not in TEMPLATE_FORMATS:
         raise InputError([Problem(f"unsupported template type {path.suffix or '(none)'!r}: valid are "
                                   + ", ".join(TEMPLATE_FORMATS), file=str(path))])
-    if not path.parent.exists():
-        raise InputError([Problem(f"the directory {str(path.parent)!r} does not exist", file=str(path))])
+    from .paths import output_file
+
+    output_file(str(path), "FILE")  # not a directory or device; parents made; a name the file system takes
     header = template_header()
     guide = column_guide()
     if suffix == ".csv":

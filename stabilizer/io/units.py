@@ -7,6 +7,7 @@ only by the I/O layer; pint is not needed below it.
 from __future__ import annotations
 
 import functools
+import re
 
 __all__ = ["registry", "to_si", "UnitProblem", "DIMENSIONS"]
 
@@ -47,6 +48,30 @@ def registry():
     return ureg
 
 
+#: an exponent operator and what follows it
+_EXPONENT = re.compile(r"(\*\*|\^)\s*(\(?)\s*([-+]?\s*(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)?")
+#: the longest unit text and the largest exponent a unit may have (m**12 is far beyond any physical unit)
+MAX_UNIT_CHARS, MAX_EXPONENT = 64, 12
+
+
+def _plain_exponents(text: str, examples: str) -> None:
+    """UnitProblem for a unit the parser could not evaluate in reasonable time or memory: too long,
+    an exponent that is not a plain number, above :data:`MAX_EXPONENT`, or chained (m**9**9**9
+    would be 9**387420489 to pint)."""
+    if len(text) > MAX_UNIT_CHARS:
+        raise UnitProblem(f"a unit of {len(text)} characters; a unit has at most {MAX_UNIT_CHARS}, e.g. {examples}")
+    for m in _EXPONENT.finditer(text):
+        if m.group(3) is None:
+            raise UnitProblem(f"unit {text!r}: an exponent must be a plain number, e.g. m**2")
+        if not abs(float(m.group(3).replace(" ", ""))) <= MAX_EXPONENT:
+            raise UnitProblem(f"unit {text!r}: exponent {m.group(3)} is out of range; exponents of a unit are "
+                              f"at most {MAX_EXPONENT} in size, e.g. m**2")
+        rest = text[m.end():].lstrip()
+        rest = rest[1:].lstrip() if m.group(2) and rest.startswith(")") else rest
+        if rest.startswith(("**", "^")):
+            raise UnitProblem(f"unit {text!r}: chained exponents; write one exponent per unit, e.g. m**2")
+
+
 @functools.lru_cache(maxsize=256)
 def to_si(unit: str, kind: str) -> float:
     """Factor converting a value in ``unit`` to SI, checking the dimension ``kind``.
@@ -66,6 +91,7 @@ def to_si(unit: str, kind: str) -> float:
         if kind == "dimensionless":
             return 1.0
         raise UnitProblem(f"a unit is required for {noun}, e.g. {examples}")
+    _plain_exponents(text, examples)
     ureg = registry()
     try:
         quantity = ureg.Quantity(1.0, text.replace("·", "*"))

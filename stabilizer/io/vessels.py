@@ -139,8 +139,10 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
                 vessel = VesselRow.from_fields(**values)
             except InputError as exc:
                 row_problems.extend(_locate(p, columns, table, row, row_number) for p in exc.problems)
-        if vessel is not None and vessel.name in seen:
-            row_problems.append(Problem(f"duplicated vessel name (first used in {_label(table, seen[vessel.name])}); "
+        if vessel is not None and _name_key(vessel.name) in seen:
+            row_problems.append(Problem(f"duplicated vessel name (first used in {_label(table, seen[_name_key(vessel.name)])}"
+                                        "; names are compared as they look: width, accents written either way and "
+                                        "invisible characters aside); "
                                         "names must be unique",
                                         **table.where(row_number, columns["name"][1], columns["name"][0]),
                                         value=vessel.name))
@@ -149,7 +151,7 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
             name = values.get("name") if isinstance(values.get("name"), str) and values.get("name") else None
             rejected.append(Rejected(row_number, name, tuple(row_problems), _label(table, row_number)))
             continue
-        seen[vessel.name] = row_number
+        seen[_name_key(vessel.name)] = row_number
         vessels.append(vessel)
         rows.append(row_number)
     if all_problems and (not skip_invalid or not vessels):
@@ -175,9 +177,29 @@ def _moment_curve(values, columns, table: Table, row_number, cache, anywhere=Fal
             cache[key] = read_moment_table(path, sheet, vessel=name)
         except InputError as exc:
             own = Path(path).resolve() == Path(table.file).resolve()  # a sheet of this very workbook
-            cache[key] = [Problem(f"the moment table it names: {p if own else dataclasses.replace(p, value=None)}",
-                                  value=reference, **where) for p in exc.problems]
+            cache[key] = [Problem(f"the moment table it names: {p if own else _by_place(p)}", value=reference, **where)
+                          for p in exc.problems]
     return cache[key]
+
+
+def _by_place(problem: Problem) -> Problem:
+    """A problem of another file reported by place only: its value, its column's header and every
+    quoted text of the message (a header, a unit, a cell) left out."""
+    from .moments import VOCABULARY
+
+    message = re.sub(r"'([^'\n]*)'|\"([^\"\n]*)\"",
+                     lambda m: m.group(0) if (m.group(1) or m.group(2)) in VOCABULARY else "'…'", problem.message)
+    return dataclasses.replace(problem, value=None, column=problem.column if problem.column in VOCABULARY else None,
+                               message=message + " (the table's own text is not repeated here)")
+
+
+def _name_key(name: str) -> str:
+    """A name as it looks: NFKC-normalised, with invisible (format) characters left out, so
+    'Ship', 'Ship\u200b' and 'Ｓｈｉｐ' are one name (rows are told apart by name)."""
+    import unicodedata
+
+    folded = unicodedata.normalize("NFKC", name)
+    return "".join(c for c in folded if unicodedata.category(c) != "Cf").strip()
 
 
 def _label(table: Table, row: int) -> str:

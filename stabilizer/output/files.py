@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 
-from ..io.atomic import atomic_write
+from ..io.atomic import atomic_write, output_target
 from ..io.results import spreadsheet_text
 
 __all__ = ["write_records_csv", "write_comparison"]
@@ -36,6 +36,8 @@ def write_comparison(comparison, out) -> list[str]:
     import pandas as pd
 
     os.makedirs(out, exist_ok=True)
+    for name in ("comparison.csv", "summary.csv", "comparison.svg", "comparison.png"):
+        output_target(os.path.join(out, name))  # none is an input file: checked before any is written
     files = []
     for name, frame in (("comparison.csv", comparison.to_frame()), ("summary.csv", pd.DataFrame(comparison.summary()))):
         path = os.path.join(out, name)

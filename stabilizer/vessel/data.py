@@ -85,6 +85,9 @@ def _collector(obj):
     return problems, bad
 
 
+#: the least absorber mass ratio μ = m/M: below it an absorber has no effect (a unit mistake)
+MIN_MASS_RATIO = 1e-6
+
 #: lower limits below which a positive value is a unit mistake, not a vessel (SI units)
 PLAUSIBLE_MINIMA = {
     "displacement": (1000.0, "kg (1 t)"), "roll_inertia": (1000.0, "kg·m²"), "roll_period": (0.5, "s roll period"),
@@ -188,6 +191,10 @@ class Vessel:
                           f"{PLAUSIBLE_DAMPING[name]:g}); a percentage needs the unit [%], e.g. "
                           f"'{name} [%]' with 5")
         _plausible(self, bad)
+        if 0 < self.absorber_mass < MIN_MASS_RATIO * self.displacement:
+            bad("absorber_mass", f"the absorber ({self.absorber_mass / 1e3:g} t) is {self.absorber_mass / self.displacement:.3g} "
+                                 f"of the displacement; below {MIN_MASS_RATIO:g} it has no effect (valid: from "
+                                 f"{MIN_MASS_RATIO * self.displacement / 1e3:g} t; check the unit, kg written as t?)")
         if self.absorber_mass >= self.displacement > 0:
             bad("absorber_mass", f"the absorber ({self.absorber_mass / 1e3:g} t) is not lighter than the vessel "
                                  f"({self.displacement / 1e3:g} t): the absorber mass must be below the displacement")

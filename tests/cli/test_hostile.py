@@ -581,3 +581,170 @@ def test_damaged_study_checkpoints_are_recomputed(tmp_path, capsys):
             checkpoint.write_text(damage)
         code, _, err = cli("study", path, "--out", out, "--workers", "1", "--quiet", timeout=120)
         assert code == 0 and "Traceback" not in err and (out / "results.csv").read_text() == table
+
+
+def _xlsx_with_sheet_xml(path, transform):
+    """A real vessel workbook whose first sheet's XML is rewritten by ``transform`` (bytes → bytes)."""
+    import zipfile
+
+    import openpyxl
+
+    book = openpyxl.Workbook()
+    book.active.append(HEADER.split(","))
+    book.active.append(next(csv.reader([ROW])))
+    plain = path.with_suffix(".plain.xlsx")
+    book.save(plain)
+    with zipfile.ZipFile(plain) as src, zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as dst:
+        for info in src.infolist():
+            data = src.read(info)
+            dst.writestr(info.filename, transform(data) if info.filename == "xl/worksheets/sheet1.xml" else data)
+    plain.unlink()
+    return path
+
+
+@pytest.mark.parametrize("far_cell", [
+    b"<row r='1048576'><c r='XFD1048576' t='n'><v>1</v></c></row>",  # single quotes
+    b'<row r="1048576"><c t="n" r = "XFD1048576"><v>1</v></c></row>',  # spaces around =
+    b'<row r="1048576"><x:c xmlns:x="urn:x" r="XFD1048576"><x:v>1</x:v></x:c></row>',  # a prefix
+    b'<row r="1048576"><c r="&#88;FD1048576"><v>1</v></c></row>',  # a character reference
+])
+def test_a_stray_far_cell_in_any_spelling_is_refused_before_the_reader(tmp_path, capsys, far_cell):
+    """The reader would reserve the whole rectangle up to the cell (512 GiB: the process aborts,
+    no handler can catch it); every XML spelling is scanned."""
+    path = _xlsx_with_sheet_xml(tmp_path / "far.xlsx", lambda xml: xml.replace(b"</sheetData>", far_cell + b"</sheetData>"))
+    code, _, err = cli("map", path, timeout=60)
+    assert code == 2 and "cells as far as XFD1048576" in err and "Traceback" not in err, err
+
+
+def test_a_damaged_or_bombed_workbook_is_a_clear_error(tmp_path, capsys, monkeypatch):
+    import zipfile
+
+    path = _xlsx_with_sheet_xml(tmp_path / "ok.xlsx", lambda xml: xml)
+    raw = bytearray(path.read_bytes())
+    with zipfile.ZipFile(path) as z:
+        info = z.getinfo("xl/worksheets/sheet1.xml")
+    start = info.header_offset + 30 + len(info.filename) + len(info.extra)
+    raw[start + 5] ^= 0xFF  # one flipped byte of the compressed sheet
+    (tmp_path / "crc.xlsx").write_bytes(bytes(raw))
+    code, _, err = run(capsys, "map", tmp_path / "crc.xlsx")
+    assert code == 2 and "damaged workbook" in err and "Traceback" not in err
+    # a part that unpacks beyond the input cap (here lowered to 64 kB), whatever size it declares
+    from stabilizer.io import tables
+
+    monkeypatch.setattr(tables, "MAX_INPUT_BYTES", 64 * 1024)
+    big = _xlsx_with_sheet_xml(tmp_path / "big.xlsx", lambda xml: xml.replace(b"<sheetData>", b"<sheetData>"
+                                                                              + b" " * 200_000))
+    code, _, err = run(capsys, "map", big)
+    assert code == 2 and "unpacks to more than" in err
+
+
+def test_a_unit_the_parser_would_take_forever_over_is_refused(tmp_path, capsys):
+    for unit, words in (("m**9**9**9", "chained exponents"), ("m**2**2**2**2**2", "chained exponents"),
+                        ("m**99", "out of range"), ("m" + "*m" * 40, "characters")):
+        path = tmp_path / "units.csv"
+        path.write_text(HEADER.replace("KG [m]", f"KG [{unit}]") + "\n" + ROW + "\n")
+        start = time.monotonic()
+        code, _, err = cli("map", path, timeout=60)
+        assert code == 2 and words in err and "Traceback" not in err and time.monotonic() - start < 30, err
+
+
+def test_no_output_replaces_a_file_the_command_read(tmp_path, capsys):
+    """A moment table named inside the vessel file is an input too: --csv and --out never replace it,
+    and validate never replaces its vessel file with a summary; nothing is written."""
+    (tmp_path / "rao.csv").write_text("omega [rad/s],moment [kN*m/m]\n0.3,10\n0.6,40\n0.9,90\n1.2,120\n")
+    path = vessel_file(tmp_path, extra_header=",moment_table", extra=",rao.csv")
+    table = (tmp_path / "rao.csv").read_text()
+    code, _, err = run(capsys, "periodic", "--vessel", path, "--kappa", "0.5", "--Q", "1", "--eta", "1:1:1",
+                       "--csv", tmp_path / "rao.csv")
+    assert code == 2 and "is the input file" in err
+    assert (tmp_path / "rao.csv").read_text() == table
+    points = [{"omega [rad/s]": w, "moment [kN*m/m]": m} for w, m in ((0.3, 10), (0.6, 40), (0.9, 90), (1.2, 120))]
+    (tmp_path / "rao.json").write_text(json.dumps(points))
+    path = vessel_file(tmp_path, extra_header=",moment_table", extra=",rao.json", file="ship_json.csv")
+    code, _, err = run(capsys, "design", path, "--out", tmp_path / "rao", "--no-pdf", "--quiet", "--no-nonlinear")
+    assert code == 2 and "is the input file" in err and not (tmp_path / "rao.html").exists()
+    assert json.loads((tmp_path / "rao.json").read_text()) == points
+    (tmp_path / "v").mkdir()
+    victim = vessel_file(tmp_path / "v", file="summary.csv")
+    before = victim.read_text()
+    code, _, err = run(capsys, "validate", "--vessel", victim, "--kappa", "0.5", "--Q", "1", "--eta", "1:1:1",
+                       "--out", victim.parent)
+    assert code == 2 and "is the input file" in err and victim.read_text() == before
+    assert not (victim.parent / "comparison.csv").exists()
+
+
+def test_an_output_link_is_written_through_and_a_link_to_a_system_path_refused(tmp_path, capsys):
+    (tmp_path / "target.csv").write_text("old\n")
+    os.symlink("target.csv", tmp_path / "link.csv")
+    code, _, _ = run(capsys, "periodic", *PARAMS, "--eta", "1:1:1", "--csv", tmp_path / "link.csv")
+    assert code == 0 and os.path.islink(tmp_path / "link.csv")
+    assert (tmp_path / "target.csv").read_text().startswith("eta,")
+    os.symlink("/proc/self/fd/1", tmp_path / "stdout.csv")
+    code, _, err = run(capsys, "periodic", *PARAMS, "--eta", "1:1:1", "--csv", tmp_path / "stdout.csv")
+    assert code == 2 and "Traceback" not in err and os.path.islink(tmp_path / "stdout.csv")
+
+
+def test_a_figure_that_fails_is_that_rows_alone(tmp_path, capsys, monkeypatch):
+    from stabilizer.output import plotting
+
+    def broken(row):
+        raise ValueError("Contour levels must be increasing")
+
+    monkeypatch.setattr(plotting, "plot_qk_map", broken)
+    path = vessel_file(tmp_path)
+    code, _, err = run(capsys, "design", path, "--out", tmp_path / "r", "--no-pdf", "--quiet", "--no-nonlinear")
+    assert code == 0 and "Traceback" not in err
+    assert "(Q, κ) map could not be drawn" in (tmp_path / "r.html").read_text()
+
+
+def test_a_symlink_loop_as_moment_table_and_an_undecodable_file_name(tmp_path, capsys):
+    os.symlink("b.csv", tmp_path / "a.csv")
+    os.symlink("a.csv", tmp_path / "b.csv")
+    path = vessel_file(tmp_path, extra_header=",moment_table", extra=",a.csv")
+    code, _, err = run(capsys, "map", path)
+    assert code == 2 and "symbolic-link loop" in err and "Traceback" not in err
+    odd = Path(os.fsdecode(bytes(tmp_path / "plain.csv").replace(b"plain", b"bad\xff")))
+    shutil.copy(vessel_file(tmp_path, file="plain.csv"), odd)
+    code, _, err = run(capsys, "design", odd, "--out", tmp_path / "odd", "--no-pdf", "--quiet", "--no-nonlinear")
+    assert code == 0 and "Traceback" not in err and "\\udcff" in (tmp_path / "odd.html").read_text()
+    code, _, err = run(capsys, "study", odd, "--out", tmp_path / "st", "--workers", "1", "--quiet")
+    assert code == 0 and (tmp_path / "st" / "summary.html").exists()
+
+
+def test_another_files_text_is_not_repeated_and_tampered_checkpoints_are_recomputed(tmp_path, capsys):
+    (tmp_path / "rao.csv").write_text("omega [SECRETUNIT],moment [kN*m/m]\n0.3,10\n")
+    path = vessel_file(tmp_path, extra_header=",moment_table", extra=",rao.csv")
+    code, _, err = run(capsys, "map", path)
+    assert code == 2 and "SECRETUNIT" not in err and "rao.csv, row 1" in err
+    path = vessel_file(tmp_path, file="ok.csv")
+    out = tmp_path / "s"
+    assert run(capsys, "study", path, "--out", out, "--workers", "1", "--quiet")[0] == 0
+    table = (out / "results.csv").read_text()
+    (checkpoint,) = list((out / "cases").glob("*.json"))
+    doc = json.loads(checkpoint.read_text())
+    for field, value in (("status", "\u001b[31mpwned"), ("Q", [1, 2]), ("injected", "x")):
+        tampered = {**doc, "records": [{**doc["records"][0], field: value}]}
+        checkpoint.write_text(json.dumps(tampered))
+        code, _, err = cli("study", path, "--out", out, "--workers", "1", "--quiet", timeout=120)
+        assert code == 0 and "Traceback" not in err and (out / "results.csv").read_text() == table
+
+
+def test_template_output_path_checks(tmp_path, capsys):
+    (tmp_path / "file").write_text("")
+    for target, words in ((tmp_path / "file" / "t.csv", "is a file, not a directory"),
+                          (tmp_path / ("x" * 300 + ".csv"), "bytes long")):
+        code, _, err = run(capsys, "template", target)
+        assert code == 2 and words in err and "Traceback" not in err
+    assert run(capsys, "template", tmp_path / "new" / "dir" / "t.csv")[0] == 0
+
+
+def test_a_negligible_absorber_is_bad_input(tmp_path, capsys):
+    cells = HEADER.split(",")
+    for column, value, words in (("absorber_mass", "1e-20", "no effect"),):
+        row = next(csv.reader([ROW]))
+        row[next(i for i, c in enumerate(cells) if c.startswith(column))] = value
+        path = tmp_path / f"{column}.csv"
+        with open(path, "w", newline="") as f:
+            csv.writer(f).writerows([cells, row])
+        code, _, err = run(capsys, "map", path)
+        assert code == 2 and column in err and words in err, err

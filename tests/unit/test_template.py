@@ -60,6 +60,11 @@ def test_cli_refuses_to_overwrite_and_bad_types(capsys, tmp_path):
     assert len(json.loads(capsys.readouterr().out)["columns"]) == len(FIELDS)
     assert main(["template", str(tmp_path / "t.docx")]) == 2
     assert "valid are .csv, .xlsx, .ods, .json, .yaml" in capsys.readouterr().err
-    assert main(["template", str(tmp_path / "missing" / "t.csv")]) == 2
-    assert "does not exist" in capsys.readouterr().err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["t.ods"]  # nothing else written
+    # missing folders are made, as for every command's output (issue 14, item 10)...
+    assert main(["template", str(tmp_path / "missing" / "t.csv")]) == 0
+    assert (tmp_path / "missing" / "t.csv").is_file()
+    capsys.readouterr()
+    # ... and a parent that is a file is a clear error, exit 2
+    assert main(["template", str(tmp_path / "t.ods" / "t.csv")]) == 2
+    assert "is a file, not a directory" in capsys.readouterr().err

@@ -81,6 +81,21 @@ def _row_view(row):
             vessel_rows.append((f"{name}: {description}", fmt(value * VESSEL_FACTORS.get(name, 1.0), 5),
                                 VESSEL_UNITS.get(name, "")))
     params = row.result.params if row.result is not None else None
+    notes = []
+
+    def figure(plot, wanted, what):
+        """The SVG of ``plot(row)``, or "" with a note: a figure that fails is that row's alone."""
+        if not wanted:
+            return ""
+        try:
+            return figure_to_svg(plot(row))
+        except Exception as exc:  # noqa: BLE001 - the report stands without one figure
+            notes.append(f"the {what} could not be drawn ({type(exc).__name__}: {str(exc)[:200]})")
+            return ""
+
+    svgs = {"curves_svg": figure(plot_design_curves, row.curves, "response curves"),
+            "map_svg": figure(plot_qk_map, row.qk_map, "(Q, κ) map"),
+            "tradeoff_svg": figure(plot_gm_tradeoff, row.tradeoff, "GM-loss trade-off")}
     view = SimpleNamespace(
         name=row.name, mapping=row.mapping, result=row.result, ok=row.ok, failure=row.failure,
         physical=SimpleNamespace(**{**row.physical, "reference": SimpleNamespace(**row.physical["reference"])})
@@ -90,11 +105,8 @@ def _row_view(row):
         linear=row.mapping.model.linear, vessel_rows=vessel_rows,
         mu_bar=params.derived().get("mu_bar") if params else row.mapping.mu,
         q2=params.derived().get("q2") if params else None,
-        curves_svg=figure_to_svg(plot_design_curves(row)) if row.curves else "",
-        map_svg=figure_to_svg(plot_qk_map(row)) if row.qk_map else "",
-        warnings=row.warnings, model=row.mapping.model,
-        comparison=_comparison_view(row.comparison) if row.comparison else None,
-        tradeoff_svg=figure_to_svg(plot_gm_tradeoff(row)) if row.tradeoff else "",
+        warnings=list(row.warnings) + notes, model=row.mapping.model,
+        comparison=_comparison_view(row.comparison) if row.comparison else None, **svgs,
     )
     return view
 
@@ -187,15 +199,27 @@ def write_all(stem, outputs: dict) -> list[str]:
     return atomic_write_set(stem, outputs)
 
 
-def _json_writer(data):
-    text = json.dumps(json_ready(data), indent=1, ensure_ascii=False, default=_json_default, allow_nan=False)
+def printable(text: str) -> str:
+    """``text`` as valid UTF-8: a character that has none (a file name's undecodable byte, kept by
+    Python as a lone surrogate) is shown as its escape, e.g. ``\\udcff``."""
+    return text.encode("utf-8", "backslashreplace").decode("utf-8")
+
+
+def text_writer(text: str):
+    """A writer of ``text`` (UTF-8, see :func:`printable`) for :func:`write_all`."""
+    text = printable(text)
     return lambda p: p.write_text(text, encoding="utf-8")
+
+
+def _json_writer(data):
+    return text_writer(json.dumps(json_ready(data), indent=1, ensure_ascii=False, default=_json_default,
+                                  allow_nan=False))
 
 
 def write_report(report, stem, *, pdf: bool = True) -> list[str]:
     """Write ``stem.html``, ``stem.pdf`` and ``stem.json`` for a design report, atomically."""
-    html = render_html(report)
-    outputs = {".html": lambda p: p.write_text(html, encoding="utf-8"), ".json": _json_writer(report.to_dict())}
+    html = printable(render_html(report))
+    outputs = {".html": text_writer(html), ".json": _json_writer(report.to_dict())}
     if pdf:
         outputs[".pdf"] = lambda p: render_pdf(html, p)
     return write_all(stem, outputs)
@@ -224,4 +248,4 @@ def write_paper(figures, stem, version: str | None = None, created: str | None =
     created = created or dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     html = render_paper(figures, version, created)
     data = {"version": version, "created": created, "figures": [f.to_dict() for f in figures]}
-    return write_all(stem, {".html": lambda p: p.write_text(html, encoding="utf-8"), ".json": _json_writer(data)})
+    return write_all(stem, {".html": text_writer(html), ".json": _json_writer(data)})

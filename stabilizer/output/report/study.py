@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import datetime as _dt
 
-from .render import TEMPLATES, _environment, _json_writer, write_all
+from .render import TEMPLATES, _environment, _json_writer, text_writer, write_all
 
 __all__ = ["summary_tables", "render_study", "write_study_summary", "write_study"]
 
@@ -81,7 +81,7 @@ def write_study_summary(result, stem, command: str = "") -> list[str]:
     """Write ``stem.html`` and ``stem.json`` (the summary tables and the run), atomically together."""
     html = render_study(result, command)
     data = {**result.to_dict(), "tables": summary_tables(result.to_frame(), _pivot(result))}
-    return write_all(stem, {".html": lambda p: p.write_text(html, encoding="utf-8"), ".json": _json_writer(data)})
+    return write_all(stem, {".html": text_writer(html), ".json": _json_writer(data)})
 
 
 def write_study(result, directory, command: str = "") -> list[str]:

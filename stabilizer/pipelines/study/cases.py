@@ -69,9 +69,9 @@ class StudySettings:
         if "mu" in self.vary and self.gm_loss_max is None:
             raise OptionError("option --vary: a study that varies the mass needs --gm-loss-max (more mass always "
                               "rolls less)")
-        if self.mass_ratios and not all(m < 1.0 for m in self.mass_ratios):
+        if self.mass_ratios and not all(1e-6 <= m < 1.0 for m in self.mass_ratios):
             raise OptionError(f"option --mass-ratios: invalid value {','.join(f'{m:g}' for m in self.mass_ratios)}: "
-                              "each μ must be in (0, 1)")
+                              "each μ must be from 1e-6 (below that an absorber has no effect) to below 1")
         return self
 
     def to_dict(self) -> dict:

@@ -207,15 +207,31 @@ def load_checkpoint(directory: Path, case: Case) -> list[dict] | None:
     if not os.path.lexists(path):
         return None
     try:  # a regular file only (a FIFO would block), of a sane size, that parses to our record shape
-        doc = json.loads(read_regular_file(path, limit=16 * 2**20).decode("utf-8"))
+        doc = json.loads(read_regular_file(path, limit=16 * 2**20, data=False).decode("utf-8"))
     except (InputError, OSError, ValueError, RecursionError):
         return None
     if not isinstance(doc, dict) or doc.get("key") != case.key or not isinstance(doc.get("records"), list):
         return None
     records = doc["records"]
-    if not records or not all(isinstance(r, dict) and "status" in r for r in records):
-        return None  # damaged: computed again
+    if not records or not all(_record_ok(r) for r in records):
+        return None  # damaged or tampered with: computed again
     return records
+
+
+def _record_ok(record) -> bool:
+    """A checkpoint record of the shape :func:`~.compute.run_case` writes: known columns, each a
+    plain value (text without control characters but line breaks and tabs, a number, a bool or null)."""
+    from .compute import COLUMNS
+
+    if not isinstance(record, dict) or not isinstance(record.get("status"), str) or set(record) - set(COLUMNS):
+        return False
+    for value in record.values():
+        if isinstance(value, str):
+            if any((c < " " and c not in "\n\t") or "\x7f" <= c <= "\x9f" for c in value):
+                return False
+        elif value is not None and not isinstance(value, (bool, int, float)):
+            return False
+    return True
 
 
 def _write_checkpoint(directory: Path, key: str, records: list[dict], seconds: float) -> str:
