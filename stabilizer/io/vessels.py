@@ -140,10 +140,9 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
             except InputError as exc:
                 row_problems.extend(_locate(p, columns, table, row, row_number) for p in exc.problems)
         if vessel is not None and _name_key(vessel.name) in seen:
-            row_problems.append(Problem(f"duplicated vessel name (first used in {_label(table, seen[_name_key(vessel.name)])}"
-                                        "; names are compared as they look: width, accents written either way and "
-                                        "invisible characters aside); "
-                                        "names must be unique",
+            row_problems.append(Problem(f"duplicated vessel name (first used in {_label(table, seen[_name_key(vessel.name)])})"
+                                        "; names must be unique as they look (compared with width, accents written "
+                                        "either way and invisible characters aside)",
                                         **table.where(row_number, columns["name"][1], columns["name"][0]),
                                         value=vessel.name))
         if row_problems:

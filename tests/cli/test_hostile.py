@@ -748,3 +748,19 @@ def test_a_negligible_absorber_is_bad_input(tmp_path, capsys):
             csv.writer(f).writerows([cells, row])
         code, _, err = run(capsys, "map", path)
         assert code == 2 and column in err and words in err, err
+
+
+def test_names_that_look_the_same_are_duplicates(tmp_path, capsys):
+    """'Ship' and 'Ship' with a zero-width space, or 'Café' in NFC and NFD, would be two rows that no
+    reader of the report can tell apart."""
+    for first, second in (("Ship", "Ship\u200b"), ("Caf\u00e9", "Cafe\u0301"), ("Ship", "\uff33hip")):
+        row = next(csv.reader([ROW]))
+        rows = []
+        for name in (first, second):
+            row[0] = name
+            rows.append(list(row))
+        path = tmp_path / "twins.csv"
+        with open(path, "w", newline="", encoding="utf-8") as f:
+            csv.writer(f).writerows([HEADER.split(","), *rows])
+        code, _, err = run(capsys, "map", path)
+        assert code == 2 and "duplicated vessel name (first used in row 2)" in err, (first, second, err)
