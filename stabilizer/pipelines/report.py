@@ -258,10 +258,11 @@ def model_comparison(row, options: dict) -> dict | None:
 
 def gm_tradeoff(mapping: VesselMapping, options: dict, losses=TRADEOFF_LOSSES) -> dict | None:
     """The best roll reduction for each accepted GM loss (the mass, Q, κ tuned; the height kept):
-    what a designer discusses with an owner. ``None`` for a model without a GM loss or a tunable
-    mass."""
+    what a designer discusses with an owner. ``None`` for a model without a GM loss (none, or
+    zero whatever the mass, as System II's axial absorber) or without a tunable mass."""
     model = mapping.model
-    if "mu" not in model.design or model.gm_loss(reference_params(mapping)) is None:
+    loss = model.gm_loss(reference_params(mapping))
+    if "mu" not in model.design or loss is None or not float(loss) > 0.0:
         return None
     vary = tuple(dict.fromkeys((*options.get("vary", ("Q", "kappa")), "mu")))
     out = {"gm_loss": [], "reduction_bare": [], "roll_deg": [], "absorber_mass_t": [], "status": []}
