@@ -104,8 +104,11 @@ def output_target(path) -> str:
                                   "to regular files; give a file name")
             if not os.path.islink(hop):
                 break
-            hop = os.path.normpath(os.path.join(os.path.dirname(hop), os.readlink(hop)))
+            hop = os.path.normpath(os.path.join(os.path.realpath(os.path.dirname(hop)), os.readlink(hop)))
         target = os.path.realpath(path)
+        if any(target == d or target.startswith(d + os.sep) for d in SYSTEM_DIRECTORIES):
+            raise OptionError(f"output {path!r} is a link to {target!r}, a system path: outputs are written to "
+                              "regular files; give a file name")
     try:
         info = os.stat(target)
     except OSError:
@@ -197,6 +200,10 @@ def atomic_write_set(stem, outputs: dict) -> list[str]:
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     targets = {suffix: Path(output_target(stem.with_name(stem.name + suffix))) for suffix in outputs}
+    if len({os.path.realpath(t) for t in targets.values()}) < len(targets):
+        from ..errors import OptionError
+
+        raise OptionError(f"two outputs of {stem} lead to one file (links): each output needs a file of its own")
     for target in targets.values():
         if target.is_dir():
             raise IsADirectoryError(f"{target} is a directory, so the report cannot be written there")

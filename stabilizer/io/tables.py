@@ -404,10 +404,10 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
 
 
 #: an XML start tag of a cell, a row or a sheet's dimension (any namespace prefix) and its attributes
-_CELL_TAG = re.compile(rb"<(?:[A-Za-z_][\w.-]*:)?(c|row|dimension)\b([^>]*)>")
+_CELL_TAG = re.compile(rb"""<(?:[A-Za-z_][\w.-]*:)?(c|row|dimension)\b((?:[^>"']|"[^"]*"|'[^']*')*)>""")
 #: an attribute r= or ref= with either quote, spaces allowed around '='
 _REF_ATTR = re.compile(rb"""(?:^|\s)(r|ref)\s*=\s*(["'])(.*?)\2""", re.S)
-_A1 = re.compile(r"^\$?([A-Za-z]{1,3})\$?([0-9]{1,7})$")
+_A1 = re.compile(r"^\$?([A-Za-z]+)\$?([0-9]+)$")
 #: the longest text a cell of a vessel or table file may hold (as a CSV cell: Python's csv default)
 MAX_CELL_CHARS = 131072
 
@@ -459,26 +459,48 @@ def _check_xlsx_extent(raw: bytes, file: str) -> None:
                 raise InputError([Problem(f"the workbook unpacks to more than {MAX_INPUT_BYTES / 2**20:.0f} MiB; "
                                           "input files are read up to that size (a vessel workbook is a few kB)",
                                           file=file)])
+            if data.startswith((b"\xff\xfe", b"\xfe\xff")):  # a UTF-16 part: scanned as UTF-8
+                data = data.decode("utf-16", "replace").encode("utf-8")
             if not info.filename.lower().endswith((".xml", ".rels")) and b"<" not in data[:64]:
                 continue
             rows = cols = 0
+            row, col = 0, 0  # the position a cell without a reference takes (after the previous one)
             for tag, attrs in _CELL_TAG.findall(data):
-                for name, _, value in _REF_ATTR.findall(attrs):
-                    text = html.unescape(value.decode("utf-8", "replace"))
-                    if tag == b"row" and name == b"r":
-                        rows = max(rows, int(text)) if text.strip().isdigit() else rows
-                        continue
-                    for corner in text.split(":") if tag == b"dimension" else [text]:
-                        m = _A1.match(corner.strip())
-                        if m:
-                            col = 0
-                            for ch in m.group(1).upper():
-                                col = col * 26 + ord(ch) - 64
-                            rows, cols = max(rows, int(m.group(2))), max(cols, col)
+                refs = {name: html.unescape(value.decode("utf-8", "replace")).strip()
+                        for name, _, value in _REF_ATTR.findall(attrs)}
+                if tag == b"row":
+                    text = refs.get(b"r")
+                    row, col = (int(text) if text and text.isdigit() and len(text) <= 12 else row + 1), 0
+                    if text and not (text.isdigit() and len(text) <= 12):
+                        raise _bad_reference(file, "row", text)
+                    rows = max(rows, row)
+                    continue
+                corners = refs.get(b"ref" if tag == b"dimension" else b"r")
+                if corners is None:
+                    if tag == b"c":
+                        col += 1
+                        rows, cols = max(rows, row), max(cols, col)
+                    continue
+                for corner in corners.split(":") if tag == b"dimension" else [corners]:
+                    m = _A1.match(corner)
+                    if not m or len(m.group(1)) > 8 or len(m.group(2)) > 12:
+                        raise _bad_reference(file, tag.decode(), corner)
+                    c = 0
+                    for ch in m.group(1).upper():
+                        c = c * 26 + ord(ch) - 64
+                    rows, cols = max(rows, int(m.group(2))), max(cols, c)
+                    if tag == b"c":
+                        row, col = int(m.group(2)), c
             if cols > MAX_COLUMNS or rows * max(cols, 1) > MAX_CELLS:
                 raise InputError([Problem(f"a sheet has cells as far as {column_letter(max(cols, 1) - 1)}{rows} "
                                           f"({rows * max(cols, 1):,} cells); a vessel sheet has at most {MAX_COLUMNS} "
                                           f"columns and {MAX_CELLS:,} cells: clear the stray cells", file=file)])
+
+
+def _bad_reference(file: str, tag: str, text: str) -> InputError:
+    return InputError([Problem(f"a {'cell' if tag == 'c' else tag} reference {text[:40]!r} in the workbook is not a "
+                               "valid one (letters then a row number, e.g. B7): the file is damaged or was not "
+                               "written by a spreadsheet program", file=file)])
 
 
 def _check_cell_lengths(cells, file: str, sheet: str) -> None:
@@ -591,8 +613,9 @@ def _records(text: str, file: str, suffix: str) -> Table:
         import json
 
         def unique(pairs):  # a key given twice would silently lose its first value
-            keys = [k for k, _ in pairs]
-            twice = sorted({k for k in keys if keys.count(k) > 1})
+            from collections import Counter
+
+            twice = sorted(k for k, n in Counter(k for k, _ in pairs).items() if n > 1)
             if twice:
                 raise ValueError(f"the key {twice[0]!r} appears twice in one object: give each key once")
             return dict(pairs)

@@ -50,6 +50,9 @@ def registry():
 
 #: an exponent operator and what follows it
 _EXPONENT = re.compile(r"(\*\*|\^)\s*(\(?)\s*([-+]?\s*(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)?")
+#: superscript digits and signs (pint reads m² as m**2) and their plain forms
+_SUPERSCRIPTS = re.compile("[⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺]+")
+_PLAIN = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+")
 #: the longest unit text and the largest exponent a unit may have (m**12 is far beyond any physical unit)
 MAX_UNIT_CHARS, MAX_EXPONENT = 64, 12
 
@@ -60,16 +63,27 @@ def _plain_exponents(text: str, examples: str) -> None:
     would be 9**387420489 to pint)."""
     if len(text) > MAX_UNIT_CHARS:
         raise UnitProblem(f"a unit of {len(text)} characters; a unit has at most {MAX_UNIT_CHARS}, e.g. {examples}")
+    original, text = text, _SUPERSCRIPTS.sub(lambda m: "**" + m.group(0).translate(_PLAIN), text)  # as pint reads them
     for m in _EXPONENT.finditer(text):
+        before = text[:m.start()].rstrip()
+        if before.endswith(")"):  # the base is a group: it must not hold an exponent of its own
+            depth, i = 0, len(before) - 1
+            while i >= 0:
+                depth += {")": 1, "(": -1}.get(before[i], 0)
+                if depth == 0:
+                    break
+                i -= 1
+            if re.search(r"\*\*|\^", before[i:]):
+                raise UnitProblem(f"unit {original!r}: an exponent of a group with an exponent inside; write one "
+                                  "exponent per unit, e.g. m**2")
         if m.group(3) is None:
-            raise UnitProblem(f"unit {text!r}: an exponent must be a plain number, e.g. m**2")
+            raise UnitProblem(f"unit {original!r}: an exponent must be a plain number, e.g. m**2")
         if not abs(float(m.group(3).replace(" ", ""))) <= MAX_EXPONENT:
-            raise UnitProblem(f"unit {text!r}: exponent {m.group(3)} is out of range; exponents of a unit are "
+            raise UnitProblem(f"unit {original!r}: exponent {m.group(3)} is out of range; exponents of a unit are "
                               f"at most {MAX_EXPONENT} in size, e.g. m**2")
-        rest = text[m.end():].lstrip()
-        rest = rest[1:].lstrip() if m.group(2) and rest.startswith(")") else rest
+        rest = text[m.end():].lstrip().lstrip(")").lstrip()
         if rest.startswith(("**", "^")):
-            raise UnitProblem(f"unit {text!r}: chained exponents; write one exponent per unit, e.g. m**2")
+            raise UnitProblem(f"unit {original!r}: chained exponents; write one exponent per unit, e.g. m**2")
 
 
 @functools.lru_cache(maxsize=256)

@@ -175,7 +175,10 @@ def _moment_curve(values, columns, table: Table, row_number, cache, anywhere=Fal
         try:
             cache[key] = read_moment_table(path, sheet, vessel=name)
         except InputError as exc:
-            own = Path(path).resolve() == Path(table.file).resolve()  # a sheet of this very workbook
+            try:
+                own = Path(path).resolve() == Path(table.file).resolve()  # a sheet of this very workbook
+            except (RuntimeError, OSError):  # a symbolic-link loop (RuntimeError before Python 3.13)
+                own = False
             cache[key] = [Problem(f"the moment table it names: {p if own else _by_place(p)}", value=reference, **where)
                           for p in exc.problems]
     return cache[key]

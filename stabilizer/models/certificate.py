@@ -30,7 +30,7 @@ no root of eq. (19) reaches X anywhere in the band. Multiplied by |d2|⁴ these 
 polynomials in u = η²; their positivity on the band is proven by their Bernstein coefficients,
 with subdivision. Where this quick test fails, the complete one: (1 − t)³P(X + Xt/(1 − t)) in the
 tensor Bernstein form in (t, u), positive on [0, 1] × band exactly when no root reaches X
-(:func:`positive_on_box`). Both run in floats, then in exact rational arithmetic. An undamped
+(:func:`positive_on_box`). Both run in exact rational arithmetic. An undamped
 mode in the band (a pole on the imaginary axis) leaves a linear model's bracket open. The
 stroke r of System II is sampled and refined (a lower bound, not proven).
 

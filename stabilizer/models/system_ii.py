@@ -250,8 +250,8 @@ class SystemII(Model):
         """Band maxima of the largest root of eq. (19) and its stroke: the largest R found by dense
         sampling and Brent refinement, and (with ``check``) an upper bound proven by Descartes'
         rule on the band (:func:`level_polynomials`; see :mod:`stabilizer.models.certificate`),
-        at the tightest of the levels 1 + 5e-10, 1e-6, 1e-3 times the peak that float arithmetic
-        can prove, else that exact rational arithmetic can prove. The stroke is sampled and refined (a lower bound, not proven)."""
+        at the tightest of the levels 1 + 5e-10, 1e-6, 1e-3 times the peak that exact rational
+        arithmetic proves (the band ends squared exactly). The stroke is sampled and refined (a lower bound, not proven)."""
         import dataclasses
 
         from .certificate import DELTA, _closed, certify_refined
@@ -266,7 +266,12 @@ class SystemII(Model):
             # proves the small positive margins near a sharp peak that floats' rounding hides
             for delta in (DELTA, 1e-6, 1e-3):
                 level = cert.peak_R * (1.0 + delta)
-                if any(_no_root_above(params, level * level, u1, u2, exact=exact) for exact in (False, True)):
+                if not math.isfinite(level * level):
+                    break
+                # exact rational arithmetic decides (floats' rounding inside the coefficients is not
+                # bounded by the Bernstein margin); the band ends are squared exactly
+                if _no_root_above(params, level * level, Fraction(float(band[0]))**2, Fraction(float(band[1]))**2,
+                                  exact=True):
                     proven, upper = True, math.nextafter(level, math.inf)  # √(level²) ≤ next float
                     break
         return dataclasses.replace(

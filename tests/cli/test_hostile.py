@@ -607,13 +607,16 @@ def _xlsx_with_sheet_xml(path, transform):
     b'<row r="1048576"><c t="n" r = "XFD1048576"><v>1</v></c></row>',  # spaces around =
     b'<row r="1048576"><x:c xmlns:x="urn:x" r="XFD1048576"><x:v>1</x:v></x:c></row>',  # a prefix
     b'<row r="1048576"><c r="&#88;FD1048576"><v>1</v></c></row>',  # a character reference
+    b'<row r="3"><c foo=">" r="XFD3"><v>1</v></c></row>',  # a ">" inside a quoted value
+    b'<row r="3"><c r="A10000003"><v>1</v></c></row>',  # more than 7 digits
+    b'<row r="3"><c r="AAAA3"><v>1</v></c></row>',  # more than 3 letters
 ])
 def test_a_stray_far_cell_in_any_spelling_is_refused_before_the_reader(tmp_path, capsys, far_cell):
     """The reader would reserve the whole rectangle up to the cell (512 GiB: the process aborts,
     no handler can catch it); every XML spelling is scanned."""
     path = _xlsx_with_sheet_xml(tmp_path / "far.xlsx", lambda xml: xml.replace(b"</sheetData>", far_cell + b"</sheetData>"))
     code, _, err = cli("map", path, timeout=60)
-    assert code == 2 and "cells as far as XFD1048576" in err and "Traceback" not in err, err
+    assert code == 2 and "cells as far as" in err and "Traceback" not in err, err
 
 
 def test_a_damaged_or_bombed_workbook_is_a_clear_error(tmp_path, capsys, monkeypatch):
@@ -640,7 +643,10 @@ def test_a_damaged_or_bombed_workbook_is_a_clear_error(tmp_path, capsys, monkeyp
 
 def test_a_unit_the_parser_would_take_forever_over_is_refused(tmp_path, capsys):
     for unit, words in (("m**9**9**9", "chained exponents"), ("m**2**2**2**2**2", "chained exponents"),
-                        ("m**99", "out of range"), ("m" + "*m" * 40, "characters")):
+                        ("m**99", "out of range"), ("m" + "*m" * 40, "characters"),
+                        ("(" * 5 + "9**12" + ")**12" * 5, "chained exponents"),  # through parentheses
+                        ("((9**12)*m)**12", "a group with an exponent inside"),
+                        ("m*9⁹⁹⁹⁹⁹⁹", "out of range")):  # superscripts, as pint reads them
         path = tmp_path / "units.csv"
         path.write_text(HEADER.replace("KG [m]", f"KG [{unit}]") + "\n" + ROW + "\n")
         start = time.monotonic()
@@ -702,6 +708,8 @@ def test_a_symlink_loop_as_moment_table_and_an_undecodable_file_name(tmp_path, c
     os.symlink("a.csv", tmp_path / "b.csv")
     path = vessel_file(tmp_path, extra_header=",moment_table", extra=",a.csv")
     code, _, err = run(capsys, "map", path)
+    assert code == 2 and "symbolic-link loop" in err and "Traceback" not in err
+    code, _, err = run(capsys, "map", path, "--allow-external-tables")
     assert code == 2 and "symbolic-link loop" in err and "Traceback" not in err
     odd = Path(os.fsdecode(bytes(tmp_path / "plain.csv").replace(b"plain", b"bad\xff")))
     shutil.copy(vessel_file(tmp_path, file="plain.csv"), odd)

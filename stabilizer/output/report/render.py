@@ -90,6 +90,9 @@ def _row_view(row):
         try:
             return figure_to_svg(plot(row))
         except Exception as exc:  # noqa: BLE001 - the report stands without one figure
+            import matplotlib.pyplot as plt
+
+            plt.close("all")  # the failed figure (the report's are drawn and closed one at a time)
             notes.append(f"the {what} could not be drawn ({type(exc).__name__}: {str(exc)[:200]})")
             return ""
 

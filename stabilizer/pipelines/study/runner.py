@@ -227,7 +227,7 @@ def _record_ok(record) -> bool:
         return False
     for value in record.values():
         if isinstance(value, str):
-            if any((c < " " and c not in "\n\t") or "\x7f" <= c <= "\x9f" for c in value):
+            if any((c < " " and c not in "\n\r\t") or "\x7f" <= c <= "\x9f" for c in value):
                 return False
         elif value is not None and not isinstance(value, (bool, int, float)):
             return False
