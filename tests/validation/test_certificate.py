@@ -63,12 +63,11 @@ def random_cases(n, seed=20261215):
     return out
 
 
-@pytest.mark.slow
-def test_ten_thousand_random_certificates_bracket_the_dense_peak():
-    """Every linear certificate closes to 1e-9 and brackets the dense-sampling peak of R and of r;
-    its lower bound is never below the value sampling found (to rounding)."""
+def bracket_failures(cases):
+    """The cases whose linear certificate is not closed to 1e-9, or does not bracket the
+    dense-sampling peak of R or of r (its lower bound below the value sampling found, to rounding)."""
     failures = []
-    for model, p, band in random_cases(10_000):
+    for model, p, band in cases:
         cert = model.certify(p, band, check=False)
         for index, (lower, upper) in enumerate(((cert.peak_R, cert.upper_R), (cert.stroke_r, cert.upper_r))):
             sampled = dense_peak(model, p, band, index=index)
@@ -76,6 +75,14 @@ def test_ten_thousand_random_certificates_bracket_the_dense_peak():
                 and lower >= sampled * (1 - 1e-12)
             if not ok:
                 failures.append((model.name, p, band, index, lower, upper, sampled))
+    return failures
+
+
+@pytest.mark.slow
+def test_ten_thousand_random_certificates_bracket_the_dense_peak():
+    """Every linear certificate closes to 1e-9 and brackets the dense-sampling peak of R and of r;
+    its lower bound is never below the value sampling found (to rounding)."""
+    failures = bracket_failures(random_cases(10_000))
     assert not failures, f"{len(failures)} failures, e.g. {failures[:3]}"
 
 
@@ -112,15 +119,7 @@ def random_ship_cases(n, seed=20261216):
 def test_random_ship_certificates_bracket_the_dense_peak():
     """The ship model (issue: "the ship model when it lands"): 3000 random certificates close to
     1e-9 and bracket the dense-sampling peaks of R and r."""
-    failures = []
-    for model, p, band in random_ship_cases(3000):
-        cert = model.certify(p, band, check=False)
-        for index, (lower, upper) in enumerate(((cert.peak_R, cert.upper_R), (cert.stroke_r, cert.upper_r))):
-            sampled = dense_peak(model, p, band, index=index)
-            ok = cert.certified and upper <= lower * (1 + 1e-9) and sampled <= upper * (1 + 1e-12) \
-                and lower >= sampled * (1 - 1e-12)
-            if not ok:
-                failures.append((p, band, index, lower, upper, sampled))
+    failures = bracket_failures(random_ship_cases(3000))
     assert not failures, f"{len(failures)} failures, e.g. {failures[:3]}"
 
 
