@@ -577,12 +577,13 @@ WIDE_BAND = (0.3, 3.0)
 
 
 def design_warnings(mapping: VesselMapping, params, band, physical: PhysicalDesign) -> list[str]:
-    """:func:`tuning_warnings` for a vessel row's design, with its GM and roll period."""
+    """:func:`tuning_warnings` for a vessel row's design, with its GM and roll period (and the
+    in-band peak the physical design already certified)."""
     return tuning_warnings(mapping.model, params, band, GM=mapping.GM, roll_period=mapping.vessel.roll_period,
-                           unproven=physical.unproven)
+                           unproven=physical.unproven, inside=math.radians(physical.roll_deg))
 
 
-def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=()) -> list[str]:
+def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=(), inside=None) -> list[str]:
     """What a designer must know about a tuned design, each saying which model it holds for:
 
     * a free-surface loss of GM above 20 % — intact-stability criteria (IMO 2008 IS Code, part A)
@@ -592,7 +593,8 @@ def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=
       weighs every frequency by the sea;
     * peaks whose bracket is not closed (``unproven``: "tuned", "bare", "reference").
 
-    ``GM`` [m] and ``roll_period`` [s] (a vessel's) add the fluid GM and the wave periods.
+    ``GM`` [m] and ``roll_period`` [s] (a vessel's) add the fluid GM and the wave periods;
+    ``inside`` is the in-band peak R when it is known (else it is certified here).
     """
     from ..models.ship import GM_LOSS_WARNING
 
@@ -608,7 +610,7 @@ def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=
                    "(see the certificate), so the reduction rests on a lower bound")
     if band[0] == band[1]:
         return out
-    inside = model.certify(params, band, check=False).peak_R
+    inside = model.certify(params, band, check=False).peak_R if inside is None else inside
     for a, b in ((WIDE_BAND[0], band[0]), (band[1], WIDE_BAND[1])):
         if a < b:
             cert = model.certify(params, (a, b), check=False)
