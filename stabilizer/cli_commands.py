@@ -215,7 +215,7 @@ def cmd_study(args) -> int:
     from .pipelines.study import StudyInterrupted, StudySettings, plan_study, run_study
 
     settings = StudySettings(objectives=args.objective, mass_ratios=tuple(args.mass_ratios or ()) or None,
-                             sea_states=tuple(args.sea_states), band=tuple(args.band), vary=tuple(args.vary),
+                             sea_states=tuple(args.sea_states), band=tuple(args.band), vary=tuple(args.vary or ("Q", "kappa")),
                              criterion=args.criterion, model=args.model, gm_loss_max=args.gm_loss_max).check()
     loaded, cases = plan_study(args.file, settings, sheet=args.sheet, skip_invalid=args.skip_invalid,
                                external_tables=args.external)

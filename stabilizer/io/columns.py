@@ -19,9 +19,10 @@ FIELDS = {
     "roll_period": ("time", True, "natural roll period T0 in still water"),
     "wave_moment": ("moment", True, "roll exciting moment per metre of wave height, synchronous beam wave"),
     "wave_height": ("length", False, "wave height H (default 1 m)"),
-    "absorber_mass": ("mass", True, "effective moving absorber mass m (damper mass; for a U-tube tank 30–50 % of "
-                                    "its water, see docs/theory.md §6)"),
-    "absorber_KG": ("length", True, "absorber centre of gravity above keel, KG_B"),
+    "absorber_mass": ("mass", False, "effective moving absorber mass m (damper mass; for a U-tube tank 30–50 % of "
+                                     "its water, see docs/theory.md §6); required unless the row gives a tank"),
+    "absorber_KG": ("length", False, "height above the keel of the effective mass, KG_B (not the tank's: a U-tube's "
+                                     "lies its fill below the duct); required unless the row gives a tank"),
     "roll_damping_ratio": ("dimensionless", True, "roll damping, fraction of critical ζ0; κ0 = 2ζ0"),
     "absorber_damping_ratio": ("dimensionless", False, "absorber damping, fraction of critical ζ_a; κ = 2ζ_a Q"),
     "absorber_period": ("time", False, "absorber natural period T_a; Q = T0/T_a"),
@@ -32,6 +33,24 @@ FIELDS = {
                                             "ship model (tuning limit)"),
     "beam": ("length", False, "moulded beam B: with it, System I designs get a U-tube tank geometry (Lloyd)"),
     "gm_source": ("text", False, "hydrostatic (GM = KM − KG, default) or period (GM = I ω0²/(M g))"),
+    "tank": ("text", False, "a tank as built instead of absorber_mass and absorber_KG: u_tube or free_surface (System I). "
+                            "Then displacement, KG, KM, roll_inertia and roll_period are the loading condition's with "
+                            "the tank's liquid counted as a solid weight (the solid GM of a loading computer); the "
+                            "tuning varies the fill at fixed hull data"),
+    "tank_spacing": ("length", False, "U-tube: W, the distance between the reservoirs' centres"),
+    "tank_reservoir_width": ("length", False, "U-tube: w_r, each reservoir's width athwartships"),
+    "tank_duct_height": ("length", False, "U-tube: h_d, the duct's height"),
+    "tank_length": ("length", False, "the tank's length fore and aft (x_t)"),
+    "tank_duct_KG": ("length", False, "U-tube: the duct's centreline above the keel"),
+    "tank_breadth": ("length", False, "free surface: b, the tank's breadth athwartships"),
+    "tank_bottom_KG": ("length", False, "free surface: the tank's bottom above the keel"),
+    "tank_height": ("length", False, "U-tube: the reservoirs' height above the duct's centreline; free surface: the "
+                                     "tank's inner height"),
+    "tank_fill": ("length", False, "the filling level h_t: U-tube, the liquid's height above the duct's centreline; "
+                                   "free surface, the depth; empty: the tool chooses it (the fill is then tuned)"),
+    "tank_density": ("density", False, "the tank liquid's density (default 1025 kg/m^3, sea water)"),
+    "gm_min": ("length", False, "the least fluid GM a tank may leave, GM_solid less its free-surface correction "
+                                "(default 0.15 m, IS Code Part A 2.2)"),
     "Q_min": ("dimensionless", False, "tuning bound: smallest frequency ratio Q = T0/T_a the absorber can have"),
     "Q_max": ("dimensionless", False, "tuning bound: largest frequency ratio Q"),
     "kappa_min": ("dimensionless", False, "tuning bound: smallest absorber damping κ (e.g. the tank's own losses)"),
@@ -56,7 +75,10 @@ EXAMPLES = {
     "absorber_mass": "28.8 t", "absorber_KG": "1.56 m", "roll_damping_ratio": "0.05", "absorber_damping_ratio":
     "0.18", "absorber_period": "8.63 s", "depth": "5.2 m", "stroke_max": "0.5 m", "gm_loss_max": "0.15",
     "beam": "9 m",
-    "gm_source": "period",
+    "gm_source": "period", "tank": "u_tube", "tank_spacing": "7.2 m", "tank_reservoir_width": "1.2 m",
+    "tank_duct_height": "0.35 m", "tank_length": "3 m", "tank_duct_KG": "1.2 m", "tank_breadth": "8 m",
+    "tank_bottom_KG": "4.2 m", "tank_height": "2.5 m", "tank_fill": "1.4 m", "tank_density": "1025 kg/m^3",
+    "gm_min": "0.15 m",
     "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
     "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "moment_table": "#RAO",
     "notes": "full load",
@@ -64,7 +86,7 @@ EXAMPLES = {
 
 #: default unit written in the template, per kind
 TEMPLATE_UNITS = {"mass": "t", "length": "m", "inertia": "t*m^2", "time": "s", "moment": "kN*m",
-                  "dimensionless": "-"}
+                  "dimensionless": "-", "density": "kg/m^3"}
 
 
 def template_header() -> list[str]:

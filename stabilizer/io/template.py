@@ -22,7 +22,7 @@ __all__ = ["write_template", "column_guide", "TEMPLATE_FORMATS"]
 
 TEMPLATE_FORMATS = (".csv", ".xlsx", ".ods", ".json", ".yaml", ".yml")
 
-_TEXT_VALUES = {"system": "I, II or tmd", "gm_source": "hydrostatic or period", "spectrum": "pm, ittc or jonswap",
+_TEXT_VALUES = {"system": "I, II or tmd", "tank": "u_tube or free_surface (empty: the point absorber)", "gm_source": "hydrostatic or period", "spectrum": "pm, ittc or jonswap",
                 "moment_table": "a file name (rao.csv), file.xlsx#Sheet, or #Sheet of this workbook (the RAO sheet); "
                                 "columns omega [rad/s] (or frequency [Hz], period [s]) and moment [kN*m/m], "
                                 "optionally name"}

@@ -21,6 +21,7 @@ DIMENSIONS = {
     "dimensionless": ("", "-, %", "a dimensionless ratio"),
     "rate": ("1 / s", "rad/s, 1/s, Hz", "a frequency"),
     "force": ("N", "kN*m/m, kNm/m, MN*m/m", "a moment per metre"),
+    "density": ("kg / m ** 3", "kg/m^3, t/m^3", "a density"),
 }
 
 # Aliases pint lacks or reads wrongly. Plain pint parses "kNm" silently as something

@@ -324,7 +324,7 @@ def _row_values(row, columns, table: Table, row_number):
             problems.append(Problem(number, value=_display(cell), **where))
             continue
         values[field] = number
-    for name in ("gm_source", "spectrum"):
+    for name in ("gm_source", "spectrum", "tank"):
         if name in values and not values[name]:
             del values[name]  # an empty cell means the default
     return values, problems

@@ -108,7 +108,11 @@ class Certificate:
 
 
 def _closed(lower, upper) -> bool:
-    return math.isfinite(upper) and upper <= lower * (1.0 + TOLERANCE) + 1e-300 or lower == upper
+    """Whether [lower, upper] is closed to :data:`TOLERANCE`: both ends finite (an unbounded peak,
+    inf = inf, is never a closed bracket, whatever the CPU's last bits make of the pole)."""
+    if not (math.isfinite(lower) and math.isfinite(upper)):
+        return False
+    return upper <= lower * (1.0 + TOLERANCE) + 1e-300 or lower == upper
 
 
 # -- candidates -------------------------------------------------------------------------------

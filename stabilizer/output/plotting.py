@@ -408,3 +408,35 @@ def plot_gm_tradeoff(row):
     ax.set_title(f"{plain(row.name)}: roll reduction against GM loss ({row.mapping.model.family} model)", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def plot_fill_chart(row):
+    """The tank-tuning chart (the row's ``fill_chart``): the fill that tunes the tank against the solid
+    GM, and the roll reduction it gives; points where the tuning fill lies beyond the tank's range
+    (the tank cannot follow) and where the level leaves the tank are marked."""
+    import matplotlib.pyplot as plt
+
+    points = [p for p in row.fill_chart if "error" not in p]
+    fig, ax = plt.subplots(figsize=(6.0, 3.4))
+    if points:
+        gm = [p["GM"] for p in points]
+        ax.plot(gm, [p["fill"] for p in points], "o-", color="C0", lw=1.5, ms=3.5, label="fill that tunes the tank")
+        stuck = [(p["GM"], p["fill"]) for p in points if p["at_limit"]]
+        if stuck:
+            ax.plot(*zip(*stuck), "s", ms=7, mfc="none", color="C3", label="fill at its limit (cannot follow)")
+        spill = [(p["GM"], p["fill"]) for p in points if not p["level_ok"]]
+        if spill:
+            ax.plot(*zip(*spill), "x", ms=8, color="C1", label="level beyond the tank")
+        ax2 = ax.twinx()
+        ax2.plot(gm, [p["reduction_bare"] for p in points], "--", color="C2", lw=1.2, label="roll reduction")
+        ax2.set_ylabel("peak roll reduction vs bare [%]", color="C2")
+    if row.physical and row.physical.get("tank"):
+        t = row.physical["tank"]
+        ax.plot([t["GM_solid"]], [t["fill"]], "*", ms=11, color="C3", label="this design")
+    ax.set_xlabel("solid GM of the loading condition [m]")
+    ax.set_ylabel("tank fill [m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, frameon=False, loc="best")
+    ax.set_title(f"{plain(row.name)}: tank-tuning chart", fontsize=10)
+    fig.tight_layout()
+    return fig

@@ -122,7 +122,12 @@ def tuning(r) -> str:
     """A tuning result: design, objective, certified peak, iterations."""
     vary = ", ".join(_SYMBOLS.get(v, v) for v in r.vary)
     band = f"η = {r.eta_star:g}" if r.objective == "harmonic" else f"η {r.band[0]:g}–{r.band[1]:g}"
-    design = "   ".join(f"{_SYMBOLS.get(k, k)} = {v:.6g}{'' if k in r.vary else ' (fixed)'}" for k, v in r.design.items())
+    def mark(k):  # a tank's fill is tuned through Q, and μ and α follow it
+        if k in r.vary or (k == "Q" and "fill" in r.vary):
+            return " (the fill's)" if k == "Q" and "fill" in r.vary else ""
+        return " (follows the fill)" if "fill" in r.vary and k in ("alpha", "mu") else " (fixed)"
+
+    design = "   ".join(f"{_SYMBOLS.get(k, k)} = {v:.6g}{mark(k)}" for k, v in r.design.items())
     lines = [
         f"  {_label(r.model_object)}, {r.objective} over {band}, varying {vary}: {r.status} — {r.message}",
         f"  {design}",
@@ -132,7 +137,9 @@ def tuning(r) -> str:
                                            "best evaluated (a lower bound; its bracket is not closed)")
         + f" (grid: {r.peak_R:.6g})",
         *([f"  GM loss {100 * r.get('gm_loss'):.2f} % (ΔGM/GM = μj/Q²)"] if r.get("gm_loss") else []),
-        f"  {r.iterations} IPOPT iterations, {len(r.starts)} starts, IPOPT status {r.ipopt_status}",
+        f"  {r.iterations} IPOPT iterations, {len(r.starts)} starts, IPOPT status {r.ipopt_status}" if "search" not in r
+        else f"  {r.search}: damping ratio ζ = {r.damping_ratio:.4g}, fills "
+             + ", ".join(f"{f:.4g} m" for f in r.fills),
     ]
     return "\n".join(lines)
 
@@ -167,7 +174,26 @@ def physical(d, indent="  ") -> str:
                                             f"moving mass {tank['effective_mass'] / 1e3:.4g} t"))
         rows.append(("reservoir level change", f"{tank['level']:.3g} m{per} (largest {tank['level_max']:.3g} m"
                                                + ("; a reservoir RUNS DRY)" if tank["runs_dry"] else ")")))
+    rows.extend(_tank_rows(d.get("tank"), per))
     return "\n".join(f"{indent}{label:<26} {value}" for label, value in rows)
+
+
+def _tank_rows(t, per) -> list[tuple[str, str]]:
+    """A tank as built (``physical.tank``): its fill, level and stability."""
+    if t is None:
+        return []
+    where = "above the duct's centreline" if t["type"] == "u_tube" else "deep"
+    how = "given" if t["fill_given"] is not None else "tuned"
+    out = [(f"tank ({t['type']})", f"fill {t['fill']:.4g} m {where} ({how}); period {t['period']:.4g} s; "
+                                   f"{t['liquid_mass']:.4g} t of liquid, effective mass {t['effective_mass']:.4g} t at "
+                                   f"{t['effective_KG']:.4g} m above the keel; damping ratio {t['damping_ratio']:.4g}"),
+           ("tank level change", f"{t['level']:.3g} m at the worst frequency{per}, {t['level_band']:.3g} m over the "
+                                 f"band, of {t['level_max']:.3g} m the tank allows"
+                                 + ("" if t["level_ok"] else " (it OVERFLOWS or RUNS DRY)")),
+           ("tank stability", f"GM solid {t['GM_solid']:.4g} m, fluid {t['GM_fluid']:.4g} m (free-surface correction "
+                              f"{100 * t['gm_loss']:.2f} % of GM), gm_min {t['gm_min']:g} m"
+                              + ("" if t["gm_ok"] else " NOT MET"))]
+    return out
 
 
 def detuning(rows) -> str:

@@ -134,12 +134,14 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
     designs["minimax"] = (minimax.params, f"tuned for regular waves (minimax over η {band[0]:g}–{band[1]:g})")
     linear = model.linear
     equivalent = equivalent and has_equivalent(model)
-    if mapping.Q is not None and mapping.kappa is not None:
-        designs["tuned"] = (base, "the vessel's own absorber (absorber_period, absorber_damping_ratio)")
+    own = mapping.Q is not None and mapping.kappa is not None and \
+        (mapping.row.tank is None or mapping.row.tank_fill is not None)
+    if own:
+        designs["tuned"] = (base, "the vessel's own absorber (absorber_period, absorber_damping_ratio)" if
+                            mapping.row.tank is None else "the vessel's own tank (tank_fill, absorber_damping_ratio)")
     elif linear:
         say(f"rms tuning of {v.name!r}")
-        bounds = _own_alpha(mapping, base)
-        r = tune(model, base, objective="rms", vary=("Q", "kappa"), bounds=bounds, excitations=[excitation])
+        r = _rms_tune(mapping, base, [excitation])
         designs["tuned"] = (r.params, f"tuned for this sea state (rms objective): {r.status}")
         if r.status != "optimal":
             out.notes.append(f"rms tuning: {r.status}: {r.message}")
@@ -174,6 +176,15 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
         out.designs[case] = ({"Q": None, "kappa": None, "alpha": None, "source": source} if case == "bare" else
                              {"Q": params.Q, "kappa": params.kappa, "alpha": params.alpha, "source": source})
     return out
+
+
+def _rms_tune(mapping: VesselMapping, base, excitations):
+    """The absorber tuned for the rms roll in these sea states: Q and κ at the row's own height (the
+    hull rule's α kept), or a tank's fill and κ (its μ and α follow the fill)."""
+    if mapping.row.tank is not None:
+        return tune_vessel(mapping, objective="rms", vary=("fill", "kappa"), excitations=excitations)
+    return tune(mapping.model, base, objective="rms", vary=("Q", "kappa"), bounds=_own_alpha(mapping, base),
+                excitations=excitations)
 
 
 def linearity(mapping: VesselMapping, spectrum: str, tp: float, heights, *, gamma=3.3, realisations=32, seed=0,
@@ -235,10 +246,8 @@ def assess_scatter(mapping: VesselMapping, scatter, *, criterion=None, duration_
     label, limit = criterion_value(criterion)
     excitations = [vessel_excitation(mapping, s) for s in scatter.seaways]
     base = mapping.params(kappa=mapping.kappa if mapping.kappa is not None else 0.1)
-    bounds = _own_alpha(mapping, base)
     say(f"rms tuning of {v.name!r} over {len(excitations)} sea states")
-    rms = tune(model, base, objective="rms", vary=("Q", "kappa"), bounds=bounds,
-               excitations=list(zip(excitations, scatter.probabilities)))
+    rms = _rms_tune(mapping, base, list(zip(excitations, scatter.probabilities)))
     minimax = tune_vessel(mapping, band=band)
     designs = {"bare": model.bare(base), "tuned": rms.params, "minimax": minimax.params}
     states = []

@@ -104,7 +104,7 @@ def excitations_for(mapping: VesselMapping, sea=None):
     raise TypeError(f"a sea state is a Seaway, a ScatterDiagram or an Excitation, not {type(sea).__name__}")
 
 
-def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=None,
                 Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
                 eta_star=None, starts=4, excitations=None, gm_loss_max: float | None = None,
                 roll_max_deg: float | None = None, on_start=None) -> TuningResult:
@@ -115,12 +115,20 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     effective mass whose tuned peak roll meets it (:func:`least_mass`); without it, a GM-loss
     limit makes the tuning the best roll for that accepted loss.
 
+    ``vary`` None is the row's default (:func:`~stabilizer.pipelines.tank_design.tank_setup`: Q and κ;
+    for a tank, its fill and κ, the fill only when ``tank_fill`` is empty). A tank's fill is tuned
+    through Q under its level limits; the result's ``vary`` names ``fill``.
+
     Raises
     ------
     ValueError
         For a varied mass with neither a roll target nor a GM-loss limit, or bounds that leave
         nothing to choose from.
     """
+    from .tank_design import least_height, tank_setup
+
+    setup = tank_setup(mapping, vary)
+    vary = setup.vary
     check_vary(mapping.model, vary)
     start = reference_params(mapping)
     limit = stroke_max_m if stroke_max_m is not None else mapping.bounds.stroke_max
@@ -128,13 +136,21 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     if gm_limit is not None and mapping.model.gm_loss(start) is None:
         gm_limit = None  # the model has no static roll coupling: no GM loss to limit
     bounds = vessel_bounds(mapping, Q_range, kappa_range, alpha_range)
+    if setup.Q_bounds is not None:  # a tank: Q stands for the fill, within the fill range
+        lo, hi = max(bounds.Q[0], setup.Q_bounds[0]), min(bounds.Q[1], setup.Q_bounds[1])
+        if not lo <= hi:
+            raise ValueError(f"no fill of the tank gives a frequency ratio Q within the bounds {bounds.Q[0]:g}–"
+                             f"{bounds.Q[1]:g} (its fills give Q {setup.Q_bounds[0]:.4g}–{setup.Q_bounds[1]:.4g})")
+        bounds = bounds.replace(Q=(lo, hi))
     for name in mapping.model.design:  # a fixed value is the vessel's own, whatever the bounds
         value = getattr(start, name)
         lo, hi = getattr(bounds, name)
         if name not in vary and not lo <= value <= hi:
             bounds = bounds.replace(**{name: (value, value)})
+    link = setup.link
     if excitations is not None:
-        limit = None  # the rms objective takes no stroke limit
+        limit = None  # the rms objective takes no stroke limit (nor a tank's level limits: they hold at a wave height)
+        link = None if link is None else type(link)(link.unlimited())
     kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=None if limit is None else limit / mapping.GM,
                   eta_star=eta_star, starts=starts, excitations=excitations, gm_loss_max=gm_limit, on_start=on_start)
     if "mu" in vary and roll_max_deg is not None:
@@ -142,10 +158,23 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     if "mu" in vary and gm_limit is None:
         raise ValueError("varying the absorber mass needs a roll target (--roll-max) or an accepted GM loss "
                          "(--gm-loss-max or a gm_loss_max column): more mass rolls less until the tank takes the vessel's GM")
-    result = tune(mapping.model, start, vary=vary, **kwargs)
+    result = tune(mapping.model, start, vary=vary, link=link, **kwargs)
+    if setup.link is not None:
+        result["vary"] = setup.shown
     if result.status == "infeasible":
         hints = [_stroke_estimate(mapping, limit)] if limit is not None else []
         hints += _static_hint(mapping, start, bounds, vary)
+        if link is not None and excitations is None:  # what the level limits would need
+            free = tune(mapping.model, start, vary=vary, link=type(setup.link)(setup.link.unlimited()),
+                        **{**kwargs, "stroke_max": None})
+            if free.status in ("optimal", "acceptable"):
+                need = least_height(mapping, free.params, free.stroke_r * mapping.GM)
+                text = (f"tuned without the level limits, the tank's level changes by {need['level']:.3g} m at fill "
+                        f"{need['fill']:.3f} m: the tank needs a height of at least {need['least_height']:.3f} m")
+                if "least_fill_above_duct_top" in need:
+                    text += f", with the fill at least {need['least_fill_above_duct_top']:.3g} m above the duct's top"
+                hints.append(text)
+                result["least_height"] = need
         result["message"] = "; ".join([result.message, *hints])
     return result
 
@@ -267,7 +296,7 @@ def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:
     return out
 
 
-def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=None,
                 Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4,
                 gm_loss_max=None) -> TuningResult:
     """One absorber for every loading condition: minimise the worst condition.
@@ -276,6 +305,13 @@ def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8
     each row's parameters. Every row's bound columns (``Q_min`` … ``alpha_max``) and hull
     hold for that row's own Q, κ and α.
     """
+    if any(m.row.tank is not None for m in mappings):  # one geometry, a fill per condition
+        from .tank_design import tune_robust_tank
+
+        if vary is not None and not set(vary) <= {"fill", "kappa", "Q"}:
+            raise ValueError("a robust tank design varies each condition's fill and the tank's damping (fill, kappa)")
+        return tune_robust_tank(mappings, objective=objective, band=band)
+    vary = tuple(vary) if vary is not None else ("Q", "kappa")
     models = {m.model for m in mappings}
     if len(models) > 1:
         raise ValueError(f"robust tuning needs one absorber system; the rows have "
@@ -370,6 +406,11 @@ class PhysicalDesign:
     gm_loss, GM_fluid : float or None
         The free-surface loss of GM with the absorber free, ΔGM/GM (ship model: μj/Q²), and the
         fluid GM = GM·(1 − ΔGM/GM) [m]; None for a model without static roll coupling.
+    tank : dict or None
+        For a tank row, the tank as built at its tuned fill
+        (:func:`~stabilizer.pipelines.tank_design.tank_figures`: ``type``, ``period``, ``effective_mass``,
+        ``effective_KG``, ``fill``, ``liquid_mass``, ``gm_loss``, ``GM_solid``, ``GM_fluid``, ``level``,
+        ``free_height``, ``damping_ratio``, …).
     """
 
     name: str
@@ -397,6 +438,7 @@ class PhysicalDesign:
     gm_loss: float | None = None
     GM_fluid: float | None = None
     unproven: tuple = ()  # the peaks ("tuned", "bare", "reference") whose bracket is not closed
+    tank: dict | None = None
 
     def to_dict(self) -> dict:
         return {k: list(v) if k == "unproven" else getattr(self, k) for k, v in
@@ -412,6 +454,8 @@ def proven_peak(model, params, band):
 
 def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
     """The tuned design ``params`` of vessel ``mapping`` in physical units."""
+    from .tank_design import tank_figures
+
     v, model = mapping.vessel, mapping.model
     mass = v.absorber_mass if params.mu == mapping.mu else params.mu * v.displacement
     loss = model.gm_loss(params)
@@ -435,7 +479,8 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
         reduction_bare=100.0 * (1.0 - cert.peak_R / bare),
         reduction_reference=100.0 * (1.0 - cert.peak_R / ref_peak),
         reference={"Q": ref.Q, "kappa": ref.kappa,
-                   "source": "vessel data" if mapping.Q is not None else
+                   "source": _tank_reference(mapping) if mapping.row.tank is not None else
+                   "vessel data" if mapping.Q is not None else
                    f"the paper's rule Q = {model.nominal['Q']:g} with the tuned κ"
                    + ("" if mapping.kappa is None else " (κ from the data)")
                    + ("" if params.mu == mapping.mu else f", the row's absorber_mass {v.absorber_mass / 1e3:.4g} t")},
@@ -443,14 +488,22 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
         model=model.family, absorber_mass=mass / 1e3, gm_loss=None if loss is None else float(loss),
         GM_fluid=None if loss is None else mapping.GM * (1.0 - float(loss)),
         unproven=tuple(k for k, c in certs.items() if not c.certified),
+        tank=None if mapping.row.tank is None else tank_figures(mapping, params, stroke, cert.stroke_r * mapping.GM),
     )
+
+
+def _tank_reference(mapping) -> str:
+    """Which tank the reference absorber is: the row's given fill, or the fill tuned to the roll period."""
+    fill = mapping.row.fill
+    what = "given fill" if mapping.row.tank_fill is not None else "fill that tunes it to the roll period (Q = 1)"
+    return f"the tank at its {what}, {fill:.4g} m, with the tuned κ"
 
 
 def _u_tube(mapping, T_a, stroke, stroke_max, mass) -> dict | None:
     """The U-tube of a transverse absorber in a row with a beam (see :class:`PhysicalDesign`)."""
     v = mapping.vessel
-    if not mapping.model.u_tube or v.beam is None:
-        return None
+    if not mapping.model.u_tube or v.beam is None or mapping.row.tank is not None:
+        return None  # no proposal for a tank as built
     from ..vessel.utank import size_u_tube
 
     try:
@@ -530,7 +583,7 @@ class VesselDesign:
                                                          if not isinstance(v, dict)}}])
 
 
-def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=None,
                   Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
                   eta_star=None, starts=4, sea=None, detune: bool = True, gm_loss_max: float | None = None,
                   roll_max_deg: float | None = None, on_start=None) -> VesselDesign:
@@ -568,8 +621,18 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
                          on_start=on_start)
     physical = physical_design(mapping, result.params, band)
     rows = detuning(mapping.model, result.params, band) if detune else []
+    notes = design_warnings(mapping, result.params, band, physical)
+    if physical.tank is not None:
+        from .tank_design import tank_warnings
+
+        notes += tank_warnings(physical.tank)
+        if not physical.tank["gm_ok"] and result.status in ("optimal", "acceptable"):
+            result["status"], result["success"] = "infeasible", False
+            result["message"] = (f"the tank leaves a fluid GM of {physical.tank['GM_fluid']:.3f} m, below gm_min = "
+                                 f"{physical.tank['gm_min']:g} m (IS Code Part A 2.2): no fill helps (a tank's free-surface "
+                                 "moment does not depend on its fill); a smaller tank does")
     return VesselDesign(mapping=mapping, result=result, physical=physical, detuning=rows, cert_band=tuple(band),
-                        notes=design_warnings(mapping, result.params, band, physical))
+                        notes=notes)
 
 
 #: the frequency range looked at beyond the tuning band (the response curves' span)
@@ -635,7 +698,7 @@ class RobustDesign:
         return dict(**self.result.to_dict(), conditions=self.rows)
 
 
-def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
+def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=None,
                   Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4,
                   gm_loss_max=None) -> RobustDesign:
     """One absorber for every row (loading conditions), with each row's physical design.
@@ -685,7 +748,7 @@ class ParameterTuning:
         return [("", self.result)]
 
 
-def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), ranges=None,
+def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2), vary=None, ranges=None,
                     stroke_max=None, starts=4, excitation=None, gm_loss_max=None, roll_max=None,
                     on_start=None) -> ParameterTuning:
     """Tune from parameter values: the model's default bounds narrowed by ``ranges`` (name →
@@ -702,6 +765,10 @@ def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2),
     from ..errors import OptionError
     from .inputs import tuning_start
 
+    vary = tuple(vary) if vary is not None else ("Q", "kappa")
+    if "fill" in vary:
+        raise OptionError("option --vary: fill is the knob of a tank as built: give a vessel file whose row has a tank "
+                          "(the tank column and its dimensions)")
     try:
         check_vary(model, vary)
     except ValueError as exc:
@@ -769,7 +836,7 @@ class RowFailure:
         return {"name": self.name, "status": self.status, "message": self.message}
 
 
-def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), Q_range=None,
+def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=None, Q_range=None,
                 kappa_range=None, alpha_range=None, stroke_max_m=None, starts=4, sea=None, robust=False,
                 source="", progress=None, gm_loss_max=None, roll_max=None, on_start=None, on_row=None) -> DesignSet:
     """:func:`design_vessel` for every row, and :func:`design_robust` over them if asked.

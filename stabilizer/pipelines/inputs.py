@@ -316,14 +316,14 @@ def parse_band(text: str):
 
 def parse_vary(text: str):
     names = {"q": "Q", "kappa": "kappa", "κ": "kappa", "alpha": "alpha", "α": "alpha", "mass": "mu", "mu": "mu",
-             "μ": "mu"}
+             "μ": "mu", "fill": "fill"}
     out = []
     for item in (t.strip() for t in text.split(",") if t.strip()):
         if item.lower() not in names:
-            raise _bad(item, "valid are Q, kappa, alpha and mass (ship model) (comma-separated)")
+            raise _bad(item, "valid are Q, kappa, alpha, mass (ship model) and fill (a tank) (comma-separated)")
         out.append(names[item.lower()])
     if not out:
-        raise ValueError("invalid value '': name at least one of Q, kappa, alpha, mass")
+        raise ValueError("invalid value '': name at least one of Q, kappa, alpha, mass, fill")
     return tuple(dict.fromkeys(out))
 
 

@@ -56,6 +56,7 @@ class RowDesign:
     physical_obj: object | None = None  # the PhysicalDesign behind ``physical``
     notes: list = field(default_factory=list)  # design warnings (each names its model)
     comparison: dict | None = None  # the ship-model design beside the paper-model one (model_comparison)
+    fill_chart: list | None = None  # a tank's fill against GM (tank_design.fill_chart)
     tradeoff: dict | None = None  # roll reduction against the accepted GM loss (gm_tradeoff)
 
     @property
@@ -190,15 +191,19 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(read_regular_file(path)).hexdigest()
 
 
-def _qk_map(model, params, band):
-    """Peak R over the band (601-point grid) on a (Q, κ) map around the design."""
+def _qk_map(model, params, band, link=None):
+    """Peak R over the band (601-point grid) on a (Q, κ) map around the design; with a tank's
+    ``link`` its μ and α follow Q (the fill), and the map is the tank's (fill, κ) map."""
     Qs = params.Q * np.linspace(*MAP_Q, MAP_POINTS)
     ks = params.kappa * np.exp(np.linspace(np.log(MAP_KAPPA[0]), np.log(MAP_KAPPA[1]), MAP_POINTS))
     eta = np.linspace(band[0], band[1], 601)
     peak = np.empty((MAP_POINTS, MAP_POINTS))
     for i, Q in enumerate(Qs):
         for j, k in enumerate(ks):
-            peak[j, i] = float(np.nanmax(model.harmonic_balance(params.replace(Q=Q, kappa=k), eta).R))
+            p = params.replace(Q=Q, kappa=k)
+            if link is not None:
+                p = model.params_type(**link.apply(p.as_dict()))
+            peak[j, i] = float(np.nanmax(model.harmonic_balance(p, eta).R))
     return {"Q": Qs.tolist(), "kappa": ks.tolist(), "peak_R": peak.tolist(), "grid_points": 601}
 
 
@@ -233,7 +238,7 @@ def model_comparison(row, options: dict) -> dict | None:
         return None
     own = paper_map.model.design
     paper = design_vessel(paper_map, detune=False,
-                          **{**options, "vary": tuple(v for v in options.get("vary", ("Q", "kappa")) if v in own)})
+                          **{**options, "vary": tuple(v for v in (options.get("vary") or ("Q", "kappa")) if v in own)})
 
     def entry(params, physical, m):
         return {"model": m.model.family, "status": None, "Q": params.Q, "kappa": params.kappa,
@@ -264,7 +269,7 @@ def gm_tradeoff(mapping: VesselMapping, options: dict, losses=TRADEOFF_LOSSES) -
     loss = model.gm_loss(reference_params(mapping))
     if "mu" not in model.design or loss is None or not float(loss) > 0.0:
         return None
-    vary = tuple(dict.fromkeys((*options.get("vary", ("Q", "kappa")), "mu")))
+    vary = tuple(dict.fromkeys((*(options.get("vary") or ("Q", "kappa")), "mu")))
     out = {"gm_loss": [], "reduction_bare": [], "roll_deg": [], "absorber_mass_t": [], "status": []}
     for loss in losses:
         try:
@@ -311,7 +316,17 @@ def _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits) -> R
     row.physical_obj = design.physical
     row.notes = list(design.notes)
     row.detuning = design.detuning
-    if model.family != "paper" and objective != "harmonic":
+    tank = mapping.row.tank
+    if tank is not None and band[0] < band[1]:
+        say(f"fill chart for {row.name!r}")
+        from .tank_design import fill_chart
+
+        try:
+            row.fill_chart = fill_chart(mapping, params, band)
+            row.physical["tank"] = {**row.physical["tank"], "fill_chart": row.fill_chart}
+        except Exception as exc:  # noqa: BLE001 - see _row
+            row.notes.append(f"the fill chart failed: {_describe(exc)}")
+    if model.family != "paper" and objective != "harmonic" and tank is None:
         say(f"paper-model design and GM-loss trade-off for {row.name!r}")
         try:
             row.comparison = model_comparison(row, {k: v for k, v in options.items()})
@@ -329,7 +344,7 @@ def _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits) -> R
     row.curves["reference"] = frequency_response(model, ref, eta)
     if band[0] < band[1]:
         say(f"(Q, κ) map for {row.name!r}")
-        row.qk_map = _qk_map(model, params, band)
+        row.qk_map = _qk_map(model, params, band, None if tank is None else tank.link(mapping.vessel, mapping.GM))
     if nonlinear:
         say(f"exact response of the full equations for {row.name!r}")
         from ..analysis.nonlinear.periodic import periodic_orbits
@@ -359,7 +374,7 @@ def _nonlinear_difference(row) -> str:
             f"harmonic balance there {math.degrees(hb_at):.3f}° ({diff:+.2f} %)")
 
 
-def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"), robust=None,
+def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robust=None,
                  nonlinear=True, command="", progress=None, seaway=None, criterion=None, sheet=None,
                  skip_invalid=False, family=None, gm_loss_max=None, roll_max=None,
                  external_tables=False) -> DesignReport:
@@ -404,11 +419,13 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kapp
     vessels = loaded.vessels
     mappings = [map_row(v, family) for v in vessels]
     limits = {"gm_loss_max": gm_loss_max, "roll_max_deg": roll_max}
-    rows = [_row(m, objective, tuple(band), tuple(vary), nonlinear, say, limits) for m in mappings]
+    vary = None if vary is None else tuple(vary)  # None: each row's default (a tank's fill)
+    rows = [_row(m, objective, tuple(band), vary, nonlinear, say, limits) for m in mappings]
     report = DesignReport(
         source=path, sha256=_sha256(path), command=command,
         created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
-        objective=objective, band=tuple(band), vary=tuple(vary), rows=rows, seaway=seaway,
+        objective=objective, band=tuple(band), vary=vary if vary is not None else ("Q", "kappa"), rows=rows,
+        seaway=seaway,
         invalid=loaded.rejected_dicts(), sheet=loaded.sheet,
     )
     seas = [seaway if seaway is not None else m.row.sea_state for m in mappings]

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 
 from ..errors import InputError, Problem
 from ..waves.spectra import SPECTRA, MomentTable, Seaway, check_gamma
+from .tanks import TANK_FIELDS, make_tank
 
 __all__ = ["Vessel", "TuningBounds", "VesselRow", "G", "BOUND_FIELDS", "GM_SOURCES", "PLAUSIBLE_LIMITS",
            "PLAUSIBLE_DAMPING"]
@@ -142,6 +143,8 @@ class Vessel:
     beam: float | None = None
     gm_source: str = "hydrostatic"
     notes: str = ""
+    #: the absorber is a tank's equivalent point absorber (:mod:`.tanks`), which may lie below the keel
+    equivalent_absorber: bool = False
 
     def __post_init__(self) -> None:
         from ..models import registry
@@ -203,7 +206,7 @@ class Vessel:
                                "every roll reduction would be 0/0)")
         if self.KG < 0.0:
             bad("KG", "KG must be ≥ 0 (the centre of gravity cannot be below the keel)")
-        if self.absorber_KG < 0.0:
+        if self.absorber_KG < 0.0 and not self.equivalent_absorber:
             bad("absorber_KG", "absorber_KG must be ≥ 0: the absorber cannot sit below the keel")
         if self.KM <= self.KG:
             bad("KM", f"KM must exceed KG = {self.KG:g} m: KM ≤ KG means no positive metacentric height GM")
@@ -283,6 +286,7 @@ class TuningBounds:
     alpha_max: float | None = None
     stroke_max: float | None = None
     gm_loss_max: float | None = None
+    gm_min: float | None = None
 
     def __post_init__(self) -> None:
         problems, bad = _collector(self)
@@ -291,6 +295,8 @@ class TuningBounds:
             raise InputError(problems)
         if self.stroke_max is not None and not self.stroke_max > 0.0:
             bad("stroke_max", "the stroke limit must be > 0")
+        if self.gm_min is not None and not 0.0 <= self.gm_min <= 50.0:
+            bad("gm_min", "the least fluid GM is a height from 0 to 50 m (IS Code Part A 2.2: 0.15 m)")
         if self.gm_loss_max is not None and not 0.0 < self.gm_loss_max < 1.0:
             bad("gm_loss_max", "the accepted GM loss is a fraction of GM between 0 and 1 (e.g. 0.15 or 15 %)")
         _plausible(self, bad)
@@ -326,7 +332,7 @@ class TuningBounds:
         return problems
 
     def given(self) -> dict:
-        """The bound columns that are set, field → value (stroke_max and gm_loss_max excluded)."""
+        """The bound columns that are set, field → value (stroke_max, gm_loss_max and gm_min excluded)."""
         return {name: getattr(self, name) for name in BOUND_FIELDS if getattr(self, name) is not None}
 
 
@@ -384,6 +390,69 @@ def _sea_state(values: dict) -> tuple[Seaway | None, list[Problem]]:
         return None, problems
 
 
+#: the tank columns of a row: the type and its dimensions (:mod:`stabilizer.vessel.tanks`)
+TANK_COLUMNS = ("tank", *TANK_FIELDS)
+
+#: the point absorber's columns that a tank sets from its geometry
+TANK_SETS = ("absorber_mass", "absorber_KG", "absorber_period")
+
+#: the default least fluid GM [m] (IMO 2008 IS Code, Part A 2.2)
+GM_MIN = 0.15
+
+
+def nominal_fill(tank, roll_period: float) -> float:
+    """The fill a tank without a given fill is mapped at: the one that tunes it to the roll period
+    (Q = 1), kept 5 % of the fill range inside its ends."""
+    lo, hi = tank.fill_range()
+    margin = 0.05 * (hi - lo)
+    fill = tank.fill_for_frequency(2.0 * math.pi / roll_period)
+    return min(max(fill, lo + margin), hi - margin) if math.isfinite(fill) else 0.5 * (lo + hi)
+
+
+def _tank(values: dict, vessel_values: dict) -> tuple[object, float | None, list[Problem]]:
+    """The row's tank (or None), its given fill, and the problems; fills ``vessel_values``' absorber
+    columns from the tank at its fill."""
+    kind = values.get("tank")
+    kind = "" if kind is None else str(kind).strip().lower()
+    dims = {k: values.get(k) for k in TANK_FIELDS if values.get(k) is not None}
+    if not kind:
+        if dims:
+            first = next(iter(dims))
+            return None, None, [Problem("tank dimensions without a tank type: give the tank column (u_tube or "
+                                        "free_surface), or clear the tank_* columns", column=first, value=dims[first])]
+        return None, None, []
+    problems = [Problem(f"a tank sets the point absorber from its geometry: give either the tank or {name}, not both "
+                        f"(the tank column is {kind!r})", column=name, value=vessel_values[name])
+                for name in TANK_SETS if vessel_values.get(name) is not None]
+    tank, tank_problems = make_tank(kind, dims)
+    problems.extend(tank_problems)
+    if tank is None or problems:
+        return None, None, problems
+    fill = dims.get("tank_fill")
+    lo, hi = tank.fill_range()
+    if fill is not None and not (isinstance(fill, float) and lo < fill < hi):
+        what = "above the duct's top and below the reservoirs' top" if tank.type == "u_tube" else \
+            "above the bottom and below the tank's top"
+        problems.append(Problem(f"the fill must be {what}: between {lo:g} and {hi:g} m", column="tank_fill",
+                                value=fill))
+    outline = tank.outline()
+    depth, beam = vessel_values.get("depth"), vessel_values.get("beam")
+    if isinstance(depth, float) and depth > 0 and outline["top"] > depth + 1e-9:
+        problems.append(Problem(f"the tank's top ({outline['top']:g} m above the keel) is above the depth {depth:g} m",
+                                column="tank_height", value=values.get("tank_height")))
+    if isinstance(beam, float) and beam > 0 and 2.0 * outline["outer"] > beam + 1e-9:
+        column = "tank_spacing" if tank.type == "u_tube" else "tank_breadth"
+        problems.append(Problem(f"the tank ({2 * outline['outer']:g} m across) is wider than the beam {beam:g} m",
+                                column=column, value=values.get(column)))
+    KG, period = vessel_values.get("KG"), vessel_values.get("roll_period")
+    if problems or not (isinstance(KG, float) and isinstance(period, float) and period > 0):
+        return (None if problems else tank), fill, problems
+    absorber = tank.absorber(fill if fill is not None else nominal_fill(tank, period), KG)
+    vessel_values.update(absorber_mass=absorber.mass, absorber_KG=absorber.KG, absorber_period=absorber.period,
+                         equivalent_absorber=True)
+    return tank, fill, []
+
+
 @dataclass(frozen=True)
 class VesselRow:
     """One row of a vessel file: the vessel, its tuning bounds, its sea state and its roll moment.
@@ -399,6 +468,12 @@ class VesselRow:
     moment_table : MomentTable or None
         The tabulated roll moment M(ω) its ``moment_table`` column names; None: scaled from
         ``wave_moment`` by wave slope.
+    tank : Tank or None
+        The tank as built (:mod:`stabilizer.vessel.tanks`); the vessel's absorber is then the tank
+        at its fill as the ship model's point absorber.
+    tank_fill : float or None
+        The given fill [m]; None: the tool chooses it (the vessel's absorber is then the tank at
+        :func:`nominal_fill`).
 
     Raises
     ------
@@ -410,6 +485,8 @@ class VesselRow:
     bounds: TuningBounds = field(default_factory=TuningBounds)
     sea_state: Seaway | None = None
     moment_table: MomentTable | None = None
+    tank: object = None
+    tank_fill: float | None = None
 
     def __post_init__(self) -> None:
         problems = self.bounds.hull_problems(self.vessel)
@@ -418,7 +495,7 @@ class VesselRow:
 
     def __getattr__(self, name):
         """The vessel's fields and properties (``row.KG``, ``row.GM``), then the bounds' (``row.Q_min``)."""
-        if name.startswith("__") or name in ("vessel", "bounds", "sea_state", "moment_table"):
+        if name.startswith("__") or name in ("vessel", "bounds", "sea_state", "moment_table", "tank", "tank_fill"):
             raise AttributeError(name)
         for part in (self.vessel, self.bounds):
             try:
@@ -426,6 +503,22 @@ class VesselRow:
             except AttributeError:
                 pass
         raise AttributeError(f"{type(self).__name__!r} has no attribute {name!r}")
+
+    @property
+    def fill(self) -> float | None:
+        """The fill the vessel's absorber stands for [m] (the given one, else the nominal one); None without a tank."""
+        if self.tank is None:
+            return None
+        return self.tank_fill if self.tank_fill is not None else nominal_fill(self.tank, self.vessel.roll_period)
+
+    @property
+    def gm_min(self) -> float:
+        """The least fluid GM [m]: the row's ``gm_min``, else 0.15 m (IS Code Part A 2.2)."""
+        return self.bounds.gm_min if self.bounds.gm_min is not None else GM_MIN
+
+    def with_fill(self, fill: float) -> "VesselRow":
+        """The row with its tank at ``fill`` [m] (a tank row only)."""
+        return self.replace(tank_fill=float(fill))
 
     @property
     def moment_source(self) -> str:
@@ -439,7 +532,8 @@ class VesselRow:
         """A row from the flat template fields (the file's columns, SI values).
 
         ``moment_table`` is the reference text of the column, ``moment_curve`` the (ω, M) table
-        it names as read by the I/O layer.
+        it names as read by the I/O layer. A row with a ``tank`` gives its dimensions
+        (``tank_*``) instead of ``absorber_mass``, ``absorber_KG`` and ``absorber_period``.
 
         Raises
         ------
@@ -448,16 +542,21 @@ class VesselRow:
         """
         names = {f.name for f in dataclasses.fields(Vessel)}
         bound_names = {f.name for f in dataclasses.fields(TuningBounds)}
-        known = names | bound_names | set(SEA_FIELDS) | {"moment_table", "moment_curve"}
+        known = names | bound_names | set(SEA_FIELDS) | {"moment_table", "moment_curve"} | set(TANK_COLUMNS)
         unknown = sorted(set(values) - known)
         if unknown:
             raise TypeError(f"unknown vessel fields: {', '.join(unknown)}")
         problems: list[Problem] = []
         vessel = bounds = None
-        try:
-            vessel = Vessel(**{k: v for k, v in values.items() if k in names})
-        except InputError as exc:
-            problems.extend(exc.problems)
+        vessel_values = {"absorber_mass": None, "absorber_KG": None,
+                         **{k: v for k, v in values.items() if k in names and k != "equivalent_absorber"}}
+        tank, tank_fill, tank_problems = _tank(values, vessel_values)
+        problems.extend(tank_problems)
+        if not tank_problems:
+            try:
+                vessel = Vessel(**vessel_values)
+            except InputError as exc:
+                problems.extend(exc.problems)
         try:
             bounds = TuningBounds(**{k: v for k, v in values.items() if k in bound_names})
         except InputError as exc:
@@ -480,23 +579,38 @@ class VesselRow:
                                     value=reference))
         if vessel is not None and bounds is not None and not problems:
             problems.extend(bounds.hull_problems(vessel))
+        if vessel is not None and tank is not None:
+            from ..models import registry
+
+            if not registry.resolve(vessel.system).u_tube:  # a tank's liquid moves across the hull
+                problems.append(Problem(f"a tank is a transversal absorber (System I), not System {vessel.system}",
+                                        column="tank", value=tank.type))
         if problems:
             raise InputError(problems)
-        return cls(vessel, bounds, sea, table)
+        return cls(vessel, bounds, sea, table, tank, tank_fill)
 
     def fields(self) -> dict:
-        """The row as flat template fields (SI values; ``moment_table`` its reference text)."""
+        """The row as flat template fields (SI values; ``moment_table`` its reference text; a tank
+        row gives its tank columns, not the absorber they set)."""
         out = dataclasses.asdict(self.vessel)
+        del out["equivalent_absorber"]  # the tank sets it
         out.update(dataclasses.asdict(self.bounds))
         s = self.sea_state
         out.update(spectrum=None if s is None else s.spectrum, Hs=None if s is None else s.hs,
                    Tp=None if s is None else s.tp, gamma=None if s is None or s.spectrum != "jonswap" else s.gamma)
         out["moment_table"] = "" if self.moment_table is None else self.moment_table.reference
+        out.update(dict.fromkeys(TANK_COLUMNS))
+        if self.tank is not None:
+            for name in TANK_SETS:
+                out[name] = None
+            out["tank"] = self.tank.type
+            out.update({column: getattr(self.tank, name) for name, column in self.tank.COLUMNS.items()})
+            out["tank_fill"] = self.tank_fill
         return out
 
     def replace(self, **changes) -> "VesselRow":
         """A copy with flat template fields changed (``absorber_mass=…``, ``Q_min=…``, ``Hs=…``,
-        ``moment_curve=(ω, M)``), validated again.
+        ``moment_curve=(ω, M)``, ``tank_fill=…``), validated again.
 
         Raises
         ------

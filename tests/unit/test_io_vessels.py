@@ -154,8 +154,20 @@ def test_template_header_reads_back(tmp_path):
     header = ",".join(template_header())
     examples = {**EXAMPLES, "moment_table": "rao.csv"}  # a CSV vessel file names a file, not a sheet
     (tmp_path / "rao.csv").write_text("period [s],moment [MN*m/m]\n20,0.05\n8.63,0.326\n4,0.7\n")
-    row = ",".join(examples[f].split()[0] if FIELDS[f][0] != "text" else examples[f] for f in FIELDS)
-    (v,) = read_vessels(write(tmp_path, header + "\n" + row))
+    def cell(f, wanted):
+        if f not in wanted:
+            return ""
+        return examples[f].split()[0] if FIELDS[f][0] != "text" else examples[f]
+
+    point = [f for f in FIELDS if not f.startswith("tank")]  # a point-absorber row ...
+    tank = [f for f in FIELDS if f not in ("absorber_mass", "absorber_KG", "absorber_period", "tank_breadth",
+                                          "tank_bottom_KG")]  # ... and a U-tube row of the same ship
+    rows = [",".join(cell(f, point) for f in FIELDS),
+            ",".join(cell(f, tank) for f in FIELDS).replace("U-tank ship", "U-tank ship (tank as built)", 1)]
+    v, t = read_vessels(write(tmp_path, header + "\n" + "\n".join(rows)))
+    assert t.tank.type == "u_tube" and t.tank_fill == 1.4 and t.tank.density == 1025.0 and t.gm_min == 0.15
+    assert t.tank.to_dict() == {"type": "u_tube", "spacing": 7.2, "reservoir_width": 1.2, "duct_height": 0.35,
+                                "length": 3.0, "duct_KG": 1.2, "height": 2.5, "density": 1025.0}
     assert v.absorber_period == 8.63 and v.notes == "full load" and v.depth == 5.2 and v.stroke_max == 0.5
     assert (v.Q_min, v.Q_max, v.kappa_min, v.kappa_max, v.alpha_min, v.alpha_max) == (0.7, 1.3, 0.05, 1, 1, 4)
     assert v.sea_state.as_tuple() == ("jonswap", 2.0, 8.63, 3.3)

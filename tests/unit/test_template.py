@@ -39,7 +39,9 @@ def test_a_filled_template_reads(tmp_path):
 
     path = write_template(tmp_path / "t.xlsx")
     book = load_workbook(path)
-    book["vessels"].append([EXAMPLES[f].split()[0] if FIELDS[f][0] != "text" else EXAMPLES[f] for f in FIELDS])
+    point = [f for f in FIELDS if not f.startswith("tank")]  # the example row has the point absorber
+    book["vessels"].append([(EXAMPLES[f].split()[0] if FIELDS[f][0] != "text" else EXAMPLES[f]) if f in point else None
+                            for f in FIELDS])
     assert EXAMPLES["moment_table"] == "#RAO" and book["RAO"]["A1"].value == "omega [rad/s]"
     for row in ((0.5, 170.8), (0.7, 305.9), (1.0, 515.6), (1.5, 725.7)):
         book["RAO"].append(row)  # the template's own moment sheet

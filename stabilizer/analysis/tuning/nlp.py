@@ -54,6 +54,9 @@ class Condition:
         The accepted free-surface loss of GM, ΔGM/GM (inf: none; :meth:`Model.gm_loss`).
     weight : float
         The probability of a sea state (the ``rms`` objective's scatter diagram).
+    link : DesignLink or None
+        Parameters that follow the design (:mod:`stabilizer.models.links`: a tank's μ and α follow
+        its fill, which Q stands for), with their stroke limits (a tank's level limits).
     """
 
     fixed: dict
@@ -62,14 +65,30 @@ class Condition:
     stroke: float = float("inf")
     weight: float = 1.0
     gm_loss: float = float("inf")
+    link: object = None
 
     def design(self, z: dict) -> dict:
         """This condition's design values for the shared design ``z`` (name → value)."""
         return {name: self.scale.get(name, 1.0) * value + self.offset.get(name, 0.0) for name, value in z.items()}
 
+    def values(self, z: dict) -> dict:
+        """Every parameter value at the shared design ``z``: fixed, designed, then linked."""
+        values = {**self.fixed, **self.design(z)}
+        return values if self.link is None else self.link.apply(values)
+
     def params(self, model: Model, z: dict):
         """This condition's (validated) parameters at the shared design ``z``."""
-        return model.params_type(**{**self.fixed, **self.design(z)})
+        return model.params_type(**self.values(z))
+
+    def stroke_limit(self, z: dict) -> float:
+        """The stroke limit at design ``z``: the condition's own and its link's (units of l)."""
+        own = self.stroke
+        return own if self.link is None else min(own, self.link.stroke_limit(self.values(z)))
+
+    @property
+    def limited(self) -> bool:
+        """Whether the stroke is limited (by the condition or by its link)."""
+        return math.isfinite(self.stroke) or (self.link is not None and self.link.limits_stroke)
 
 
 @dataclass
@@ -104,7 +123,7 @@ class TuningNLP:
     """
 
     def __init__(self, model: Model, objective, n_points: int, n_conditions: int, stroke: bool,
-                 n_peaks: int = 0, gm_limit: bool = False):
+                 n_peaks: int = 0, gm_limit: bool = False, link=None):
         import casadi as ca
 
         model = get_model(model)
@@ -114,11 +133,13 @@ class TuningNLP:
             raise ValueError("peak points belong to the minimax objective")
         self.model, self.objective = model, objective
         self.n, self.k, self.stroke, self.n_peaks, self.gm_limit = n_points, n_conditions, stroke, n_peaks, gm_limit
+        self.link = link  # the kind (class) of design link, or None
         self.design = tuple(model.design)
         names = model.params_type.field_names()
         nd, npar = len(self.design), len(names)
         n, k, m = n_points, n_conditions, n_peaks
-        self._rows = npar + 2 * nd + 3  # parameters, (scale, offset) per design variable, stroke, weight, GM loss
+        self._base_rows = npar + 2 * nd + 3  # parameters, (scale, offset) per design variable, stroke, weight, GM loss
+        self._rows = self._base_rows + (link.size if link is not None else 0)  # and the link's constants
 
         z = ca.SX.sym("z", nd)
         t = ca.SX.sym("t")
@@ -136,12 +157,19 @@ class TuningNLP:
             for d, name in enumerate(self.design):
                 values[name] = column[npar + 2 * d] * z[d] + column[npar + 2 * d + 1]
             rmax, prob, gmax = column[npar + 2 * nd], column[npar + 2 * nd + 1], column[npar + 2 * nd + 2]
+            constants = column[self._base_rows:]
+            if link is not None:
+                values.update(link.expressions(values, constants))
             p = model.params_type.symbolic([values[name] for name in names])
             self._context = (i, "fixed")
             resp = model.nlp_response(self, p, eta[:, i])
             objective.add(self, p, resp, weight[:, i], prob, scale, t)
             if stroke:
                 self.constraint(resp.r2 / (rmax * rmax) - 1.0, -ca.inf, 0.0)
+            if link is not None:
+                for limit in link.stroke_limits(values, constants):  # e.g. a tank's level limits
+                    self.constraint(limit, 0.0, ca.inf)
+                    self.constraint(resp.r2 / (limit * limit) - 1.0, -ca.inf, 0.0)
             for expr, lo, hi in model.design_constraints(p):
                 self.constraint(expr, lo, hi)
             loss = model.gm_loss(p) if gm_limit else None
@@ -215,8 +243,13 @@ class TuningNLP:
             values = [float(c.fixed.get(name, 0.0)) if name not in self.design else 0.0 for name in names]
             for name in self.design:
                 values += [float(c.scale.get(name, 1.0)), float(c.offset.get(name, 0.0))]
-            values += [c.stroke if math.isfinite(c.stroke) else 1.0, c.weight,
+            # a condition without a limit of its own gets none (1e12 l), also where others have one
+            values += [c.stroke if math.isfinite(c.stroke) else 1e12, c.weight,
                        c.gm_loss if math.isfinite(c.gm_loss) else 1e3]
+            if self.link is not None:
+                if type(c.link) is not self.link:
+                    raise ValueError(f"every condition of this problem needs a {self.link.__name__}")
+                values += list(c.link.constants)
             cond[:, i] = values
         eta = np.asarray(eta, dtype=float).reshape(self.n, self.k)
         weight = np.asarray(weight, dtype=float).reshape(self.n, self.k)
@@ -283,12 +316,13 @@ class TuningNLP:
 
 @functools.lru_cache(maxsize=64)
 def _cached(model: Model, objective: str, n_points: int, n_conditions: int, stroke: bool,
-            n_peaks: int, gm_limit: bool) -> TuningNLP:
-    return TuningNLP(model, objective, n_points, n_conditions, stroke, n_peaks, gm_limit)
+            n_peaks: int, gm_limit: bool, link) -> TuningNLP:
+    return TuningNLP(model, objective, n_points, n_conditions, stroke, n_peaks, gm_limit, link)
 
 
 def get_nlp(model: Model | str, objective, n_points: int, n_conditions: int = 1,
-            stroke: bool = False, n_peaks: int = 0, gm_limit: bool = False) -> TuningNLP:
-    """The (cached) tuning problem for this structure; built on first use."""
+            stroke: bool = False, n_peaks: int = 0, gm_limit: bool = False, link=None) -> TuningNLP:
+    """The (cached) tuning problem for this structure; built on first use. ``link`` is the kind
+    (class) of the conditions' design link, or None; its constants are parameters."""
     return _cached(get_model(model), get_objective(objective).name, int(n_points), int(n_conditions), bool(stroke),
-                   int(n_peaks), bool(gm_limit))
+                   int(n_peaks), bool(gm_limit), link)

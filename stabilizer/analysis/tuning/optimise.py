@@ -104,6 +104,9 @@ class TuningResult(OptimizeResult):
                    ipopt_status=self.ipopt_status, refinements=self.refinements, starts=len(self.starts))
         if "mass_search" in self:
             out["mass_search"] = _jsonable_dict(self["mass_search"])
+        for key in ("least_height", "damping_ratio", "fills", "search"):  # tanks: what a level limit needs; one
+            if key in self:                                                # geometry's shared damping and fills
+                out[key] = _jsonable_dict(self[key])
         return out
 
     def to_frame(self):
@@ -154,7 +157,11 @@ class _Problem:
         self.conditions, self.lbz, self.ubz = conditions, lbz, ubz
         self.design = tuple(model.design)
         self.k = len(conditions)
-        self.has_stroke = any(math.isfinite(c.stroke) for c in conditions)
+        self.has_stroke = any(c.limited for c in conditions)
+        kinds = {type(c.link) for c in conditions if c.link is not None}
+        if len(kinds) > 1 or (kinds and any(c.link is None for c in conditions)):
+            raise ValueError("the conditions of one tuning need one kind of design link (one tank type)")
+        self.link = kinds.pop() if kinds else None
         self.has_gm = any(math.isfinite(c.gm_loss) for c in conditions)
         n_slots = N_SLOTS if objective.slots(self.has_stroke) else 0
         fixed, fixed_w = objective.fixed_points(band, eta_star, n_nodes, self.has_stroke)
@@ -169,7 +176,13 @@ class _Problem:
         self.scale = objective.bare_scale(model, cps, conditions, band, eta_star, excitations)
 
     def nlp(self, n_peaks=0):
-        return get_nlp(self.model, self.objective, self.eta.shape[0], self.k, self.has_stroke, n_peaks, self.has_gm)
+        return get_nlp(self.model, self.objective, self.eta.shape[0], self.k, self.has_stroke, n_peaks, self.has_gm,
+                       self.link)
+
+    def stroke_limits(self, z):
+        """Each condition's stroke limit at design z (its own and its link's)."""
+        values = dict(zip(self.design, (float(v) for v in z)))
+        return [c.stroke_limit(values) for c in self.conditions]
 
     def cps(self, z):
         values = dict(zip(self.design, (float(v) for v in z)))
@@ -189,7 +202,7 @@ class _Problem:
             wanted = [self.band[0], self.band[1]]
             if self.objective.peaks:
                 wanted += list(cert.local_maxima) + [cert.peak_eta]
-            if math.isfinite(cond.stroke):
+            if cond.limited:
                 wanted += list(cert.stroke_maxima) + [cert.stroke_eta]
             wanted = _unique(wanted)[: self.n_slots]
             old = self.eta[rows, i]
@@ -310,7 +323,7 @@ def _refine(problem: _Problem, z, rtol, max_refine):
         certs = [_quick_certificate(problem.model, p, problem.band) for p in problem.cps(z)]
         peak = max(c.peak_R for c in certs)
         need_R = problem.objective.peaks and peak > value * (1 + rtol)
-        need_r = any(c.stroke_r > cond.stroke * (1 + rtol) for c, cond in zip(certs, problem.conditions))
+        need_r = any(c.stroke_r > limit * (1 + rtol) for c, limit in zip(certs, problem.stroke_limits(z)))
         if not (need_R or need_r):
             break
         problem.place_slots(z, certs)
@@ -374,7 +387,8 @@ def _search(problem, params, free, starts, rtol, max_refine, on_start=None):
 def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), vary=("Q", "kappa"),
          bounds: Bounds | None = None, stroke_max: float | None = None, eta_star: float | None = None,
          conditions: list[Condition] | None = None, n_band: int = 400, starts: int = 4, rtol: float = 1e-6,
-         max_refine: int = 12, excitations=None, gm_loss_max: float | None = None, on_start=None) -> TuningResult:
+         max_refine: int = 12, excitations=None, gm_loss_max: float | None = None, on_start=None,
+         link=None) -> TuningResult:
     """Tune the absorber: choose the varied design variables to minimise the objective.
 
     Parameters
@@ -416,6 +430,9 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
         constraint of the NLP; models with static roll coupling, :meth:`Model.gm_loss`).
     on_start : callable, optional
         Called as ``on_start(done, total, 0)`` after each start (progress of long multi-starts).
+    link : DesignLink, optional
+        Parameters that follow the design in every condition (:mod:`stabilizer.models.links`: a
+        tank's μ and α follow its fill, for which Q stands), with their stroke limits.
 
     Returns
     -------
@@ -438,6 +455,8 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
         raise ValueError(f"empty bounds: {bounds}")
     if conditions is None:
         conditions = [Condition(fixed=params.as_dict(), stroke=stroke_max if stroke_max is not None else math.inf)]
+    if link is not None:
+        conditions = [replace(c, link=link) for c in conditions]
     if gm_loss_max is not None:
         if model.gm_loss(params) is None:
             raise ValueError(f"a GM-loss limit needs a model with static roll coupling; {model.label} has none")
@@ -469,7 +488,7 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
                   for R in (model.largest_response(cp, grid)[0] for cp in cps)]
     grid_R = max(grid_peaks)
     worst = int(np.argmax([c.peak_R for c in certs]))
-    stroke_ok = all(c.stroke_r <= cond.stroke * (1 + rtol) for c, cond in zip(certs, conditions))
+    stroke_ok = all(c.stroke_r <= limit * (1 + rtol) for c, limit in zip(certs, problem.stroke_limits(z)))
     losses = [model.gm_loss(cp) for cp in cps]
     gm_loss = None if losses[0] is None else max(float(x) for x in losses)
     gm_ok = gm_loss is None or all(float(x) <= c.gm_loss * (1 + rtol) for x, c in zip(losses, conditions))
@@ -478,6 +497,8 @@ def tune(model: Model | str, params, *, objective="minimax", band=(0.8, 1.2), va
     status, message = _status(best["status"], matched, stroke_ok and gm_ok, proven, obj.name, value, certified_value,
                               conditions, band, certs)
     values = dict(zip(design, (float(v) for v in z)))
+    if conditions[0].link is not None:  # the linked parameters are those the link gave (a tank's μ, α)
+        values.update({name: float(getattr(cps[0], name)) for name in conditions[0].link.names if name in values})
     return TuningResult(
         system=model.system, model=model.family, model_object=model, objective=obj.name, vary=tuple(vary),
         band=band, params=cps[0], condition_params=cps, design=values, **values, value=value,
@@ -509,7 +530,8 @@ def _status(ipopt, matched, limits_ok, check_ok, objective, value, certified, co
         limits = [c.stroke for c in conditions if math.isfinite(c.stroke)]
         losses = [c.gm_loss for c in conditions if math.isfinite(c.gm_loss)]
         text = ([f"stroke limit r ≤ {min(limits):.4g}"] if limits else []) + \
-            ([f"GM loss ≤ {min(losses):.4g}"] if losses else [])
+            ([f"GM loss ≤ {min(losses):.4g}"] if losses else []) + \
+            (["the tank's level limits"] if any(c.link is not None and c.link.limits_stroke for c in conditions) else [])
         if text:
             return "infeasible", (f"IPOPT: infeasible — {' and '.join(text)} cannot be met in band "
                                   f"{band_text} within the bounds")

@@ -67,7 +67,7 @@ def _headless() -> None:
 def _row_view(row):
     from ...io.columns import FIELDS
     from ...pipelines.report import VESSEL_FACTORS, VESSEL_UNITS
-    from ..plotting import figure_to_svg, plot_design_curves, plot_gm_tradeoff, plot_qk_map
+    from ..plotting import figure_to_svg, plot_design_curves, plot_fill_chart, plot_gm_tradeoff, plot_qk_map
 
     fields = row.mapping.row.fields()
     vessel_rows = []
@@ -98,7 +98,9 @@ def _row_view(row):
 
     svgs = {"curves_svg": figure(plot_design_curves, row.curves, "response curves"),
             "map_svg": figure(plot_qk_map, row.qk_map, "(Q, κ) map"),
-            "tradeoff_svg": figure(plot_gm_tradeoff, row.tradeoff, "GM-loss trade-off")}
+            "tradeoff_svg": figure(plot_gm_tradeoff, row.tradeoff, "GM-loss trade-off"),
+            "fill_chart_svg": figure(plot_fill_chart, row.fill_chart, "fill chart"),
+            "tank_svg": _tank_svg(row, notes)}
     view = SimpleNamespace(
         name=row.name, mapping=row.mapping, result=row.result, ok=row.ok, failure=row.failure,
         physical=SimpleNamespace(**{**row.physical, "reference": SimpleNamespace(**row.physical["reference"])})
@@ -112,6 +114,21 @@ def _row_view(row):
         comparison=_comparison_view(row.comparison) if row.comparison else None, **svgs,
     )
     return view
+
+
+def _tank_svg(row, notes) -> str:
+    """The tank's cross-section in its hull section, or "" (no tank, or a note why it is not drawn)."""
+    tank = (row.physical or {}).get("tank")
+    if not tank:
+        return ""
+    from ..tank_drawing import tank_section_svg
+
+    v = row.mapping.vessel
+    try:
+        return tank_section_svg(tank, KG=v.KG, KM=v.KM, beam=v.beam, depth=v.depth)
+    except Exception as exc:  # noqa: BLE001 - the report stands without one drawing
+        notes.append(f"the tank's drawing could not be made ({type(exc).__name__}: {str(exc)[:200]})")
+        return ""
 
 
 def _comparison_view(c: dict):
@@ -130,7 +147,10 @@ def render_html(report) -> str:
     _headless()
     env = _environment()
     template = env.get_template("design.html.j2")
-    vary = ", ".join({"Q": "Q", "kappa": "κ", "alpha": "α", "mu": "mass"}[v] for v in report.vary)
+    names = {"Q": "Q", "kappa": "κ", "alpha": "α", "mu": "mass", "fill": "fill"}
+    own = [tuple(r.result.vary) for r in report.rows if r.result is not None]  # each row's, a tank's fill
+    vary = "; ".join(dict.fromkeys(", ".join(names.get(v, v) for v in each) for each in own)) or \
+        ", ".join(names.get(v, v) for v in report.vary)
     band = (f"η = {report.band[0]:g}" if report.band[0] == report.band[1]
             else f"η {report.band[0]:g}–{report.band[1]:g}")
     return template.render(

@@ -1,0 +1,338 @@
+"""Tanks as built in the design pipeline: the fill as a design variable, the level limits, the tank's
+figures (``physical.tank``), the fill chart and one geometry for several loading conditions.
+
+A tank row (:attr:`~stabilizer.vessel.data.VesselRow.tank`) is tuned on the ship model with its
+fill as the knob. The fill sets the tank's frequency, so the tuning NLP takes Q for it and the
+tank's :class:`~stabilizer.models.links.DesignLink` makes μ and α follow (they are functions of
+the fill) and turns the level limits into stroke limits at each Q. The tuned Q maps back to a fill
+through the tank's own frequency–fill relation (:meth:`~stabilizer.vessel.tanks.Tank.fill_for_frequency`),
+an independent route that :func:`tank_figures` checks against the link's μ and α.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..vessel.mapping import VesselMapping, map_vessel
+
+__all__ = ["tank_setup", "tank_figures", "tank_warnings", "fill_chart", "best_fill", "least_height", "tune_robust_tank",
+           "tank_fill_of", "FILL_MARGIN", "CHART_SPAN", "CHART_POINTS", "TankSetup"]
+
+#: the fraction of the fill range kept from its ends (a tank at its very end has no level to move)
+FILL_MARGIN = 1e-3
+#: the relative excess of the level over its limit that counts as within it (the NLP's constraint
+#: tolerance is 1e-10 of the stroke; the certificate's peak of r is found to 1e-9)
+LEVEL_RTOL = 1e-6
+#: the fill chart covers GM·(1 ± CHART_SPAN) at CHART_POINTS points
+CHART_SPAN, CHART_POINTS = 0.30, 21
+
+
+class TankSetup:
+    """What the tuner needs for a row: the variables it varies, the design link and the Q bounds.
+
+    ``vary`` names the tuner's variables (``Q`` standing for the fill); ``shown`` the user's
+    names (``fill``); ``link`` and ``Q_bounds`` are None for a point absorber.
+    """
+
+    def __init__(self, vary, shown, link=None, Q_bounds=None):
+        self.vary, self.shown, self.link, self.Q_bounds = tuple(vary), tuple(shown), link, Q_bounds
+
+
+def _ratio(tank, fill, mapping) -> float:
+    """Q = ω_t(fill)/ω0."""
+    return tank.absorber(fill, mapping.vessel.KG).omega / mapping.omega0
+
+
+def tank_setup(mapping: VesselMapping, vary) -> TankSetup:
+    """The tuner's variables for a row and ``vary`` (None: the row's default).
+
+    A point absorber varies ``vary`` (default Q and κ). A tank varies its fill and its damping κ:
+    by default the fill only when ``tank_fill`` is empty; ``Q`` stands for the fill (a tank's
+    frequency is set by its fill), and α and the mass follow from the geometry.
+
+    Raises
+    ------
+    ValueError
+        For ``fill`` without a tank, α or the mass varied on a tank, or a tank on a model other
+        than the ship model's System I.
+    """
+    tank = mapping.row.tank
+    if tank is None:
+        vary = tuple(vary) if vary is not None else ("Q", "kappa")
+        if "fill" in vary:
+            raise ValueError("cannot vary 'fill': the row has no tank (give the tank column, u_tube or free_surface, "
+                             "and its dimensions)")
+        return TankSetup(vary, vary)
+    if mapping.model.family != "ship":
+        raise ValueError(f"a tank is designed with the ship model, not {mapping.model.label} (drop --model paper: the "
+                         "paper's pendulum analogy has no tank)")
+    if vary is None:
+        vary = ("kappa",) if mapping.row.tank_fill is not None else ("fill", "kappa")
+    wrong = [v for v in vary if v in ("alpha", "mu")]
+    if wrong:
+        what = "height (alpha)" if wrong[0] == "alpha" else "effective mass"
+        raise ValueError(f"cannot vary {wrong[0]!r} of a {tank.type} tank: its {what} follows from its geometry and "
+                         "fill; valid are fill and kappa")
+    shown = tuple(dict.fromkeys("fill" if v == "Q" else v for v in vary))
+    lo, hi = tank.fill_range()
+    margin = FILL_MARGIN * (hi - lo)
+    Q_bounds = tuple(sorted(_ratio(tank, f, mapping) for f in (lo + margin, hi - margin)))
+    return TankSetup(tuple("Q" if v == "fill" else v for v in shown), shown, tank.link(mapping.vessel, mapping.GM),
+                     Q_bounds)
+
+
+def tank_figures(mapping: VesselMapping, params, stroke: float, stroke_band: float) -> dict:
+    """The tuned tank in physical terms (the ``physical.tank`` JSON contract).
+
+    ``stroke`` is the point absorber's stroke at the worst frequency and ``stroke_band`` its largest
+    over the band [m], at the row's wave height. The fill comes from the tuned Q through the tank's
+    frequency–fill relation; ``check`` holds the relative differences between the tank at that fill
+    and the parameters the tuner used (μ, α): both routes must agree.
+    """
+    row, v = mapping.row, mapping.vessel
+    tank = row.tank
+    fill = tank.fill_for_frequency(params.Q * mapping.omega0)
+    a = tank.absorber(fill, v.KG)
+    GM = mapping.GM
+    loss = a.free_surface_moment / (v.displacement * GM)
+    level, level_band = stroke * a.level_per_stroke, stroke_band * a.level_per_stroke
+    fluid = GM * (1.0 - loss)
+    out = {
+        "type": tank.type, "period": a.period, "effective_mass": a.mass / 1e3, "effective_KG": a.KG, "fill": fill,
+        "fill_given": row.tank_fill, "liquid_mass": a.liquid_mass / 1e3, "gm_loss": loss,
+        "model_gm_loss": a.model_moment / (v.displacement * GM), "GM_solid": GM, "GM_fluid": fluid,
+        "gm_min": row.gm_min, "gm_ok": fluid >= row.gm_min, "level": level, "level_band": level_band,
+        "level_max": a.level_max, "free_height": tank.fill_range()[1] - fill,
+        "level_ok": level_band <= a.level_max * (1.0 + LEVEL_RTOL),
+        "damping_ratio": params.kappa / (2.0 * params.Q),
+        "inertia_correction": a.inertia_correction / 1e3, "inertia_correction_ratio": a.inertia_correction / v.roll_inertia,
+        "geometry": tank.to_dict(), "outline": tank.outline(),
+        "check": {"mu": abs(a.mass / v.displacement - params.mu) / max(params.mu, 1e-300),
+                  "alpha": abs((v.KG - a.KG) / GM - params.alpha) / max(abs(params.alpha), 1.0)},
+    }
+    if tank.type == "free_surface":
+        out["depth_ratio"] = fill / tank.breadth
+    return out
+
+
+def tank_warnings(figures: dict) -> list[str]:
+    """What a designer must know about a tank: stability, the level, the linear model's validity."""
+    out = []
+    t = figures
+    if not t["gm_ok"]:
+        out.append(f"tank: the fluid GM {t['GM_fluid']:.3f} m (solid GM {t['GM_solid']:.3f} m less the free-surface "
+                   f"correction {100 * t['gm_loss']:.1f} %) is below gm_min = {t['gm_min']:g} m (IS Code Part A 2.2): "
+                   "a narrower tank, or shorter reservoirs fore and aft, carries less free-surface moment")
+    if not t["level_ok"]:
+        out.append(f"tank: the level change reaches {t['level_band']:.3g} m over the band, beyond the "
+                   f"{t['level_max']:.3g} m the tank allows at fill {t['fill']:.3f} m (it overflows or runs dry): "
+                   "the linear answer no longer holds there")
+    if t.get("depth_ratio") is not None and t["depth_ratio"] < _shallow():
+        out.append(f"tank: the depth ratio h/b = {t['depth_ratio']:.3f} is below {_shallow():g}: shallow-water "
+                   "sloshing forms bores near resonance (Verhagen & van Wijngaarden 1965), and the linear model is a "
+                   "first approximation")
+    if abs(t["inertia_correction_ratio"]) > 0.01:
+        out.append(f"tank: the liquid's roll inertia with its modes locked is {100 * t['inertia_correction_ratio']:.2g} % "
+                   "of the row's inertia less than as a solid weight; the design uses the row's inertia")
+    return out
+
+
+def _shallow() -> float:
+    from ..vessel.tanks import SHALLOW_DEPTH_RATIO
+
+    return SHALLOW_DEPTH_RATIO
+
+
+def least_height(mapping: VesselMapping, result_params, stroke_band: float) -> dict:
+    """What the level limits would need at a design tuned without them: the fill, the level change
+    and the least tank height (the fill plus the level change); for a U-tube also the least fill
+    above the duct's top."""
+    tank, v = mapping.row.tank, mapping.vessel
+    fill = tank.fill_for_frequency(result_params.Q * mapping.omega0)
+    a = tank.absorber(fill, v.KG)
+    level = stroke_band * a.level_per_stroke
+    out = {"fill": fill, "level": level, "least_height": fill + level}
+    if tank.type == "u_tube":
+        out["least_fill_above_duct_top"] = level
+    return out
+
+
+def _chart_row(row, GM: float):
+    """The row at another solid GM: KM, displacement, gyradius and tank kept; KG = KM − GM and the roll
+    period T0·√(GM0/GM) (the same inertia); the fill the tool's to choose."""
+    v = row.vessel
+    GM0 = v.GM
+    return row.replace(KG=v.KG + (GM0 - GM), roll_period=v.roll_period * math.sqrt(GM0 / GM), tank_fill=None)
+
+
+def best_fill(mapping: VesselMapping, zeta: float, band, level: bool = False) -> dict:
+    """The fill that minimises the certified band peak with the tank's damping ratio ζ held; the fill
+    at its limit when the optimum lies beyond the fill range (the tank can no longer follow).
+
+    ``level``: the level limits as a penalty (the peak times 1 + 100·excess, where the level over the
+    band exceeds what the tank allows), so that a fill within them is preferred.
+
+    Returns ``{"params", "cert", "at_limit", "level_ok", "value"}`` (value: the penalised peak).
+    """
+    from scipy.optimize import minimize_scalar
+
+    from .design import proven_peak, reference_params
+
+    model = mapping.model
+    setup = tank_setup(mapping, ("fill",))
+    link = setup.link
+    base = reference_params(mapping, kappa=0.1)
+    lo, hi = setup.Q_bounds
+
+    def params(Q):
+        values = link.apply({**base.as_dict(), "Q": float(Q), "kappa": 2.0 * zeta * float(Q)})
+        return model.params_type(**values)
+
+    def penalised(Q):
+        p = params(Q)
+        cert = model.certify(p, band, check=False)
+        excess = max(0.0, cert.stroke_r / link.stroke_limit(p.as_dict()) - 1.0)
+        return cert.peak_R * (1.0 + 100.0 * excess), excess
+
+    def peak(Q):
+        if level:
+            return penalised(Q)[0]
+        return model.certify(params(Q), band, check=False).peak_R
+
+    # a coarse scan first (the peak against the fill can have a second basin), then Brent's method
+    grid = np.linspace(lo, hi, 9)
+    values = [peak(q) for q in grid]
+    i = int(np.argmin(values))
+    a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+    found = minimize_scalar(peak, bounds=(a, b), method="bounded", options={"xatol": 1e-7 * (hi - lo)})
+    Q = float(found.x) if found.fun <= values[i] else float(grid[i])
+    p = params(Q)
+    cert = proven_peak(model, p, band)
+    span = hi - lo
+    at_limit = min(Q - lo, hi - Q) <= 1e-4 * span
+    level_ok = cert.stroke_r <= link.stroke_limit(p.as_dict()) * (1.0 + LEVEL_RTOL)
+    value = cert.peak_R if level_ok or not level else penalised(Q)[0]
+    return {"params": p, "cert": cert, "at_limit": at_limit, "level_ok": level_ok, "value": value}
+
+
+def fill_chart(mapping: VesselMapping, params, band, points: int = CHART_POINTS, span: float = CHART_SPAN) -> list[dict]:
+    """The tank-tuning chart: the fill that tunes the tank against the solid GM (the row's GM ± ``span``),
+    with the tank's damping ratio and the row's displacement, KM and gyradius kept (:func:`_chart_row`).
+
+    Each point: ``GM`` [m], ``fill`` [m], ``period`` [s] of the tank, ``peak_R`` and ``roll_deg`` at the
+    row's wave height, ``reduction_bare`` [%], ``level`` [m] over the band, ``level_ok``, ``at_limit``
+    (the tuning fill lies beyond the fill range: the tank cannot follow), ``GM_fluid`` [m],
+    ``certified``; or ``{GM, error}`` where the loading condition is impossible.
+    """
+    from ..errors import InputError
+    from .design import proven_peak
+
+    zeta = params.kappa / (2.0 * params.Q)
+    GM0 = mapping.GM
+    out = []
+    for GM in np.linspace(GM0 * (1.0 - span), GM0 * (1.0 + span), points):
+        GM = float(GM)
+        try:
+            m = map_vessel(_chart_row(mapping.row, GM), mapping.model.family)
+        except (InputError, ValueError) as exc:
+            out.append({"GM": GM, "error": str(exc)})
+            continue
+        best = best_fill(m, zeta, band)
+        p, cert = best["params"], best["cert"]
+        _, r = m.model.largest_response(p, [cert.peak_eta])
+        figures = tank_figures(m, p, float(r[0]) * m.GM, cert.stroke_r * m.GM)
+        bare = proven_peak(m.model, m.model.bare(p), band).peak_R
+        out.append({"GM": GM, "fill": figures["fill"], "period": figures["period"], "peak_R": cert.peak_R,
+                    "roll_deg": math.degrees(cert.peak_R), "reduction_bare": 100.0 * (1.0 - cert.peak_R / bare),
+                    "level": figures["level_band"], "level_ok": figures["level_ok"], "at_limit": best["at_limit"],
+                    "GM_fluid": figures["GM_fluid"], "certified": bool(cert.certified)})
+    return out
+
+
+#: the tank damping ratios the robust search scans before Brent's method (log-spaced)
+ROBUST_ZETA = (0.01, 1.0, 9)
+
+
+def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2)):
+    """One tank for several loading conditions: the geometry is the tank's, each condition gets its own
+    fill, and the tank's damping ratio ζ is shared (it is the tank's, whatever the fill).
+
+    The worst condition's certified band peak is minimised over ζ (a log-spaced scan, then Brent's
+    method), each condition at the fill that is best for it at that ζ (:func:`best_fill`, with the
+    level limits as a penalty). Returns a :class:`~stabilizer.analysis.tuning.TuningResult` whose
+    ``condition_params`` are the conditions' designs; its status is ``optimal`` only when every
+    condition's bracket is closed and its level within the tank.
+
+    Raises
+    ------
+    ValueError
+        When the rows do not share one tank geometry, some have no tank, or the objective is not
+        the minimax.
+    """
+    from scipy.optimize import minimize_scalar
+
+    from ..analysis.tuning import TuningResult
+
+    tanks = [m.row.tank for m in mappings]
+    if any(t is None for t in tanks):
+        raise ValueError("a robust design over tanks needs a tank in every row (some rows have a point absorber)")
+    if any(t != tanks[0] for t in tanks[1:]):
+        raise ValueError("a robust tank design keeps one geometry: every row must give the same tank (type and "
+                         "dimensions); only the fill changes with the loading condition")
+    if objective != "minimax":
+        raise ValueError(f"a robust tank design minimises the worst condition's band peak (minimax), not {objective!r}")
+    cache = {}
+
+    def fills(zeta):
+        if zeta not in cache:
+            cache[zeta] = [best_fill(m, zeta, band, level=True) for m in mappings]
+        return cache[zeta]
+
+    def worst(log_zeta):
+        return max(b["value"] for b in fills(math.exp(log_zeta)))
+
+    lo, hi, n = ROBUST_ZETA
+    grid = np.linspace(math.log(lo), math.log(hi), n)
+    values = [worst(x) for x in grid]
+    i = int(np.argmin(values))
+    a, b = grid[max(i - 1, 0)], grid[min(i + 1, n - 1)]
+    found = minimize_scalar(worst, bounds=(a, b), method="bounded", options={"xatol": 1e-5})
+    x = float(found.x) if found.fun <= values[i] else float(grid[i])
+    best = fills(math.exp(x))
+    cps = [f["params"] for f in best]
+    certs = [f["cert"] for f in best]
+    k = int(np.argmax([c.peak_R for c in certs]))
+    levels_ok = all(f["level_ok"] for f in best)
+    proven = all(c.certified for c in certs)
+    if not levels_ok:
+        status = "infeasible"
+        names = [m.vessel.name for m, f in zip(mappings, best) if not f["level_ok"]]
+        message = (f"the tank's level limits cannot be met in band {band[0]:g}–{band[1]:g} in "
+                   f"{', '.join(repr(n) for n in names)} at any fill")
+    elif not proven:
+        status, message = "not certified", "a condition's band peak bracket is not closed to 1e-9"
+    else:
+        status, message = "optimal", ("the worst condition's certified band peak is least at this damping ratio "
+                                      "(each condition at its own best fill)")
+    p0 = cps[0]
+    design = {name: float(getattr(p0, name)) for name in mappings[0].model.design}
+    return TuningResult(
+        system=mappings[0].model.system, model=mappings[0].model.family, model_object=mappings[0].model,
+        objective=objective, vary=("fill", "kappa"), band=tuple(band), params=p0, condition_params=cps,
+        design=design, **design, value=certs[k].peak_R, peak_R=certs[k].peak_R, peak_eta=certs[k].peak_eta,
+        certified_peak_R=certs[k].peak_R, certified_peak_eta=certs[k].peak_eta, certified_value=certs[k].peak_R,
+        certificate=certs[k].bracket(), stroke_r=max(c.stroke_r for c in certs),
+        gm_loss=max(float(mappings[0].model.gm_loss(p)) for p in cps), status=status, success=status == "optimal",
+        iterations=int(found.nfev) + n, message=message, ipopt_status="none (a scalar search over the damping ratio)",
+        starts=[], refinements=0, conditions=[], certificates=certs, eta_star=None, damping_ratio=math.exp(x),
+        search=f"a scalar search over the tank's damping ratio ({int(found.nfev) + n} evaluations), each condition's "
+               "fill by Brent's method",
+        fills=[tank_fill_of(m, p) for m, p in zip(mappings, cps)], x=np.array([x]), fun=certs[k].peak_R,
+        nit=int(found.nfev) + n)
+
+
+def tank_fill_of(mapping: VesselMapping, params) -> float:
+    """The fill [m] at which the row's tank has the frequency ratio ``params.Q``."""
+    return mapping.row.tank.fill_for_frequency(params.Q * mapping.omega0)
