@@ -10,7 +10,8 @@ damper), the classical tuned-mass-damper limit, and any model registered as a pl
 * analyses of a model — :func:`frequency_response`, :func:`tune`, :func:`certify`,
   :func:`simulate`, :func:`periodic_orbits`;
 * vessels and seas — :func:`read_vessels`, :func:`load_vessels`, :class:`Vessel`, :class:`VesselRow`,
-  :func:`map_vessel`, :class:`Seaway`, :class:`ScatterDiagram`;
+  :func:`map_vessel`, :class:`Seaway`, :class:`ScatterDiagram`; tanks as built, :class:`UTubeTank`
+  and :class:`FreeSurfaceTank`;
 * the jobs (pipelines) — :func:`design_vessel`, :func:`design_robust`, :func:`assess`,
   :func:`build_design`, :func:`run_study`, :func:`build_paper`.
 
@@ -49,6 +50,7 @@ _LAZY = {
     "VesselMapping": "stabilizer.vessel.mapping", "map_vessel": "stabilizer.vessel.mapping",
     "read_vessels": "stabilizer.io.vessels", "load_vessels": "stabilizer.io.vessels",
     "Seaway": "stabilizer.waves.spectra", "ScatterDiagram": "stabilizer.waves.spectra",
+    "UTubeTank": "stabilizer.vessel.tanks", "FreeSurfaceTank": "stabilizer.vessel.tanks",
     # pipelines
     "design_vessel": "stabilizer.pipelines.design", "design_robust": "stabilizer.pipelines.design",
     "assess": "stabilizer.pipelines.assess", "build_design": "stabilizer.pipelines.report",

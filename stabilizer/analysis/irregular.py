@@ -26,10 +26,11 @@ def _amplitude2(model, params, eta):
     return np.abs(phi) ** 2
 
 
-def linear_variance(model, params, excitation: Excitation, *, moment: int = 0):
-    """∫₀^∞ η^moment |R/ε|²(η) S_ε(η) dη for a linear model (σ² for moment 0, m2 for 2).
+def linear_variance(model, params, excitation: Excitation, *, moment: int = 0, output: int = 0):
+    """∫₀^∞ η^moment |R/ε|²(η) S_ε(η) dη for a linear model (σ² for moment 0, m2 for 2); with
+    ``output`` 1 the same of the absorber's stroke w = u/l (its transfer function's second output).
 
-    White noise and moment 0 use the closed form; otherwise adaptive quadrature.
+    White noise, the roll and moment 0 use the closed form; otherwise adaptive quadrature.
 
     Raises
     ------
@@ -40,12 +41,12 @@ def linear_variance(model, params, excitation: Excitation, *, moment: int = 0):
     if not model.linear:
         raise ValueError(f"linear roll statistics need a linear model; {model.label} is nonlinear and needs "
                          "the Monte Carlo of the full equations")
-    if excitation.white is not None and moment == 0:
+    if excitation.white is not None and moment == 0 and output == 0:
         return excitation.white * float(model.h2(params))
     H = model.transfer(params.replace(eps=1.0))
 
     def f(e):
-        return e**moment * abs(H(e)[0]) ** 2 * float(excitation(np.array([e]))[0])
+        return e**moment * abs(H(e)[output]) ** 2 * float(excitation(np.array([e]))[0])
     breaks = sorted({0.0, *[b for b in _breakpoints(model, params, excitation) if b > 0]})
     total = 0.0
     for a, b in zip(breaks[:-1], breaks[1:]):

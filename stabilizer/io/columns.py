@@ -49,6 +49,10 @@ FIELDS = {
     "tank_fill": ("length", False, "the filling level h_t: U-tube, the liquid's height above the duct's centreline; "
                                    "free surface, the depth; empty: the tool chooses it (the fill is then tuned)"),
     "tank_density": ("density", False, "the tank liquid's density (default 1025 kg/m^3, sea water)"),
+    "tank_room_bottom_KG": ("length", False, "a tank room for a U-tube to be sized in (with beam): its floor above the "
+                                             "keel"),
+    "tank_room_top_KG": ("length", False, "the tank room's top above the keel"),
+    "tank_room_length": ("length", False, "the tank room's length fore and aft"),
     "gm_min": ("length", False, "the least fluid GM a tank may leave, GM_solid less its free-surface correction "
                                 "(default 0.15 m, IS Code Part A 2.2)"),
     "Q_min": ("dimensionless", False, "tuning bound: smallest frequency ratio Q = T0/T_a the absorber can have"),
@@ -78,7 +82,7 @@ EXAMPLES = {
     "gm_source": "period", "tank": "u_tube", "tank_spacing": "7.2 m", "tank_reservoir_width": "1.2 m",
     "tank_duct_height": "0.35 m", "tank_length": "3 m", "tank_duct_KG": "1.2 m", "tank_breadth": "8 m",
     "tank_bottom_KG": "4.2 m", "tank_height": "2.5 m", "tank_fill": "1.4 m", "tank_density": "1025 kg/m^3",
-    "gm_min": "0.15 m",
+    "gm_min": "0.15 m", "tank_room_bottom_KG": "2.6 m", "tank_room_top_KG": "4.4 m", "tank_room_length": "4 m",
     "Q_min": "0.7", "Q_max": "1.3", "kappa_min": "0.05", "kappa_max": "1", "alpha_min": "1", "alpha_max": "4",
     "spectrum": "jonswap", "Hs": "2 m", "Tp": "8.63 s", "gamma": "3.3", "moment_table": "#RAO",
     "notes": "full load",

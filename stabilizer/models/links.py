@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from typing import ClassVar
 
-__all__ = ["DesignLink", "UTubeLink", "FreeSurfaceLink"]
+__all__ = ["DesignLink", "UTubeLink", "FreeSurfaceLink", "UTubeLinkWithoutLimits", "FreeSurfaceLinkWithoutLimits"]
 
 
 def _log(x):
@@ -88,9 +88,10 @@ class DesignLink:
     def fill_at(self, values: dict) -> float:
         return float(self.fill(values, self.constants))
 
-    def unlimited(self) -> tuple:
-        """The constants of the same link without its stroke limits (what they would need)."""
-        return self.constants
+    def without_limits(self) -> "DesignLink":
+        """The same link with no stroke limits: for the rms objective (the limits hold at a wave
+        height, not in a spectrum at ε = 1) and to find what the limits would need."""
+        return _free(type(self))(self.constants)
 
 
 class UTubeLink(DesignLink):
@@ -115,10 +116,6 @@ class UTubeLink(DesignLink):
     @staticmethod
     def fill(values, c):
         return values["inertia_ratio"] / (values["Q"] * values["Q"]) - c[5]
-
-    def unlimited(self):
-        """No overflow (a reservoir as tall as need be) and no duct-top limit."""
-        return (*self.constants[:3], 1e9, -1e9, self.constants[5])
 
     @staticmethod
     def stroke_limits(values, c):
@@ -160,13 +157,44 @@ class FreeSurfaceLink(DesignLink):
         z1 = h - 2.0 * t / ((1.0 + (1.0 - t * t) ** 0.5) * k)
         return {"mu": lam * values["Q"] * values["Q"] / values["inertia_ratio"], "alpha": b0 - z1}
 
-    def unlimited(self):
-        """No overflow (a tank as tall as need be); the bottom still limits the wave's trough."""
-        return (*self.constants[:3], 1e9)
-
     @staticmethod
     def stroke_limits(values, c):
         t = FreeSurfaceLink._t(values, c)
         h = FreeSurfaceLink.fill(values, c)
         per = 4.0 * t / math.pi
         return [(c[3] - h) / per, h / per]
+
+
+
+class UTubeLinkWithoutLimits(UTubeLink):
+    """:class:`UTubeLink` without its level limits."""
+
+    limits_stroke = False
+
+    @staticmethod
+    def stroke_limits(values, c):
+        return []
+
+
+class FreeSurfaceLinkWithoutLimits(FreeSurfaceLink):
+    """:class:`FreeSurfaceLink` without its level limits."""
+
+    limits_stroke = False
+
+    @staticmethod
+    def stroke_limits(values, c):
+        return []
+
+
+#: each kind of link and its kind without stroke limits (module-level classes: results pickle)
+_FREE = {UTubeLink: UTubeLinkWithoutLimits, FreeSurfaceLink: FreeSurfaceLinkWithoutLimits}
+
+
+def _free(kind: type) -> type:
+    """The kind of link ``kind`` without stroke limits."""
+    if not kind.limits_stroke:
+        return kind
+    try:
+        return _FREE[kind]
+    except KeyError:
+        raise TypeError(f"{kind.__name__} has no kind without its stroke limits; add one to links._FREE") from None

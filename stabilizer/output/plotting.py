@@ -418,6 +418,7 @@ def plot_fill_chart(row):
 
     points = [p for p in row.fill_chart if "error" not in p]
     fig, ax = plt.subplots(figsize=(6.0, 3.4))
+    ax2 = None
     if points:
         gm = [p["GM"] for p in points]
         ax.plot(gm, [p["fill"] for p in points], "o-", color="C0", lw=1.5, ms=3.5, label="fill that tunes the tank")
@@ -436,7 +437,11 @@ def plot_fill_chart(row):
     ax.set_xlabel("solid GM of the loading condition [m]")
     ax.set_ylabel("tank fill [m]")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, frameon=False, loc="best")
+    handles, labels = ax.get_legend_handles_labels()
+    if ax2 is not None:
+        more = ax2.get_legend_handles_labels()
+        handles, labels = handles + more[0], labels + more[1]
+    ax.legend(handles, labels, fontsize=8, frameon=False, loc="best")
     ax.set_title(f"{plain(row.name)}: tank-tuning chart", fontsize=10)
     fig.tight_layout()
     return fig

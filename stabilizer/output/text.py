@@ -39,10 +39,16 @@ def mapping(m) -> str:
         ("κ0", f"{m.kappa0:.4f}", "2 × roll_damping_ratio"),
         ("j", f"{m.inertia_ratio:.3f}", "inertia ratio I/(M GM²) = (k_xx/GM)²" + (
             "; ε = M_w H/(M g GM), j = g/(GM ω0²)" if m.model.family == "ship" else "")),
-        ("Q", "-" if m.Q is None else f"{m.Q:.4f}", m.Q_source if m.Q is None else "T0 / absorber_period"),
+        ("Q", "-" if m.Q is None else f"{m.Q:.4f}", m.Q_source if m.Q is None or m.row.tank is not None else
+         "T0 / absorber_period"),
         ("κ", "-" if m.kappa is None else f"{m.kappa:.4f}",
          "not given (no absorber_damping_ratio)" if m.kappa is None else "2 × absorber_damping_ratio × Q"),
     ]
+    tank = d.get("tank")
+    if tank is not None:
+        how = "given (tank_fill)" if tank["fill_given"] is not None else \
+            "tank_fill empty: the fill nearest to tuning it to T0 within its fill range"
+        rows.append(("fill", f"{tank['fill']:.4g} m", f"the {tank['type']} tank as the point absorber above: {how}"))
     for label, value, note in rows:
         lines.append(f"  {label:<3} {value:>16}   {note}")
     for w in m.warnings:
@@ -161,12 +167,30 @@ def physical(d, indent="  ") -> str:
         ("stroke at worst frequency", f"{d['stroke']:.4g} m{per} (largest over the band {d['stroke_max']:.4g} m)"),
         ("effective absorber mass", f"{d['absorber_mass']:.4g} t"),
     ]
-    if d.get("gm_loss") is not None:
+    if d.get("gm_loss") is not None and d.get("tank") is None:
         rows.append(("free-surface GM loss", f"{100 * d['gm_loss']:.2f} % of GM (fluid GM {d['GM_fluid']:.4g} m; "
                                              f"{d['model']} model)"))
+    elif d.get("gm_loss") is not None:
+        rows.append(("free-surface GM loss", f"{100 * d['gm_loss']:.2f} % of GM from the modelled flow (μj/Q²); the "
+                                             "tank's whole correction under tank stability"))
     tank = d.get("u_tube")
     if tank is not None and "error" in tank:
         rows.append(("U-tube tank (Lloyd)", tank["error"]))
+    elif tank is not None and tank.get("sized_in") == "tank room":
+        rows.append(("U-tube in the tank room", f"reservoirs {tank['w_r']:.3g} m wide, centres {tank['w']:.3g} m apart, "
+                                                f"{tank['height']:.3g} m high above the duct centreline; duct "
+                                                f"{tank['h_d']:.3g} m high at {tank['duct_KG']:.4g} m above the keel; "
+                                                f"{tank['x_t']:.3g} m long; filled {tank['fill']:.3g} m above the duct "
+                                                f"centreline: {tank['mass'] / 1e3:.4g} t of water (the least that "
+                                                "does)"))
+        rows.append(("reservoir level change", f"{tank['level']:.3g} m{per} (largest {tank['level_max']:.3g} m)"))
+        built = tank.get("as_built") or {}
+        if "roll_deg" in built:
+            rows.append(("that tank as built", f"roll {built['roll_deg']:.4g}° (the point absorber's "
+                                               f"{d['roll_deg']:.4g}°): its effective mass sits at "
+                                               f"{built['effective_KG']:.4g} m above the keel, where the room puts it"))
+        elif "error" in built:
+            rows.append(("that tank as built", f"not evaluated: {built['error']}"))
     elif tank is not None:
         rows.append(("U-tube tank (Lloyd)", f"reservoirs {tank['w_r']:.3g} m wide, liquid {tank['h_r']:.3g} m deep, "
                                             f"centres {tank['w']:.3g} m apart; duct {tank['h_d']:.3g} m high; "
@@ -321,8 +345,11 @@ def design_summary(report, files) -> str:
     for r in report.rows:
         if r.physical:
             d = r.physical
-            lines.append(f"{r.name}: {r.result.status}; T_a = {d['T_a']:.4g} s, b = {d['damping']:.4g} kN·s/m, "
-                         f"KG_B = {d['KG_B']:.4g} m; roll {d['roll_deg']:.4g}° (bare {d['bare_roll_deg']:.4g}°, "
+            t = d.get("tank")
+            what = (f"{'U-tube' if t['type'] == 'u_tube' else 'free-surface tank'} filled to {t['fill']:.4g} m, period "
+                    f"{t['period']:.4g} s, damping ratio {t['damping_ratio']:.3g}" if t else
+                    f"T_a = {d['T_a']:.4g} s, b = {d['damping']:.4g} kN·s/m, KG_B = {d['KG_B']:.4g} m")
+            lines.append(f"{r.name}: {r.result.status}; {what}; roll {d['roll_deg']:.4g}° (bare {d['bare_roll_deg']:.4g}°, "
                          f"−{d['reduction_bare']:.1f} %)")
     lines.append("wrote " + ", ".join(files))
     return "\n".join(lines)

@@ -125,9 +125,9 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
         For a varied mass with neither a roll target nor a GM-loss limit, or bounds that leave
         nothing to choose from.
     """
-    from .tank_design import least_height, tank_setup
+    from . import tank_design
 
-    setup = tank_setup(mapping, vary)
+    setup = tank_design.tank_setup(mapping, vary)
     vary = setup.vary
     check_vary(mapping.model, vary)
     start = reference_params(mapping)
@@ -135,13 +135,11 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     gm_limit = gm_loss_max if gm_loss_max is not None else mapping.bounds.gm_loss_max
     if gm_limit is not None and mapping.model.gm_loss(start) is None:
         gm_limit = None  # the model has no static roll coupling: no GM loss to limit
-    bounds = vessel_bounds(mapping, Q_range, kappa_range, alpha_range)
-    if setup.Q_bounds is not None:  # a tank: Q stands for the fill, within the fill range
-        lo, hi = max(bounds.Q[0], setup.Q_bounds[0]), min(bounds.Q[1], setup.Q_bounds[1])
-        if not lo <= hi:
-            raise ValueError(f"no fill of the tank gives a frequency ratio Q within the bounds {bounds.Q[0]:g}–"
-                             f"{bounds.Q[1]:g} (its fills give Q {setup.Q_bounds[0]:.4g}–{setup.Q_bounds[1]:.4g})")
-        bounds = bounds.replace(Q=(lo, hi))
+    if setup.link is None:
+        bounds = vessel_bounds(mapping, Q_range, kappa_range, alpha_range)
+    else:  # a tank: Q stands for the fill, within the fill range; its height follows the fill
+        bounds = tank_design.tank_bounds(mapping, setup, vessel_bounds(mapping, None, kappa_range, None), Q_range,
+                                         alpha_range)
     for name in mapping.model.design:  # a fixed value is the vessel's own, whatever the bounds
         value = getattr(start, name)
         lo, hi = getattr(bounds, name)
@@ -150,7 +148,7 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     link = setup.link
     if excitations is not None:
         limit = None  # the rms objective takes no stroke limit (nor a tank's level limits: they hold at a wave height)
-        link = None if link is None else type(link)(link.unlimited())
+        link = None if link is None else link.without_limits()
     kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=None if limit is None else limit / mapping.GM,
                   eta_star=eta_star, starts=starts, excitations=excitations, gm_loss_max=gm_limit, on_start=on_start)
     if "mu" in vary and roll_max_deg is not None:
@@ -159,23 +157,19 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
         raise ValueError("varying the absorber mass needs a roll target (--roll-max) or an accepted GM loss "
                          "(--gm-loss-max or a gm_loss_max column): more mass rolls less until the tank takes the vessel's GM")
     result = tune(mapping.model, start, vary=vary, link=link, **kwargs)
-    if setup.link is not None:
-        result["vary"] = setup.shown
+    if setup.link is None:
+        if result.status == "infeasible":
+            hints = [_stroke_estimate(mapping, limit)] if limit is not None else []
+            hints += _static_hint(mapping, start, bounds, vary)
+            result["message"] = "; ".join([result.message, *hints])
+        return result
+    result["vary"] = setup.shown
     if result.status == "infeasible":
-        hints = [_stroke_estimate(mapping, limit)] if limit is not None else []
-        hints += _static_hint(mapping, start, bounds, vary)
-        if link is not None and excitations is None:  # what the level limits would need
-            free = tune(mapping.model, start, vary=vary, link=type(setup.link)(setup.link.unlimited()),
-                        **{**kwargs, "stroke_max": None})
-            if free.status in ("optimal", "acceptable"):
-                need = least_height(mapping, free.params, free.stroke_r * mapping.GM)
-                text = (f"tuned without the level limits, the tank's level changes by {need['level']:.3g} m at fill "
-                        f"{need['fill']:.3f} m: the tank needs a height of at least {need['least_height']:.3f} m")
-                if "least_fill_above_duct_top" in need:
-                    text += f", with the fill at least {need['least_fill_above_duct_top']:.3g} m above the duct's top"
-                hints.append(text)
-                result["least_height"] = need
-        result["message"] = "; ".join([result.message, *hints])
+        tank_design.explain_infeasible(mapping, result, setup, gm_limit,
+                                       lambda: tune(mapping.model, start, vary=vary, link=setup.link.without_limits(),
+                                                    **kwargs) if excitations is None else None)
+    elif excitations is not None:
+        tank_design.check_sea_level(mapping, result, excitations)
     return result
 
 
@@ -310,7 +304,8 @@ def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8
 
         if vary is not None and not set(vary) <= {"fill", "kappa", "Q"}:
             raise ValueError("a robust tank design varies each condition's fill and the tank's damping (fill, kappa)")
-        return tune_robust_tank(mappings, objective=objective, band=band)
+        return tune_robust_tank(mappings, objective=objective, band=band, Q_range=Q_range, kappa_range=kappa_range,
+                                alpha_range=alpha_range, gm_loss_max=gm_loss_max)
     vary = tuple(vary) if vary is not None else ("Q", "kappa")
     models = {m.model for m in mappings}
     if len(models) > 1:
@@ -484,7 +479,7 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
                    f"the paper's rule Q = {model.nominal['Q']:g} with the tuned κ"
                    + ("" if mapping.kappa is None else " (κ from the data)")
                    + ("" if params.mu == mapping.mu else f", the row's absorber_mass {v.absorber_mass / 1e3:.4g} t")},
-        u_tube=_u_tube(mapping, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM, mass),
+        u_tube=_u_tube(mapping, v.roll_period / params.Q, stroke, cert.stroke_r * mapping.GM, mass, params, band),
         model=model.family, absorber_mass=mass / 1e3, gm_loss=None if loss is None else float(loss),
         GM_fluid=None if loss is None else mapping.GM * (1.0 - float(loss)),
         unproven=tuple(k for k, c in certs.items() if not c.certified),
@@ -494,16 +489,27 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
 
 def _tank_reference(mapping) -> str:
     """Which tank the reference absorber is: the row's given fill, or the fill tuned to the roll period."""
-    fill = mapping.row.fill
-    what = "given fill" if mapping.row.tank_fill is not None else "fill that tunes it to the roll period (Q = 1)"
+    row = mapping.row
+    fill = row.fill
+    exact = row.tank.fill_for_frequency(mapping.omega0)
+    if row.tank_fill is not None:
+        what = "given fill"
+    elif math.isfinite(exact) and abs(exact - fill) <= 1e-9 * max(abs(fill), 1.0):
+        what = "fill that tunes it to the roll period (Q = 1)"
+    else:
+        what = f"fill nearest to tuning it to the roll period (kept inside its fill range; Q = {mapping.Q:.4g})"
     return f"the tank at its {what}, {fill:.4g} m, with the tuned κ"
 
 
-def _u_tube(mapping, T_a, stroke, stroke_max, mass) -> dict | None:
-    """The U-tube of a transverse absorber in a row with a beam (see :class:`PhysicalDesign`)."""
+def _u_tube(mapping, T_a, stroke, stroke_max, mass, params=None, band=None) -> dict | None:
+    """The U-tube of a transverse absorber in a row with a beam (see :class:`PhysicalDesign`): sized in
+    the row's tank room when it has one (:func:`~stabilizer.vessel.utank.size_in_room`, and evaluated
+    as built), else from the fixed proportions of the beam."""
     v = mapping.vessel
     if not mapping.model.u_tube or v.beam is None or mapping.row.tank is not None:
         return None  # no proposal for a tank as built
+    if v.tank_room_length is not None and mapping.model.effective_mass:
+        return _room_tank(mapping, T_a, stroke, stroke_max, mass, params, band)
     from ..vessel.utank import size_u_tube
 
     try:
@@ -511,7 +517,51 @@ def _u_tube(mapping, T_a, stroke, stroke_max, mass) -> dict | None:
     except ValueError as exc:
         return {"error": str(exc)}
     level, level_max = tank.level(stroke), tank.level(stroke_max)
-    return {**tank.to_dict(), "level": level, "level_max": level_max, "runs_dry": level_max >= tank.h_r}
+    out = {**tank.to_dict(), "level": level, "level_max": level_max, "runs_dry": level_max >= tank.h_r}
+    if mapping.model.effective_mass and params is not None:
+        # the ship model's effective point lies the liquid height below the duct (docs/theory.md §7.1)
+        KG_B = v.KG - getattr(params, "alpha", mapping.alpha) * mapping.GM
+        out["duct_KG"] = KG_B + tank.h_r
+        out["liquid_top_KG"] = out["duct_KG"] + tank.h_r
+        out["inside_hull"] = v.depth is None or out["liquid_top_KG"] <= v.depth
+    return out
+
+
+def _room_tank(mapping, T_a, stroke, stroke_max, mass, params, band) -> dict:
+    """The U-tube sized in the row's tank room for the tuned absorber, and that tank as built: the tank's
+    own row (its effective height is where the room puts it) at the sized fill with the design's damping
+    ratio, certified; ``as_built`` holds its roll beside the point absorber's."""
+    from ..vessel.utank import size_in_room
+
+    v = mapping.vessel
+    sized = size_in_room(T_a, mass, stroke_max, v.beam, v.tank_room_bottom_KG, v.tank_room_top_KG, v.tank_room_length)
+    if "error" in sized:
+        return {"error": sized["error"], "sized_in": "tank room"}
+    tank, fill = sized["tank"], sized["fill"]
+    out = {"sized_in": "tank room", "rule": sized["rule"], "w": tank.spacing, "w_r": tank.reservoir_width,
+           "h_r": fill, "h_d": tank.duct_height, "x_t": tank.length, "duct_KG": tank.duct_KG, "height": tank.height,
+           "density": tank.density, "mass": sized["liquid_mass"], "period": T_a, "effective_mass": mass,
+           "level": stroke * tank.spacing / (2.0 * tank.pendulum_length(fill)), "level_max": sized["level"],
+           "runs_dry": sized["level"] > tank.absorber(fill).level_max * (1.0 + 1e-6), "geometry": tank.to_dict(),
+           "fill": fill}
+    if params is None or band is None:
+        return out
+    from ..vessel.mapping import map_vessel
+
+    columns = {column: getattr(tank, name) for name, column in tank.COLUMNS.items()}
+    try:
+        row = mapping.row.replace(absorber_mass=None, absorber_KG=None, absorber_period=None, tank=tank.type,
+                                  tank_fill=fill, tank_room_bottom_KG=None, tank_room_top_KG=None,
+                                  tank_room_length=None, **columns)
+        built = map_vessel(row, mapping.model.family)
+        p = built.params(kappa=params.kappa / params.Q * built.Q)  # the design's damping ratio ζ_a = κ/(2Q)
+        cert = proven_peak(built.model, p, band)
+    except Exception as exc:  # noqa: BLE001 - the sizing stands without its check
+        out["as_built"] = {"error": f"{type(exc).__name__}: {exc}"}
+        return out
+    out["as_built"] = {"roll_deg": math.degrees(cert.peak_R), "certified": bool(cert.certified),
+                       "effective_KG": built.vessel.absorber_KG, "alpha": built.alpha}
+    return out
 
 
 def detuning(model, params, band) -> list[dict]:
@@ -623,9 +673,6 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
     rows = detuning(mapping.model, result.params, band) if detune else []
     notes = design_warnings(mapping, result.params, band, physical)
     if physical.tank is not None:
-        from .tank_design import tank_warnings
-
-        notes += tank_warnings(physical.tank)
         if not physical.tank["gm_ok"] and result.status in ("optimal", "acceptable"):
             result["status"], result["success"] = "infeasible", False
             result["message"] = (f"the tank leaves a fluid GM of {physical.tank['GM_fluid']:.3f} m, below gm_min = "
@@ -641,9 +688,24 @@ WIDE_BAND = (0.3, 3.0)
 
 def design_warnings(mapping: VesselMapping, params, band, physical: PhysicalDesign) -> list[str]:
     """:func:`tuning_warnings` for a vessel row's design, with its GM and roll period (and the
-    in-band peak the physical design already certified)."""
-    return tuning_warnings(mapping.model, params, band, GM=mapping.GM, roll_period=mapping.vessel.roll_period,
-                           unproven=physical.unproven, inside=math.radians(physical.roll_deg))
+    in-band peak the physical design already certified); and a proposed U-tube that does not fit
+    in the hull where its effective mass must sit."""
+    out = tuning_warnings(mapping.model, params, band, GM=mapping.GM, roll_period=mapping.vessel.roll_period,
+                          unproven=physical.unproven, inside=math.radians(physical.roll_deg))
+    if physical.tank is not None:
+        from .tank_design import tank_warnings
+
+        out += tank_warnings(physical.tank, band)
+    u = physical.u_tube or {}
+    if "error" in u:
+        out.append(f"U-tube: {u['error']}")
+    if u.get("inside_hull") is False:
+        out.append(f"U-tube proposal: its effective mass at KG_B = {physical.KG_B:.3g} m lies the liquid height "
+                   f"{u['h_r']:.3g} m below the duct, so the duct is {u['duct_KG']:.3g} m above the keel and the liquid "
+                   f"reaches {u['liquid_top_KG']:.3g} m, above the depth {mapping.vessel.depth:g} m: absorber_KG is the "
+                   "height of the effective mass, not the tank's; give the tank as built (the tank columns) or a tank "
+                   "room (tank_room_*)")
+    return out
 
 
 def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=(), inside=None) -> list[str]:

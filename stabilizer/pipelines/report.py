@@ -22,6 +22,7 @@ from ..io import load_vessels
 from ..io.columns import FIELDS
 from ..vessel.mapping import VesselMapping, map_vessel
 from .design import WIDE_BAND, design_robust, design_vessel, reference_params
+from .tank_design import tank_setup
 
 __all__ = ["build_design", "DesignReport", "RowDesign", "DETUNE_CURVES", "TRADEOFF_LOSSES", "model_comparison",
            "gm_tradeoff"]
@@ -191,10 +192,13 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(read_regular_file(path)).hexdigest()
 
 
-def _qk_map(model, params, band, link=None):
+def _qk_map(model, params, band, link=None, Q_bounds=None):
     """Peak R over the band (601-point grid) on a (Q, κ) map around the design; with a tank's
-    ``link`` its μ and α follow Q (the fill), and the map is the tank's (fill, κ) map."""
+    ``link`` its μ and α follow Q (the fill), and the map is the tank's (fill, κ) map over the Q its fills
+    reach (``Q_bounds``) within the same ±10 %."""
     Qs = params.Q * np.linspace(*MAP_Q, MAP_POINTS)
+    if Q_bounds is not None:
+        Qs = np.linspace(max(Qs[0], Q_bounds[0]), min(Qs[-1], Q_bounds[1]), MAP_POINTS)
     ks = params.kappa * np.exp(np.linspace(np.log(MAP_KAPPA[0]), np.log(MAP_KAPPA[1]), MAP_POINTS))
     eta = np.linspace(band[0], band[1], 601)
     peak = np.empty((MAP_POINTS, MAP_POINTS))
@@ -344,7 +348,9 @@ def _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits) -> R
     row.curves["reference"] = frequency_response(model, ref, eta)
     if band[0] < band[1]:
         say(f"(Q, κ) map for {row.name!r}")
-        row.qk_map = _qk_map(model, params, band, None if tank is None else tank.link(mapping.vessel, mapping.GM))
+        setup = None if tank is None else tank_setup(mapping, None)
+        row.qk_map = _qk_map(model, params, band, None if setup is None else setup.link,
+                             None if setup is None else setup.Q_bounds)
     if nonlinear:
         say(f"exact response of the full equations for {row.name!r}")
         from ..analysis.nonlinear.periodic import periodic_orbits
@@ -442,8 +448,11 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robus
             except Exception as exc:  # noqa: BLE001 - see _row
                 row.error = (row.error + "; " if row.error else "") + f"irregular seas: {_describe(exc)}"
     models = {m.model for m in mappings}
-    if robust is None:
-        robust = len(mappings) > 1 and len(models) == 1
+    if robust is None:  # by default only where one absorber can serve the rows: one system, one tank or none
+        tanks = [m.row.tank for m in mappings]
+        one_tank = all(t is None for t in tanks) or (all(t is not None and t == tanks[0] for t in tanks)
+                                                      and objective == "minimax")
+        robust = len(mappings) > 1 and len(models) == 1 and one_tank
     if robust:
         say("robust design over all rows")
         try:

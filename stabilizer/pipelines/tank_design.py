@@ -16,9 +16,11 @@ import math
 import numpy as np
 
 from ..vessel.mapping import VesselMapping, map_vessel
+from ..vessel.tanks import SHALLOW_DEPTH_RATIO
 
 __all__ = ["tank_setup", "tank_figures", "tank_warnings", "fill_chart", "best_fill", "least_height", "tune_robust_tank",
-           "tank_fill_of", "FILL_MARGIN", "CHART_SPAN", "CHART_POINTS", "TankSetup"]
+           "tank_fill_of", "tank_bounds", "explain_infeasible", "check_sea_level", "add_levels", "FILL_MARGIN",
+           "CHART_SPAN", "CHART_POINTS", "LEVEL_RTOL", "TankSetup"]
 
 #: the fraction of the fill range kept from its ends (a tank at its very end has no level to move)
 FILL_MARGIN = 1e-3
@@ -42,7 +44,7 @@ class TankSetup:
 
 def _ratio(tank, fill, mapping) -> float:
     """Q = ω_t(fill)/ω0."""
-    return tank.absorber(fill, mapping.vessel.KG).omega / mapping.omega0
+    return tank.absorber(fill).omega / mapping.omega0
 
 
 def tank_setup(mapping: VesselMapping, vary) -> TankSetup:
@@ -66,8 +68,8 @@ def tank_setup(mapping: VesselMapping, vary) -> TankSetup:
                              "and its dimensions)")
         return TankSetup(vary, vary)
     if mapping.model.family != "ship":
-        raise ValueError(f"a tank is designed with the ship model, not {mapping.model.label} (drop --model paper: the "
-                         "paper's pendulum analogy has no tank)")
+        raise ValueError(f"a tank is designed with the ship model, not the {mapping.model.family} model (drop --model "
+                         "paper: the paper's pendulum analogy has no tank)")
     if vary is None:
         vary = ("kappa",) if mapping.row.tank_fill is not None else ("fill", "kappa")
     wrong = [v for v in vary if v in ("alpha", "mu")]
@@ -76,7 +78,7 @@ def tank_setup(mapping: VesselMapping, vary) -> TankSetup:
         raise ValueError(f"cannot vary {wrong[0]!r} of a {tank.type} tank: its {what} follows from its geometry and "
                          "fill; valid are fill and kappa")
     shown = tuple(dict.fromkeys("fill" if v == "Q" else v for v in vary))
-    lo, hi = tank.fill_range()
+    lo, hi = tank.tuning_range()
     margin = FILL_MARGIN * (hi - lo)
     Q_bounds = tuple(sorted(_ratio(tank, f, mapping) for f in (lo + margin, hi - margin)))
     return TankSetup(tuple("Q" if v == "fill" else v for v in shown), shown, tank.link(mapping.vessel, mapping.GM),
@@ -93,8 +95,11 @@ def tank_figures(mapping: VesselMapping, params, stroke: float, stroke_band: flo
     """
     row, v = mapping.row, mapping.vessel
     tank = row.tank
-    fill = tank.fill_for_frequency(params.Q * mapping.omega0)
-    a = tank.absorber(fill, v.KG)
+    if row.tank_fill is not None and mapping.Q is not None and abs(params.Q - mapping.Q) <= 1e-12 * mapping.Q:
+        fill = row.tank_fill  # the given fill, not tuned: no inversion (a deep tank's depth barely moves Q)
+    else:
+        fill = tank.fill_for_frequency(params.Q * mapping.omega0)
+    a = tank.absorber(fill)
     GM = mapping.GM
     loss = a.free_surface_moment / (v.displacement * GM)
     level, level_band = stroke * a.level_per_stroke, stroke_band * a.level_per_stroke
@@ -108,7 +113,9 @@ def tank_figures(mapping: VesselMapping, params, stroke: float, stroke_band: flo
         "level_ok": level_band <= a.level_max * (1.0 + LEVEL_RTOL),
         "damping_ratio": params.kappa / (2.0 * params.Q),
         "inertia_correction": a.inertia_correction / 1e3, "inertia_correction_ratio": a.inertia_correction / v.roll_inertia,
-        "geometry": tank.to_dict(), "outline": tank.outline(),
+        "geometry": tank.to_dict(), "outline": tank.outline(), "Q": params.Q,
+        "periods": sorted(tank.absorber(f).period for f in _inside(tank.tuning_range())),
+        "roll_period": v.roll_period,
         "check": {"mu": abs(a.mass / v.displacement - params.mu) / max(params.mu, 1e-300),
                   "alpha": abs((v.KG - a.KG) / GM - params.alpha) / max(abs(params.alpha), 1.0)},
     }
@@ -117,10 +124,22 @@ def tank_figures(mapping: VesselMapping, params, stroke: float, stroke_band: flo
     return out
 
 
-def tank_warnings(figures: dict) -> list[str]:
-    """What a designer must know about a tank: stability, the level, the linear model's validity."""
+def _inside(span) -> tuple[float, float]:
+    lo, hi = span
+    margin = FILL_MARGIN * (hi - lo)
+    return lo + margin, hi - margin
+
+
+def tank_warnings(figures: dict, band=None) -> list[str]:
+    """What a designer must know about a tank: stability, the level, the linear model's validity, and a
+    tank whose frequency lies outside the tuning ``band`` (it is not tuned to the roll)."""
     out = []
     t = figures
+    if band is not None and not band[0] <= t["Q"] <= band[1]:
+        lo, hi = t["periods"]
+        out.append(f"tank: its period {t['period']:.4g} s (Q = {t['Q']:.4g}) lies outside the band's (η "
+                   f"{band[0]:g}–{band[1]:g}): it is not tuned to the roll (T0 = {t['roll_period']:.4g} s); its fills "
+                   f"give periods {lo:.4g}–{hi:.4g} s")
     if not t["gm_ok"]:
         out.append(f"tank: the fluid GM {t['GM_fluid']:.3f} m (solid GM {t['GM_solid']:.3f} m less the free-surface "
                    f"correction {100 * t['gm_loss']:.1f} %) is below gm_min = {t['gm_min']:g} m (IS Code Part A 2.2): "
@@ -129,8 +148,8 @@ def tank_warnings(figures: dict) -> list[str]:
         out.append(f"tank: the level change reaches {t['level_band']:.3g} m over the band, beyond the "
                    f"{t['level_max']:.3g} m the tank allows at fill {t['fill']:.3f} m (it overflows or runs dry): "
                    "the linear answer no longer holds there")
-    if t.get("depth_ratio") is not None and t["depth_ratio"] < _shallow():
-        out.append(f"tank: the depth ratio h/b = {t['depth_ratio']:.3f} is below {_shallow():g}: shallow-water "
+    if t.get("depth_ratio") is not None and t["depth_ratio"] < SHALLOW_DEPTH_RATIO:
+        out.append(f"tank: the depth ratio h/b = {t['depth_ratio']:.3f} is below {SHALLOW_DEPTH_RATIO:g}: shallow-water "
                    "sloshing forms bores near resonance (Verhagen & van Wijngaarden 1965), and the linear model is a "
                    "first approximation")
     if abs(t["inertia_correction_ratio"]) > 0.01:
@@ -139,24 +158,120 @@ def tank_warnings(figures: dict) -> list[str]:
     return out
 
 
-def _shallow() -> float:
-    from ..vessel.tanks import SHALLOW_DEPTH_RATIO
-
-    return SHALLOW_DEPTH_RATIO
-
-
 def least_height(mapping: VesselMapping, result_params, stroke_band: float) -> dict:
-    """What the level limits would need at a design tuned without them: the fill, the level change
-    and the least tank height (the fill plus the level change); for a U-tube also the least fill
-    above the duct's top."""
-    tank, v = mapping.row.tank, mapping.vessel
+    """What the level limits would need at a design tuned without them: its fill and level change over
+    the band, the least tank height (the fill plus the level change), and, in words, each limit the
+    level breaks (``needs``: the height, a U-tube's fill above the duct's top, a flume tank's depth)."""
+    tank = mapping.row.tank
     fill = tank.fill_for_frequency(result_params.Q * mapping.omega0)
-    a = tank.absorber(fill, v.KG)
+    a = tank.absorber(fill)
     level = stroke_band * a.level_per_stroke
-    out = {"fill": fill, "level": level, "least_height": fill + level}
+    top = tank.fill_range()[1]
+    out = {"fill": fill, "level": level, "least_height": fill + level, "needs": []}
+    if fill + level > top:
+        out["needs"].append(f"a tank height of at least {fill + level:.3f} m (it has {top:g} m)")
     if tank.type == "u_tube":
-        out["least_fill_above_duct_top"] = level
+        duct = tank.duct_height / 2.0
+        if fill - duct < level:
+            out["least_fill"] = duct + level
+            out["needs"].append(f"a fill at least {duct + level:.3f} m above the duct's centreline (the level change "
+                                f"{level:.3g} m above the duct's top)")
+    elif fill < level:
+        out["least_fill"] = level
+        out["needs"].append(f"a depth of at least {level:.3f} m (the trough bares the bottom)")
     return out
+
+
+def add_levels(mapping: VesselMapping, params, records: list) -> None:
+    """A tank row's response records (``stroke_m`` each) get ``level_m``, the level change at the tank's
+    wall or in its reservoirs, and ``level_ok`` against what the tank allows at the fill of ``params.Q``
+    (the curve's Q is the fill's)."""
+    tank = mapping.row.tank
+    fill = tank.fill_for_frequency(params.Q * mapping.omega0)
+    lo, hi = tank.fill_range()
+    if not (math.isfinite(fill) and lo < fill < hi):
+        for rec in records:
+            rec["level_m"], rec["level_ok"] = None, None  # no fill gives this Q: not the tank
+        return
+    a = tank.absorber(fill)
+    for rec in records:
+        level = None if rec.get("stroke_m") is None else rec["stroke_m"] * a.level_per_stroke
+        rec["level_m"] = level
+        rec["level_ok"] = None if level is None else level <= a.level_max * (1.0 + LEVEL_RTOL)
+
+
+def tank_bounds(mapping: VesselMapping, setup: TankSetup, base, Q_range, alpha_range):
+    """The tuner's bounds for a tank row: Q within the tank's fills (``setup.Q_bounds``) and the Q limits
+    asked for (``Q_range``, the row's ``Q_min``/``Q_max``), κ as ``base`` has it.
+
+    Raises
+    ------
+    ValueError
+        For α limits (a tank's height follows its geometry and fill) and Q limits no fill meets.
+    """
+    b = mapping.bounds
+    if alpha_range is not None or b.alpha_min is not None or b.alpha_max is not None:
+        raise ValueError("a tank's height follows its geometry and fill: --alpha-range and the alpha_min/alpha_max "
+                         "columns do not apply to a tank row")
+    lo, hi = setup.Q_bounds
+    asked = [x for x in (Q_range[0] if Q_range else None, b.Q_min) if x is not None]
+    lo = max([lo, *asked])
+    asked_hi = [x for x in (Q_range[1] if Q_range else None, b.Q_max) if x is not None]
+    hi = min([hi, *asked_hi])
+    if not lo <= hi:
+        raise ValueError(f"no fill of the tank gives a frequency ratio Q within the Q limits asked for (its fills give "
+                         f"Q {setup.Q_bounds[0]:.4g}–{setup.Q_bounds[1]:.4g})")
+    return base.replace(Q=(lo, hi))
+
+
+def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limit, free_tune) -> None:
+    """Say why no fill works, the likeliest cause first: a tank that is statically unstable at any fill,
+    a GM loss the geometry fixes above the accepted one, or the level limits (with what they would need:
+    ``free_tune()`` is the tuning without them, or None). Sets the result's ``message`` (and
+    ``least_height``)."""
+    lam = setup.link.constants[0]  # μj/Q² of the modelled absorber: the geometry's, whatever the fill
+    head = "no fill of the tank works"
+    if lam >= 1.0 - 1e-3:
+        result["message"] = (f"{head}: its free-surface moment takes {100 * lam:.1f} % of GM (ΔGM/GM = μj/Q², the "
+                             "same at any fill), so the ship with the tank free is statically unstable; a smaller tank "
+                             "(narrower or shorter reservoirs, or a shorter tank) is needed")
+        return
+    if gm_limit is not None and lam > gm_limit * (1.0 + 1e-9):
+        result["message"] = (f"{head}: its GM loss ΔGM/GM = μj/Q² = {lam:.4g} is fixed by its geometry, whatever the "
+                             f"fill, and exceeds the accepted {gm_limit:g}; a smaller tank is needed")
+        return
+    free = free_tune()
+    if free is not None and free.status in ("optimal", "acceptable"):
+        need = least_height(mapping, free.params, free.stroke_r * mapping.GM)
+        result["least_height"] = need
+        what = "; ".join(need["needs"]) or "its level limits"
+        result["message"] = (f"{head} within the tank's level limits: tuned without them, its level changes by "
+                             f"{need['level']:.3g} m at fill {need['fill']:.3f} m, which needs {what}")
+    else:
+        result["message"] = (f"{result.message}; no fill meets the tank's level limits and the other limits together "
+                             "(a stroke limit, the Q or κ bounds)")
+
+
+def check_sea_level(mapping: VesselMapping, result, excitations) -> None:
+    """A tank tuned for a sea state (rms): its significant level change 2σ in each sea state against the
+    level it allows at the tuned fill; beyond it the design is ``infeasible`` (the tank overflows or runs
+    dry in that sea, and the linear answer no longer holds). Sets ``sea_level``."""
+    from ..analysis.irregular import linear_variance
+
+    tank, model, p = mapping.row.tank, mapping.model, result.params
+    a = tank.absorber(tank.fill_for_frequency(p.Q * mapping.omega0))
+    worst = 0.0
+    for ex in excitations:
+        ex = ex[0] if isinstance(ex, tuple) else ex
+        sigma_w = math.sqrt(max(linear_variance(model, p, ex, output=1), 0.0))
+        worst = max(worst, 2.0 * sigma_w * mapping.GM * a.level_per_stroke)
+    result["sea_level"] = {"significant_level": worst, "level_max": a.level_max, "fill": a.fill}
+    if worst > a.level_max * (1.0 + LEVEL_RTOL):
+        result["status"], result["success"] = "infeasible", False
+        result["message"] = (f"the tank tuned for the sea state (fill {a.fill:.3f} m) has a significant level change "
+                             f"2σ = {worst:.3g} m, beyond the {a.level_max:.3g} m it allows at that fill: it overflows or "
+                             "runs dry in that sea and the linear answer does not hold; tune for regular waves at a design "
+                             "wave height (--objective minimax, the level limits are constraints there)")
 
 
 def _chart_row(row, GM: float):
@@ -167,12 +282,14 @@ def _chart_row(row, GM: float):
     return row.replace(KG=v.KG + (GM0 - GM), roll_period=v.roll_period * math.sqrt(GM0 / GM), tank_fill=None)
 
 
-def best_fill(mapping: VesselMapping, zeta: float, band, level: bool = False) -> dict:
+def best_fill(mapping: VesselMapping, zeta: float, band, level: bool = False, Q_bounds=None,
+              stroke: float = math.inf) -> dict:
     """The fill that minimises the certified band peak with the tank's damping ratio ζ held; the fill
     at its limit when the optimum lies beyond the fill range (the tank can no longer follow).
 
-    ``level``: the level limits as a penalty (the peak times 1 + 100·excess, where the level over the
-    band exceeds what the tank allows), so that a fill within them is preferred.
+    ``level``: the level limits (and a ``stroke`` limit, units of GM) as a penalty, the peak times
+    1 + 100·excess where the stroke over the band exceeds what they allow, so that a fill within them
+    is preferred. ``Q_bounds`` narrows the fills (equal bounds: a given fill).
 
     Returns ``{"params", "cert", "at_limit", "level_ok", "value"}`` (value: the penalised peak).
     """
@@ -184,36 +301,40 @@ def best_fill(mapping: VesselMapping, zeta: float, band, level: bool = False) ->
     setup = tank_setup(mapping, ("fill",))
     link = setup.link
     base = reference_params(mapping, kappa=0.1)
-    lo, hi = setup.Q_bounds
+    lo, hi = setup.Q_bounds if Q_bounds is None else Q_bounds
 
     def params(Q):
         values = link.apply({**base.as_dict(), "Q": float(Q), "kappa": 2.0 * zeta * float(Q)})
         return model.params_type(**values)
 
+    def allowed(p):
+        return min(link.stroke_limit(p.as_dict()), stroke)
+
     def penalised(Q):
         p = params(Q)
         cert = model.certify(p, band, check=False)
-        excess = max(0.0, cert.stroke_r / link.stroke_limit(p.as_dict()) - 1.0)
-        return cert.peak_R * (1.0 + 100.0 * excess), excess
+        return cert.peak_R * (1.0 + 100.0 * max(0.0, cert.stroke_r / allowed(p) - 1.0))
 
     def peak(Q):
         if level:
-            return penalised(Q)[0]
+            return penalised(Q)
         return model.certify(params(Q), band, check=False).peak_R
 
-    # a coarse scan first (the peak against the fill can have a second basin), then Brent's method
-    grid = np.linspace(lo, hi, 9)
-    values = [peak(q) for q in grid]
-    i = int(np.argmin(values))
-    a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
-    found = minimize_scalar(peak, bounds=(a, b), method="bounded", options={"xatol": 1e-7 * (hi - lo)})
-    Q = float(found.x) if found.fun <= values[i] else float(grid[i])
+    if hi - lo <= 1e-12 * hi:
+        Q = 0.5 * (lo + hi)
+    else:  # a coarse scan first (the peak against the fill can have a second basin), then Brent's method
+        grid = np.linspace(lo, hi, 9)
+        values = [peak(q) for q in grid]
+        i = int(np.argmin(values))
+        a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+        found = minimize_scalar(peak, bounds=(a, b), method="bounded", options={"xatol": 1e-7 * (hi - lo)})
+        Q = float(found.x) if found.fun <= values[i] else float(grid[i])
     p = params(Q)
     cert = proven_peak(model, p, band)
-    span = hi - lo
-    at_limit = min(Q - lo, hi - Q) <= 1e-4 * span
-    level_ok = cert.stroke_r <= link.stroke_limit(p.as_dict()) * (1.0 + LEVEL_RTOL)
-    value = cert.peak_R if level_ok or not level else penalised(Q)[0]
+    full = setup.Q_bounds
+    at_limit = min(Q - full[0], full[1] - Q) <= 1e-4 * (full[1] - full[0])
+    level_ok = cert.stroke_r <= allowed(p) * (1.0 + LEVEL_RTOL)
+    value = cert.peak_R if level_ok or not level else penalised(Q)
     return {"params": p, "cert": cert, "at_limit": at_limit, "level_ok": level_ok, "value": value}
 
 
@@ -255,25 +376,31 @@ def fill_chart(mapping: VesselMapping, params, band, points: int = CHART_POINTS,
 ROBUST_ZETA = (0.01, 1.0, 9)
 
 
-def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2)):
+def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2), Q_range=None, kappa_range=None,
+                     alpha_range=None, gm_loss_max=None):
     """One tank for several loading conditions: the geometry is the tank's, each condition gets its own
-    fill, and the tank's damping ratio ζ is shared (it is the tank's, whatever the fill).
+    fill (a given ``tank_fill`` stays), and the tank's damping ratio ζ is shared (it is the tank's,
+    whatever the fill).
 
     The worst condition's certified band peak is minimised over ζ (a log-spaced scan, then Brent's
     method), each condition at the fill that is best for it at that ζ (:func:`best_fill`, with the
-    level limits as a penalty). Returns a :class:`~stabilizer.analysis.tuning.TuningResult` whose
-    ``condition_params`` are the conditions' designs; its status is ``optimal`` only when every
-    condition's bracket is closed and its level within the tank.
+    level and stroke limits as a penalty). Every condition's limits hold: its Q limits (``Q_range``,
+    its ``Q_min``/``Q_max``) on the fill, its κ limits (``kappa_range``, ``kappa_min``/``kappa_max``)
+    on κ = 2ζQ, its ``stroke_max``, the accepted GM loss (``gm_loss_max``, its column) and ``gm_min``.
+    Returns a :class:`~stabilizer.analysis.tuning.TuningResult` whose ``condition_params`` are the
+    conditions' designs; its status is ``optimal`` only when every condition's bracket is closed and
+    every limit met, else ``infeasible`` (a limit) or ``not certified``.
 
     Raises
     ------
     ValueError
-        When the rows do not share one tank geometry, some have no tank, or the objective is not
-        the minimax.
+        When the rows do not share one tank geometry, some have no tank, the objective is not the
+        minimax, or a condition's limits leave no fill.
     """
     from scipy.optimize import minimize_scalar
 
     from ..analysis.tuning import TuningResult
+    from .design import vessel_bounds
 
     tanks = [m.row.tank for m in mappings]
     if any(t is None for t in tanks):
@@ -283,18 +410,33 @@ def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2)):
                          "dimensions); only the fill changes with the loading condition")
     if objective != "minimax":
         raise ValueError(f"a robust tank design minimises the worst condition's band peak (minimax), not {objective!r}")
+    limits = []
+    for m in mappings:
+        setup = tank_setup(m, ("fill",))
+        bounds = tank_bounds(m, setup, vessel_bounds(m, None, kappa_range, None), Q_range, alpha_range)
+        Qb = (m.Q, m.Q) if m.row.tank_fill is not None else bounds.Q
+        stroke = m.bounds.stroke_max / m.GM if m.bounds.stroke_max is not None else math.inf
+        loss = gm_loss_max if gm_loss_max is not None else m.bounds.gm_loss_max
+        limits.append({"Q": Qb, "kappa": bounds.kappa, "stroke": stroke, "gm_loss_max": loss,
+                       "lambda": setup.link.constants[0]})
+    zlo = max([ROBUST_ZETA[0], *(lim["kappa"][0] / (2.0 * lim["Q"][1]) for lim in limits)])
+    zhi = min([ROBUST_ZETA[1], *(lim["kappa"][1] / (2.0 * lim["Q"][0]) for lim in limits)])
+    if not zlo < zhi:
+        raise ValueError(f"no damping ratio of the tank keeps κ = 2ζQ within every condition's κ limits (they leave "
+                         f"ζ {zlo:.4g}–{zhi:.4g})")
     cache = {}
 
     def fills(zeta):
         if zeta not in cache:
-            cache[zeta] = [best_fill(m, zeta, band, level=True) for m in mappings]
+            cache[zeta] = [best_fill(m, zeta, band, level=True, Q_bounds=lim["Q"], stroke=lim["stroke"])
+                           for m, lim in zip(mappings, limits)]
         return cache[zeta]
 
     def worst(log_zeta):
         return max(b["value"] for b in fills(math.exp(log_zeta)))
 
-    lo, hi, n = ROBUST_ZETA
-    grid = np.linspace(math.log(lo), math.log(hi), n)
+    n = ROBUST_ZETA[2]
+    grid = np.linspace(math.log(zlo), math.log(zhi), n)
     values = [worst(x) for x in grid]
     i = int(np.argmin(values))
     a, b = grid[max(i - 1, 0)], grid[min(i + 1, n - 1)]
@@ -304,13 +446,23 @@ def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2)):
     cps = [f["params"] for f in best]
     certs = [f["cert"] for f in best]
     k = int(np.argmax([c.peak_R for c in certs]))
-    levels_ok = all(f["level_ok"] for f in best)
+    problems = []
+    for m, f, lim, p in zip(mappings, best, limits, cps):
+        name = repr(m.vessel.name)
+        if not f["level_ok"]:
+            problems.append(f"{name}: the level (or stroke) limit at its best fill")
+        if lim["gm_loss_max"] is not None and lim["lambda"] > lim["gm_loss_max"] * (1.0 + 1e-9):
+            problems.append(f"{name}: the GM loss {lim['lambda']:.4g}, fixed by the geometry, above the accepted "
+                            f"{lim['gm_loss_max']:g}")
+        a_ = m.row.tank.absorber(tank_fill_of(m, p))
+        fluid = m.GM * (1.0 - a_.free_surface_moment / (m.vessel.displacement * m.GM))
+        if fluid < m.row.gm_min:
+            problems.append(f"{name}: the fluid GM {fluid:.3f} m below gm_min = {m.row.gm_min:g} m")
+        if not lim["kappa"][0] * (1 - 1e-9) <= p.kappa <= lim["kappa"][1] * (1 + 1e-9):
+            problems.append(f"{name}: κ = {p.kappa:.4g} outside its κ limits")
     proven = all(c.certified for c in certs)
-    if not levels_ok:
-        status = "infeasible"
-        names = [m.vessel.name for m, f in zip(mappings, best) if not f["level_ok"]]
-        message = (f"the tank's level limits cannot be met in band {band[0]:g}–{band[1]:g} in "
-                   f"{', '.join(repr(n) for n in names)} at any fill")
+    if problems:
+        status, message = "infeasible", "one tank cannot meet every condition's limits: " + "; ".join(problems)
     elif not proven:
         status, message = "not certified", "a condition's band peak bracket is not closed to 1e-9"
     else:
@@ -318,6 +470,7 @@ def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2)):
                                       "(each condition at its own best fill)")
     p0 = cps[0]
     design = {name: float(getattr(p0, name)) for name in mappings[0].model.design}
+    evaluations = int(getattr(found, "nfev", 0)) + n
     return TuningResult(
         system=mappings[0].model.system, model=mappings[0].model.family, model_object=mappings[0].model,
         objective=objective, vary=("fill", "kappa"), band=tuple(band), params=p0, condition_params=cps,
@@ -325,12 +478,12 @@ def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2)):
         certified_peak_R=certs[k].peak_R, certified_peak_eta=certs[k].peak_eta, certified_value=certs[k].peak_R,
         certificate=certs[k].bracket(), stroke_r=max(c.stroke_r for c in certs),
         gm_loss=max(float(mappings[0].model.gm_loss(p)) for p in cps), status=status, success=status == "optimal",
-        iterations=int(found.nfev) + n, message=message, ipopt_status="none (a scalar search over the damping ratio)",
+        iterations=evaluations, message=message, ipopt_status="none (a scalar search over the damping ratio)",
         starts=[], refinements=0, conditions=[], certificates=certs, eta_star=None, damping_ratio=math.exp(x),
-        search=f"a scalar search over the tank's damping ratio ({int(found.nfev) + n} evaluations), each condition's "
+        search=f"a scalar search over the tank's damping ratio ({evaluations} evaluations), each condition's "
                "fill by Brent's method",
         fills=[tank_fill_of(m, p) for m, p in zip(mappings, cps)], x=np.array([x]), fun=certs[k].peak_R,
-        nit=int(found.nfev) + n)
+        nit=evaluations)
 
 
 def tank_fill_of(mapping: VesselMapping, params) -> float:

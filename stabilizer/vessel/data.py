@@ -43,6 +43,7 @@ PLAUSIBLE_LIMITS = {
     "wave_height": (40.0, "m wave height"), "Hs": (25.0, "m significant wave height"),
     "roll_period": (600.0, "s roll period"), "absorber_period": (600.0, "s absorber period"),
     "Tp": (40.0, "s peak period"), "stroke_max": (500.0, "m"), "beam": (200.0, "m beam"),
+    "tank_room_bottom_KG": (500.0, "m"), "tank_room_top_KG": (500.0, "m"), "tank_room_length": (500.0, "m"),
 }
 
 #: tuning-bound columns: field -> (design variable, 0 for the lower and 1 for the upper bound)
@@ -143,6 +144,9 @@ class Vessel:
     beam: float | None = None
     gm_source: str = "hydrostatic"
     notes: str = ""
+    tank_room_bottom_KG: float | None = None
+    tank_room_top_KG: float | None = None
+    tank_room_length: float | None = None
     #: the absorber is a tank's equivalent point absorber (:mod:`.tanks`), which may lie below the keel
     equivalent_absorber: bool = False
 
@@ -210,6 +214,23 @@ class Vessel:
             bad("absorber_KG", "absorber_KG must be ≥ 0: the absorber cannot sit below the keel")
         if self.KM <= self.KG:
             bad("KM", f"KM must exceed KG = {self.KG:g} m: KM ≤ KG means no positive metacentric height GM")
+        room = (self.tank_room_bottom_KG, self.tank_room_top_KG, self.tank_room_length)
+        if any(v is not None for v in room):
+            names = ("tank_room_bottom_KG", "tank_room_top_KG", "tank_room_length")
+            for name, value in zip(names, room):
+                if value is None:
+                    bad(name, "a tank room needs its bottom, its top and its length (tank_room_bottom_KG, "
+                              "tank_room_top_KG, tank_room_length)")
+            if all(v is not None for v in room):
+                if self.tank_room_bottom_KG < 0:
+                    bad("tank_room_bottom_KG", "the tank room's bottom cannot be below the keel")
+                if not self.tank_room_top_KG > self.tank_room_bottom_KG:
+                    bad("tank_room_top_KG", f"the tank room's top must be above its bottom "
+                                            f"({self.tank_room_bottom_KG:g} m)")
+                elif self.depth is not None and self.tank_room_top_KG > self.depth:
+                    bad("tank_room_top_KG", f"the tank room's top is above the depth {self.depth:g} m")
+                if not self.tank_room_length > 0:
+                    bad("tank_room_length", "the tank room's length must be > 0")
         if self.depth is not None and self.depth > 0 and self.absorber_KG > self.depth:
             bad("absorber_KG", f"the absorber is outside the hull: absorber_KG must not exceed the depth "
                                f"{self.depth:g} m")
@@ -429,6 +450,8 @@ def _tank(values: dict, vessel_values: dict) -> tuple[object, float | None, list
     if tank is None or problems:
         return None, None, problems
     fill = dims.get("tank_fill")
+    if isinstance(fill, int) and not isinstance(fill, bool):
+        fill = float(fill)
     lo, hi = tank.fill_range()
     if fill is not None and not (isinstance(fill, float) and lo < fill < hi):
         what = "above the duct's top and below the reservoirs' top" if tank.type == "u_tube" else \
@@ -444,13 +467,28 @@ def _tank(values: dict, vessel_values: dict) -> tuple[object, float | None, list
         column = "tank_spacing" if tank.type == "u_tube" else "tank_breadth"
         problems.append(Problem(f"the tank ({2 * outline['outer']:g} m across) is wider than the beam {beam:g} m",
                                 column=column, value=values.get(column)))
-    KG, period = vessel_values.get("KG"), vessel_values.get("roll_period")
-    if problems or not (isinstance(KG, float) and isinstance(period, float) and period > 0):
-        return (None if problems else tank), fill, problems
-    absorber = tank.absorber(fill if fill is not None else nominal_fill(tank, period), KG)
+    if problems:
+        return None, fill, problems
+    period = vessel_values.get("roll_period")
+    if not (isinstance(period, (int, float)) and not isinstance(period, bool) and math.isfinite(period) and period > 0):
+        period = None  # the vessel reports it; the tank stands at mid-fill meanwhile
+    absorber = tank.absorber(fill if fill is not None else nominal_fill(tank, period) if period else 0.5 * (lo + hi))
     vessel_values.update(absorber_mass=absorber.mass, absorber_KG=absorber.KG, absorber_period=absorber.period,
                          equivalent_absorber=True)
     return tank, fill, []
+
+
+def _tank_problem(problem: Problem, tank) -> Problem:
+    """A problem the tank's equivalent point absorber has (a column the file does not have) as the
+    tank's: on the ``tank`` column, in the tank's words."""
+    if problem.column not in TANK_SETS:
+        return problem
+    what = {"absorber_mass": "effective mass", "absorber_KG": "effective height",
+            "absorber_period": "natural period"}[problem.column]
+    text = problem.message.replace("the absorber", f"the tank's {what}").replace("absorber_mass", "the effective mass")
+    return dataclasses.replace(problem, column="tank", value=tank.type,
+                               message=f"the {tank.type} tank's dimensions give an equivalent point absorber that is "
+                                       f"not valid: {text} (check the tank_* columns and their units)")
 
 
 @dataclass(frozen=True)
@@ -556,7 +594,7 @@ class VesselRow:
             try:
                 vessel = Vessel(**vessel_values)
             except InputError as exc:
-                problems.extend(exc.problems)
+                problems.extend(exc.problems if tank is None else [_tank_problem(p, tank) for p in exc.problems])
         try:
             bounds = TuningBounds(**{k: v for k, v in values.items() if k in bound_names})
         except InputError as exc:
@@ -579,6 +617,13 @@ class VesselRow:
                                     value=reference))
         if vessel is not None and bounds is not None and not problems:
             problems.extend(bounds.hull_problems(vessel))
+        if vessel is not None and tank is not None and vessel.tank_room_length is not None:
+            problems.append(Problem("a tank room sizes a U-tube for a point absorber; this row gives its tank as built: "
+                                    "clear the tank_room_* columns or the tank", column="tank_room_length",
+                                    value=vessel.tank_room_length))
+        if vessel is not None and tank is None and vessel.tank_room_length is not None and vessel.beam is None:
+            problems.append(Problem("a U-tube is sized in the tank room across the hull: give the beam too",
+                                    column="tank_room_length", value=vessel.tank_room_length))
         if vessel is not None and tank is not None:
             from ..models import registry
 

@@ -180,6 +180,8 @@ class VesselMapping:
             "stroke_max": None if self.bounds.stroke_max is None else self.bounds.stroke_max / self.GM,
             "moment_table": None if self.row.moment_table is None else self.row.moment_table.reference or None,
             "roll_moment": self.row.moment_source,
+            "tank": None if self.row.tank is None else {"type": self.row.tank.type, "fill": self.row.fill,
+                                                        "fill_given": self.row.tank_fill},
             "warnings": list(self.warnings),
         }
 
@@ -202,7 +204,9 @@ def map_vessel(vessel: Vessel | VesselRow, family: str | None = None) -> VesselM
     model = registry.resolve(v.system, family, prefer="ship")
     m = model.vessel_quantities(v)
     nominal_Q = model.nominal["Q"]
-    if v.absorber_period is not None:
+    if row.tank is not None:
+        Q, Q_source = v.roll_period / v.absorber_period, f"the {row.tank.type} tank at its fill {row.fill:.4g} m"
+    elif v.absorber_period is not None:
         Q, Q_source = v.roll_period / v.absorber_period, "absorber_period"
     else:
         Q, Q_source = None, f"not given; the paper's tuning rule suggests Q = {nominal_Q:g}"

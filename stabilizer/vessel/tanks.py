@@ -34,7 +34,8 @@ NASA SP-106, 1966; Ibrahim 2005, ch. 1), the antisymmetric modes k_n = (2n−1)�
 The first mode is the tuned absorber; the others are held locked (they carry 1 − 96/π⁴ = 1.45 %
 of the free-surface moment at any depth, counted in the GM loss). With the modes locked the
 liquid is the Stokes–Joukowski liquid of a closed box, whose roll inertia is less than the solid
-one by ΔI = ρ l [h b³/3 − Σ 64 tanh(k_n h/2)/(b k_n⁵)]: the row's inertia is corrected by it.
+one by ΔI = ρ l [h b³/3 − Σ 64 tanh(k_n h/2)/(b k_n⁵)] (the torsion constant of the rectangle): it is
+reported beside the design, which keeps the row's inertia (warned above 1 % of it).
 Below h/b = 0.1 the linear model is a first approximation (shallow-water sloshing forms bores
 near resonance: Verhagen & van Wijngaarden 1965; Faltinsen & Timokha 2009, ch. 8).
 
@@ -59,6 +60,8 @@ SEAWATER = 1025.0
 SHALLOW_DEPTH_RATIO = 0.1
 #: the number of antisymmetric sloshing modes summed for the inertia correction and the checks
 MODES = 200
+#: the depth k h beyond which a free-surface tank is deep (tanh(k h) = 1 − 10⁻⁶): its depth tunes it no more
+DEEP_KH = math.atanh(1.0 - 1e-6)
 
 
 @dataclass(frozen=True)
@@ -129,9 +132,25 @@ class Tank:
         """The fills [m] at which the tank works (open interval)."""
         raise NotImplementedError
 
-    def absorber(self, fill: float, KG: float) -> TankAbsorber:
-        """The tank at ``fill`` [m] as a point absorber for a hull whose G is ``KG`` above the keel."""
+    def tuning_range(self) -> tuple[float, float]:
+        """The fills [m] over which the fill tunes the tank: where its frequency still moves with it."""
+        return self.fill_range()
+
+    def absorber(self, fill: float) -> TankAbsorber:
+        """The tank at ``fill`` [m] as the ship model's point absorber (heights above the keel).
+
+        Raises
+        ------
+        ValueError
+            For a fill outside :meth:`fill_range`.
+        """
         raise NotImplementedError
+
+    def _check_fill(self, fill) -> float:
+        lo, hi = self.fill_range()
+        if not (isinstance(fill, (int, float)) and not isinstance(fill, bool) and lo < fill < hi):
+            raise ValueError(f"a {self.type} tank's fill must be between {lo:g} and {hi:g} m, not {fill!r}")
+        return float(fill)
 
     def fill_for_frequency(self, omega: float) -> float:
         """The fill [m] at which the tank's natural frequency is ``omega`` [rad/s] (NaN: none)."""
@@ -150,13 +169,35 @@ class Tank:
         return {"type": self.type, **{f.name: getattr(self, f.name) for f in fields(self)}}
 
 
+#: a tank dimension beyond this is a unit mistake, not a tank [m]
+PLAUSIBLE_LENGTH = 200.0
+#: the liquids a tank holds [kg/m³]: from light oils to heavy brines
+PLAUSIBLE_DENSITY = (600.0, 1600.0)
+
+
+def _floats(tank) -> None:
+    """Whole numbers become floats (``UTubeTank(spacing=8, …)``); anything else is checked as given."""
+    for f in fields(tank):
+        value = getattr(tank, f.name)
+        if isinstance(value, int) and not isinstance(value, bool):
+            object.__setattr__(tank, f.name, float(value))
+
+
 def _check(tank, problems, require_positive=()):
+    _floats(tank)
     for name in require_positive:
         value = getattr(tank, name)
         if not (isinstance(value, float) and math.isfinite(value) and value > 0):
             problems.append(Problem("must be a positive number of metres" if name != "density" else
                                     "must be a positive density (sea water 1025 kg/m³, fresh 1000)",
                                     column=tank.COLUMNS[name], value=value))
+        elif name == "density" and not PLAUSIBLE_DENSITY[0] <= value <= PLAUSIBLE_DENSITY[1]:
+            problems.append(Problem(f"{value:g} kg/m³ is not a tank liquid's density (valid: {PLAUSIBLE_DENSITY[0]:g}–"
+                                    f"{PLAUSIBLE_DENSITY[1]:g} kg/m³; check the unit, t/m^3 written as kg/m^3?)",
+                                    column=tank.COLUMNS[name], value=value))
+        elif name != "density" and value > PLAUSIBLE_LENGTH:
+            problems.append(Problem(f"{value:g} m is not plausible for a tank (valid: up to {PLAUSIBLE_LENGTH:g} m); check "
+                                    "the unit in the header (mm written as m?)", column=tank.COLUMNS[name], value=value))
 
 
 @dataclass(frozen=True)
@@ -186,9 +227,10 @@ class UTubeTank(Tank):
     def __post_init__(self) -> None:
         problems: list[Problem] = []
         _check(self, problems, ("spacing", "reservoir_width", "duct_height", "length", "height", "density"))
-        if not (isinstance(self.duct_KG, float) and math.isfinite(self.duct_KG)):
-            problems.append(Problem("must be a number of metres above the keel", column="tank_duct_KG",
-                                    value=self.duct_KG))
+        if not (isinstance(self.duct_KG, float) and math.isfinite(self.duct_KG) and
+                abs(self.duct_KG) <= PLAUSIBLE_LENGTH):
+            problems.append(Problem(f"must be a number of metres above the keel (up to {PLAUSIBLE_LENGTH:g} m)",
+                                    column="tank_duct_KG", value=self.duct_KG))
         if problems:
             raise InputError(problems)
         if not self.spacing > self.reservoir_width:
@@ -228,7 +270,8 @@ class UTubeTank(Tank):
         return self.density * self.length * (2.0 * self.reservoir_width * (fill + self.duct_height / 2.0)
                                              + (self.spacing - self.reservoir_width) * self.duct_height)
 
-    def absorber(self, fill: float, KG: float) -> TankAbsorber:
+    def absorber(self, fill: float) -> TankAbsorber:
+        fill = self._check_fill(fill)
         L = self.pendulum_length(fill)
         own = 2.0 * self.density * self.length * self.reservoir_width**3 / 12.0
         return TankAbsorber(
@@ -287,9 +330,10 @@ class FreeSurfaceTank(Tank):
     def __post_init__(self) -> None:
         problems: list[Problem] = []
         _check(self, problems, ("breadth", "length", "height", "density"))
-        if not (isinstance(self.bottom_KG, float) and math.isfinite(self.bottom_KG) and self.bottom_KG >= 0.0):
-            problems.append(Problem("must be a number of metres at or above the keel", column="tank_bottom_KG",
-                                    value=self.bottom_KG))
+        if not (isinstance(self.bottom_KG, float) and math.isfinite(self.bottom_KG) and
+                0.0 <= self.bottom_KG <= PLAUSIBLE_LENGTH):
+            problems.append(Problem(f"must be a number of metres at or above the keel (up to {PLAUSIBLE_LENGTH:g} m)",
+                                    column="tank_bottom_KG", value=self.bottom_KG))
         if problems:
             raise InputError(problems)
 
@@ -300,6 +344,11 @@ class FreeSurfaceTank(Tank):
 
     def fill_range(self) -> tuple[float, float]:
         return 0.0, self.height
+
+    def tuning_range(self) -> tuple[float, float]:
+        """Up to k h = 7.25 at most (tanh(k h) = 1 − 10⁻⁶): deeper, the first mode's frequency no longer
+        moves with the depth, and the depth is no knob."""
+        return 0.0, min(self.height, DEEP_KH / self.k)
 
     def modal(self, fill: float, n: int = 1) -> tuple[float, float, float]:
         """(ω_n [rad/s], m_n [kg], z_n [m above the bottom]) of antisymmetric mode ``n`` at depth ``fill``
@@ -316,7 +365,8 @@ class FreeSurfaceTank(Tank):
         total = sum(64.0 * math.tanh(k * h / 2.0) / (b * k**5) for k, _ in _modes(b, h))
         return self.density * self.length * (h * b**3 / 3.0 - total)
 
-    def absorber(self, fill: float, KG: float) -> TankAbsorber:
+    def absorber(self, fill: float) -> TankAbsorber:
+        fill = self._check_fill(fill)
         omega, mass, z1 = self.modal(fill)
         t = math.tanh(self.k * fill)
         return TankAbsorber(

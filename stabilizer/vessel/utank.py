@@ -110,3 +110,77 @@ def size_u_tube(period: float, mass: float, beam: float, *, density: float = SEA
     return UTube(w=w, w_r=w_r, h_r=h_r, h_d=h_d, x_t=x_t, density=density, mass=liquid,
                  period=2.0 * math.pi / lloyd_frequency(w, w_r, h_r, h_d), level_per_stroke=level,
                  effective_mass=per_length * x_t / length, Q_t=per_length * x_t)
+
+
+#: the room rule: the reservoirs' outer walls at this fraction of the half-beam (as :data:`PROPORTIONS`)
+ROOM_OUTER = PROPORTIONS["outer"]
+
+
+def size_in_room(period: float, mass: float, stroke: float, beam: float, bottom: float, top: float, length: float,
+                 *, density: float = SEAWATER, points: int = 160) -> dict:
+    """The U-tube with the least liquid that gives a tuned absorber in a tank room.
+
+    The rule: the room spans the hull, the reservoirs' outer walls at :data:`ROOM_OUTER`·B/2 (so
+    W + w_r = 0.95·B); the duct lies on the room's floor (its centreline h_d/2 above ``bottom``) and
+    the reservoirs reach the room's top. For reservoir width w_r and duct height h_d the period sets
+    the fill, h = g/ω² − W w_r/(2h_d), and the effective mass Q_t/L_t = ``mass`` sets the length,
+    x_t = 2 m_e L_t/(ρ w_r W²). Among the (w_r, h_d) whose level change z = W u/(2 L_t) for the
+    absorber's largest ``stroke`` u stays below the free height and above the duct's top, and whose
+    length fits the room, the one with the least liquid is chosen: a dense grid in (w_r, h_d), then
+    SLSQP from its best point.
+
+    The tank's effective height (the fill below the duct) is where the room puts it, not
+    necessarily the point absorber's: the caller evaluates the tank as built.
+
+    Returns ``{"tank": UTubeTank, "fill", "liquid_mass", "level", "x_t", ...}`` or ``{"error": why}``.
+    """
+    import numpy as np
+    from scipy.optimize import minimize
+
+    from .tanks import UTubeTank
+
+    for name, value in (("period", period), ("mass", mass), ("beam", beam), ("length", length), ("stroke", stroke)):
+        if not (math.isfinite(value) and value > 0):
+            return {"error": f"U-tube sizing in the tank room: {name} must be a positive number, not {value!r}"}
+    if not (math.isfinite(bottom) and math.isfinite(top) and 0.0 <= bottom < top):
+        return {"error": f"U-tube sizing in the tank room: the room's bottom ({bottom!r} m) must be below its top "
+                         f"({top!r} m)"}
+    L = G * period**2 / (4.0 * math.pi**2)  # g/ω²
+    outer, room = ROOM_OUTER * beam, top - bottom
+
+    def figures(wr, hd):
+        W = outer - wr
+        h = L - W * wr / (2.0 * hd)
+        height = room - hd / 2.0
+        x_t = 2.0 * mass * L / (density * wr * W**2)
+        z = W * stroke / (2.0 * L)
+        liquid = density * x_t * (2.0 * wr * (h + hd / 2.0) + (W - wr) * hd)
+        return W, h, height, x_t, z, liquid
+
+    def slack(v):  # ≥ 0 where feasible: free height, duct top, room length
+        wr, hd = v
+        W, h, height, x_t, z, _ = figures(wr, hd)
+        return np.array([height - h - z, h - hd / 2.0 - z, length - x_t, W - wr])
+
+    wr_grid = np.linspace(0.02, 0.45, points) * outer
+    hd_grid = np.linspace(0.005, 0.95, points) * room
+    WR, HD = np.meshgrid(wr_grid, hd_grid)
+    W, h, height, x_t, z, liquid = figures(WR, HD)
+    ok = (height - h - z >= 0) & (h - HD / 2 - z >= 0) & (x_t <= length) & (W > WR)
+    if not ok.any():
+        need = W * stroke / (2.0 * L)
+        return {"error": f"no U-tube fits the tank room: a level change of about {float(np.min(need)):.3g} m each way "
+                         f"needs more than the room's {room:.3g} m of height, or a room longer than {length:g} m"}
+    i = np.unravel_index(np.argmin(np.where(ok, liquid, np.inf)), liquid.shape)
+    start = np.array([WR[i], HD[i]])
+    res = minimize(lambda v: figures(*v)[5] / liquid[i], start, method="SLSQP",
+                   bounds=[(wr_grid[0], wr_grid[-1]), (hd_grid[0], hd_grid[-1])],
+                   constraints=[{"type": "ineq", "fun": slack}], options={"ftol": 1e-12, "maxiter": 200})
+    best = res.x if res.success and np.all(slack(res.x) >= -1e-9) and figures(*res.x)[5] <= liquid[i] else start
+    wr, hd = (float(x) for x in best)
+    W, h, height, x_t, z, mass_l = figures(wr, hd)
+    tank = UTubeTank(spacing=W, reservoir_width=wr, duct_height=hd, length=x_t, duct_KG=bottom + hd / 2.0,
+                     height=height, density=density)
+    return {"tank": tank, "fill": h, "liquid_mass": mass_l, "level": z, "x_t": x_t, "rule":
+            f"reservoirs' outer walls at {ROOM_OUTER:g}·B/2, the duct on the room's floor, the reservoirs to its top; "
+            "the least liquid whose level change stays within the reservoirs and whose length fits the room"}

@@ -62,3 +62,9 @@ def test_ship_benchmark_runs(capsys):
     figures = load("bench_ship").main(repeats=1)
     assert all(f["status"] == "optimal" for f in figures["figures"].values())
     assert "ratios ship model / System I" in capsys.readouterr().out
+
+
+def test_tank_benchmark_runs(capsys):
+    figures = load("bench_tanks").main(repeats=1)
+    assert figures["ratio"] > 0 and figures["chart"] > 0
+    assert "ratio tank / point absorber of the same row" in capsys.readouterr().out

@@ -111,7 +111,7 @@ def test_utube_is_exactly_the_point_absorber():
     assert sp.simplify(dV) == 0
     values = {s["rho"]: 1025.0, s["W"]: 8.0, s["wr"]: 1.5, s["hd"]: 0.24, s["xt"]: 1.8, s["h"]: 0.8, s["g"]: G}
     tank = UTubeTank(8.0, 1.5, 0.24, 1.8, 4.4, 1.5)
-    a = tank.absorber(0.8, KG=4.1)
+    a = tank.absorber(0.8)
     assert a.mass == pytest.approx(float(me.subs(values)), rel=ROUNDOFF)
     assert a.omega == pytest.approx(math.sqrt(G / float(Lt.subs(values))), rel=ROUNDOFF)
     zd = 4.1 - 4.4  # the duct 0.3 m above G
@@ -180,7 +180,7 @@ def test_free_surface_sum_rule():
     for depth in (0.3, 2.0, 3.9):
         terms = [(lambda w, m: m * G / w**2)(*tank.modal(depth, i)[:2]) for i in range(1, 4001)]
         assert math.fsum(terms) == pytest.approx(whole, rel=1e-10)  # the tail beyond 4000 modes ~ 1e-11
-        a = tank.absorber(depth, KG=11.0)
+        a = tank.absorber(depth)
         assert a.free_surface_moment == pytest.approx(whole, rel=ROUNDOFF)
         assert a.model_moment / whole == pytest.approx(96 / math.pi**4, rel=ROUNDOFF)
 
@@ -262,7 +262,7 @@ def test_links_follow_the_tanks():
         assert isinstance(link, kind)
         lo, hi = tank.fill_range()
         for fill in np.linspace(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo), 7):
-            a = tank.absorber(float(fill), 4.1)
+            a = tank.absorber(float(fill))
             Q = a.omega / m.omega0
             values = link.apply({"Q": Q, "inertia_ratio": j})
             assert values["mu"] == pytest.approx(a.mass / 950e3, rel=EXACT)
@@ -317,7 +317,7 @@ def test_tank_row_response_equals_the_physical_equations(tank):
     v = row.vessel
     I, C = v.roll_inertia, v.displacement * G * v.GM
     B = 2 * v.roll_damping_ratio * I * m.omega0
-    a = row.tank.absorber(row.tank_fill, v.KG)
+    a = row.tank.absorber(row.tank_fill)
     if row.tank.type == "u_tube":  # the tank equation in τ: a_ττ τ̈ + b τ̇ + c_ττ τ + a_τφ φ̈ + c_τφ φ = 0
         t = row.tank
         Qt, Lt = t.transfer_moment, t.pendulum_length(row.tank_fill)

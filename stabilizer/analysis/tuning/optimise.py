@@ -104,8 +104,9 @@ class TuningResult(OptimizeResult):
                    ipopt_status=self.ipopt_status, refinements=self.refinements, starts=len(self.starts))
         if "mass_search" in self:
             out["mass_search"] = _jsonable_dict(self["mass_search"])
-        for key in ("least_height", "damping_ratio", "fills", "search"):  # tanks: what a level limit needs; one
-            if key in self:                                                # geometry's shared damping and fills
+        # tanks: what a level limit needs, the level in a sea state, one geometry's shared damping and fills
+        for key in ("least_height", "sea_level", "damping_ratio", "fills", "search"):
+            if key in self:
                 out[key] = _jsonable_dict(self[key])
         return out
 
@@ -208,7 +209,12 @@ class _Problem:
             old = self.eta[rows, i]
             keep = [e for e in old[np.argsort(-self.model.largest_response(p, old)[0])]
                     if all(abs(e - w) > 1e-9 for w in wanted)]
-            self.eta[rows, i] = np.array((wanted + keep)[: self.n_slots])
+            chosen = (wanted + keep)[: self.n_slots]
+            if len(chosen) < self.n_slots:  # old slots that repeated a wanted point: spread the rest over the band
+                spare = [e for e in np.linspace(self.band[0], self.band[1], 2 * self.n_slots + 1)
+                         if all(abs(e - c) > 1e-9 for c in chosen)]
+                chosen += spare[: self.n_slots - len(chosen)]
+            self.eta[rows, i] = np.array(chosen)
 
     def solve(self, z, peaks=None):
         """Solve from design z; ``peaks`` (m × k) are initial peak points, or None.

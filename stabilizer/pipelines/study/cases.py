@@ -139,10 +139,13 @@ def plan_cases(vessels, rows, settings: StudySettings, version: str) -> list[Cas
     for vessel, row in zip(vessels, rows):
         hull = vessel.vessel
         ratios = settings.mass_ratios or (hull.absorber_mass / hull.displacement,)
+        if vessel.tank is not None:  # a tank's effective mass follows its geometry and fill: its own only
+            ratios = (hull.absorber_mass / hull.displacement,)
         own = vessel.sea_state
         seas = tuple(tuple(x) for x in ([own.as_tuple()] if own is not None else []) + list(settings.sea_states))
         for mu in ratios:
-            v = vessel if settings.mass_ratios is None else vessel.replace(absorber_mass=mu * hull.displacement)
+            v = vessel if settings.mass_ratios is None or vessel.tank is not None else \
+                vessel.replace(absorber_mass=mu * hull.displacement)
             for objective in settings.objectives:
                 groups = [seas] if objective != "rms" else ([(x,) for x in seas] or [()])
                 for group in groups:

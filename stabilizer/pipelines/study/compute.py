@@ -20,7 +20,7 @@ COLUMNS = (
     "case", "row", "vessel", "system", "model", "mass_ratio", "objective", "band_low", "band_high",
     "spectrum", "Hs_m", "Tp_s", "gamma",
     "status", "message",
-    "Q", "kappa", "alpha", "mu", "absorber_mass_t", "T_a_s", "damping_kNs_per_m", "zeta_a", "KG_B_m",
+    "Q", "kappa", "alpha", "mu", "absorber_mass_t", "T_a_s", "damping_kNs_per_m", "zeta_a", "KG_B_m", "tank_fill_m",
     "roll_deg", "bare_roll_deg", "reduction_pct", "reduction_reference_pct", "stroke_m", "worst_period_s", "gm_loss",
     "objective_value", "iterations",
     "sigma_bare_deg", "sigma_tuned_deg", "sigma_reduction_pct", "criterion_deg", "pass_bare", "pass_tuned",
@@ -83,7 +83,7 @@ def run_case(case: Case) -> list[dict]:
                 bare_roll_deg=physical.bare_roll_deg, reduction_pct=physical.reduction_bare,
                 reduction_reference_pct=physical.reduction_reference, stroke_m=physical.stroke,
                 worst_period_s=physical.worst_period, objective_value=float(result.value),
-                iterations=int(result.iterations))
+                iterations=int(result.iterations), tank_fill_m=None if physical.tank is None else physical.tank["fill"])
     if not model.linear:
         for rec, sea in zip(records, seas):
             if sea is not None:
