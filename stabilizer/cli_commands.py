@@ -86,11 +86,9 @@ def cmd_curve(args) -> int:
     for w in mapping.warnings if mapping is not None else ():  # only once the inputs are known to be good
         print(f"stabilizer curve: warning: {mapping.vessel.name}: {w}", file=sys.stderr)
     response = frequency_response(model, params, eta)
-    records = response.solutions() if mapping is None else response.physical_solutions(mapping.GM)
-    if mapping is not None and mapping.row.tank is not None:
-        from .pipelines.tank_design import add_levels
+    from .pipelines.tank_design import add_levels
 
-        add_levels(mapping, params, records)
+    records = response.solutions() if mapping is None else add_levels(mapping, params, response.physical_solutions(mapping.GM))
     vessel = {} if mapping is None else {"vessel": mapping.vessel_summary()}
     return _out(args, response.to_dict() | {"solutions": records} | vessel,
                 lambda: text.curve(response, records, mapping), records)

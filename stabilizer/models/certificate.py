@@ -207,16 +207,18 @@ def exact_linear_peaks(model, params, band):
     out = []
     for index, num in enumerate((N, F2)):
         f = amplitude(index)
-        maxima, values = [], []
+        maxima, critical, values = [], [], []
         for u in _critical_points(num, M, u1, u2):
+            e = float(np.sqrt(u))
+            value = f(e)
+            critical.append(e)  # every critical point is a candidate: a minimum only loses the argmax
+            values.append(value)
             h = 1e-6 * max(u, 1e-6)
             mid, lo, hi = (P.polyval(v, num) / P.polyval(v, M) for v in (u, u - h, u + h))
-            if not (mid >= lo and mid >= hi):
-                continue  # a minimum or an inflection
-            e = float(np.sqrt(u))
-            maxima.append(e)
-            values.append(f(e))
-        cand_eta = [eta1, eta2] + maxima
+            step = 1e-7 * e  # a maximum by the polynomial's own test, or by the phasor's where that is flat
+            if (mid >= lo and mid >= hi) or (value >= f(e - step) and value >= f(e + step)):
+                maxima.append(e)
+        cand_eta = [eta1, eta2] + critical
         cand_val = [f(eta1), f(eta2)] + values
         best = int(np.argmax(cand_val))
         out += [float(cand_val[best]), float(cand_eta[best]), tuple(maxima)]

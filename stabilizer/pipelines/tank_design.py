@@ -106,7 +106,8 @@ def tank_figures(mapping: VesselMapping, params, stroke: float, stroke_band: flo
     fluid = GM * (1.0 - loss)
     out = {
         "type": tank.type, "period": a.period, "effective_mass": a.mass / 1e3, "effective_KG": a.KG, "fill": fill,
-        "fill_given": row.tank_fill, "liquid_mass": a.liquid_mass / 1e3, "gm_loss": loss,
+        "fill_given": row.tank_fill, "liquid_mass": a.liquid_mass / 1e3, "liquid_KG": tank.liquid_KG(fill),
+        "gm_loss": loss,
         "model_gm_loss": a.model_moment / (v.displacement * GM), "GM_solid": GM, "GM_fluid": fluid,
         "gm_min": row.gm_min, "gm_ok": fluid >= row.gm_min, "level": level, "level_band": level_band,
         "level_max": a.level_max, "free_height": tank.fill_range()[1] - fill,
@@ -182,22 +183,25 @@ def least_height(mapping: VesselMapping, result_params, stroke_band: float) -> d
     return out
 
 
-def add_levels(mapping: VesselMapping, params, records: list) -> None:
+def add_levels(mapping: VesselMapping, params, records: list) -> list:
     """A tank row's response records (``stroke_m`` each) get ``level_m``, the level change at the tank's
     wall or in its reservoirs, and ``level_ok`` against what the tank allows at the fill of ``params.Q``
-    (the curve's Q is the fill's)."""
+    (the curve's Q is the fill's); a point absorber's are returned as they are."""
     tank = mapping.row.tank
+    if tank is None:
+        return records
     fill = tank.fill_for_frequency(params.Q * mapping.omega0)
     lo, hi = tank.fill_range()
     if not (math.isfinite(fill) and lo < fill < hi):
         for rec in records:
             rec["level_m"], rec["level_ok"] = None, None  # no fill gives this Q: not the tank
-        return
+        return records
     a = tank.absorber(fill)
     for rec in records:
         level = None if rec.get("stroke_m") is None else rec["stroke_m"] * a.level_per_stroke
         rec["level_m"] = level
         rec["level_ok"] = None if level is None else level <= a.level_max * (1.0 + LEVEL_RTOL)
+    return records
 
 
 def tank_bounds(mapping: VesselMapping, setup: TankSetup, base, Q_range, alpha_range):

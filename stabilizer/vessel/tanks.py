@@ -270,6 +270,14 @@ class UTubeTank(Tank):
         return self.density * self.length * (2.0 * self.reservoir_width * (fill + self.duct_height / 2.0)
                                              + (self.spacing - self.reservoir_width) * self.duct_height)
 
+    def liquid_KG(self, fill: float) -> float:
+        """The liquid's centre of gravity above the keel at rest [m] (for the loading computer)."""
+        bottom = self.duct_KG - self.duct_height / 2.0
+        column = fill + self.duct_height / 2.0  # each reservoir, from the duct's bottom
+        reservoirs = 2.0 * self.reservoir_width * column
+        duct = (self.spacing - self.reservoir_width) * self.duct_height
+        return bottom + (reservoirs * column / 2.0 + duct * self.duct_height / 2.0) / (reservoirs + duct)
+
     def absorber(self, fill: float) -> TankAbsorber:
         fill = self._check_fill(fill)
         L = self.pendulum_length(fill)
@@ -364,6 +372,10 @@ class FreeSurfaceTank(Tank):
         b, h = self.breadth, fill
         total = sum(64.0 * math.tanh(k * h / 2.0) / (b * k**5) for k, _ in _modes(b, h))
         return self.density * self.length * (h * b**3 / 3.0 - total)
+
+    def liquid_KG(self, fill: float) -> float:
+        """The liquid's centre of gravity above the keel at rest [m] (for the loading computer)."""
+        return self.bottom_KG + fill / 2.0
 
     def absorber(self, fill: float) -> TankAbsorber:
         fill = self._check_fill(fill)

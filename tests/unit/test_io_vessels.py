@@ -159,9 +159,9 @@ def test_template_header_reads_back(tmp_path):
             return ""
         return examples[f].split()[0] if FIELDS[f][0] != "text" else examples[f]
 
-    point = [f for f in FIELDS if not f.startswith("tank")]  # a point-absorber row ...
+    point = [f for f in FIELDS if not f.startswith("tank") or f.startswith("tank_room")]  # a point absorber ...
     tank = [f for f in FIELDS if f not in ("absorber_mass", "absorber_KG", "absorber_period", "tank_breadth",
-                                          "tank_bottom_KG")]  # ... and a U-tube row of the same ship
+                                          "tank_bottom_KG") and not f.startswith("tank_room")]  # ... and a U-tube
     rows = [",".join(cell(f, point) for f in FIELDS),
             ",".join(cell(f, tank) for f in FIELDS).replace("U-tank ship", "U-tank ship (tank as built)", 1)]
     v, t = read_vessels(write(tmp_path, header + "\n" + "\n".join(rows)))
@@ -169,6 +169,7 @@ def test_template_header_reads_back(tmp_path):
     assert t.tank.to_dict() == {"type": "u_tube", "spacing": 7.2, "reservoir_width": 1.2, "duct_height": 0.35,
                                 "length": 3.0, "duct_KG": 1.2, "height": 2.5, "density": 1025.0}
     assert v.absorber_period == 8.63 and v.notes == "full load" and v.depth == 5.2 and v.stroke_max == 0.5
+    assert (v.tank_room_bottom_KG, v.tank_room_top_KG, v.tank_room_length) == (2.6, 4.4, 4.0)
     assert (v.Q_min, v.Q_max, v.kappa_min, v.kappa_max, v.alpha_min, v.alpha_max) == (0.7, 1.3, 0.05, 1, 1, 4)
     assert v.sea_state.as_tuple() == ("jonswap", 2.0, 8.63, 3.3)
     omega, moment = v.moment_table.curve  # periods become increasing ω; MN·m/m becomes N·m/m

@@ -356,3 +356,20 @@ def test_free_surface_one_mode_against_many_modes_and_the_locked_inertia():
     many = [_physical_roll(I - tank.inertia_correction(0.6), B, C, v.wave_moment, modes, w) for w in omega]
     assert max(many) == pytest.approx(max(one), rel=3e-3)  # measured: +0.12 %
     assert MODES >= 100
+
+
+def test_liquid_centre_of_gravity_by_integration():
+    """The liquid's centre of gravity (for the loading computer) against a direct integration of the
+    liquid's cross-section: a U-tube's two reservoir columns and duct; a box's half depth."""
+    y, z = sp.symbols("y z", real=True)
+    W, wr, hd, dKG, h = 8.0, 1.5, 0.24, 4.4, 0.8
+    b0 = dKG - hd / 2
+    parts = [((W / 2 - wr / 2, W / 2 + wr / 2), (b0, dKG + h)), ((-W / 2 - wr / 2, -W / 2 + wr / 2), (b0, dKG + h)),
+             ((-W / 2 + wr / 2, W / 2 - wr / 2), (b0, b0 + hd))]
+    area = sum(sp.integrate(1, (z, *zs), (y, *ys)) for ys, zs in parts)
+    moment = sum(sp.integrate(z, (z, *zs), (y, *ys)) for ys, zs in parts)
+    tank = UTubeTank(W, wr, hd, 1.8, dKG, 1.5)
+    assert tank.liquid_KG(h) == pytest.approx(float(moment / area), rel=ROUNDOFF)
+    assert tank.liquid_mass(h) == pytest.approx(1025.0 * 1.8 * float(area), rel=ROUNDOFF)
+    box = FreeSurfaceTank(breadth=9.0, length=1.2, bottom_KG=4.0, height=1.5)
+    assert box.liquid_KG(0.6) == pytest.approx(4.3, rel=ROUNDOFF)
