@@ -187,7 +187,7 @@ def test_design_report_of_two_loading_conditions(tmp_path, capsys):
     assert max(ratios) == pytest.approx(min(ratios), rel=1e-9)  # its damping ratio shared
     html = (tmp_path / "r.html").read_text()
     assert html.count('class="tank-section"') == 2 and "Fill chart" in html and "One tank for every loading" in html
-    assert "U-tube, fill" in html
+    assert "U-tube, fill" in html  # the summary names the tank and its fill
 
 
 @pytest.mark.parametrize("example", [TWO, FLUME])
