@@ -241,8 +241,10 @@ def vessel_designs(designs, robust=None) -> str:
     blocks = []
     for d in designs:
         notes = "".join(f"\n  warning: {w}" for w in d.notes)
+        held = ("\n  (a tank's detuning: Q off with its effective mass and height held, the tank's frequency off, "
+                "not another fill)" if d.physical.tank is not None and d.detuning else "")
         blocks.append(f"{d.name}\n" + tuning(d.result) + "\n" + physical(d.physical.to_dict()) + "\n"
-                      + detuning(d.detuning) + notes)
+                      + detuning(d.detuning) + held + notes)
     if robust is not None:
         text = [f"robust design for all {len(robust.rows)} rows\n" + tuning(robust.result)]
         for cond in robust.rows:
