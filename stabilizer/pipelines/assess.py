@@ -181,8 +181,8 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
 def _rms_tune(mapping: VesselMapping, base, excitations):
     """The absorber tuned for the rms roll in these sea states: Q and κ at the row's own height (the
     hull rule's α kept), or a tank's fill and κ (its μ and α follow the fill)."""
-    if mapping.row.tank is not None:
-        return tune_vessel(mapping, objective="rms", vary=("fill", "kappa"), excitations=excitations)
+    if mapping.row.tank is not None:  # the row's own default: a given fill stays
+        return tune_vessel(mapping, objective="rms", excitations=excitations)
     return tune(mapping.model, base, objective="rms", vary=("Q", "kappa"), bounds=_own_alpha(mapping, base),
                 excitations=excitations)
 

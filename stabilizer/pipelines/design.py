@@ -166,8 +166,8 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     result["vary"] = setup.shown
     if result.status == "infeasible":
         tank_design.explain_infeasible(mapping, result, setup, gm_limit,
-                                       lambda: tune(mapping.model, start, vary=vary, link=setup.link.without_limits(),
-                                                    **kwargs) if excitations is None else None)
+                                       None if excitations is not None else
+                                       lambda link: tune(mapping.model, start, vary=vary, link=link, **kwargs))
     elif excitations is not None:
         tank_design.check_sea_level(mapping, result, excitations)
     return result

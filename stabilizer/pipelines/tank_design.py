@@ -228,32 +228,55 @@ def tank_bounds(mapping: VesselMapping, setup: TankSetup, base, Q_range, alpha_r
     return base.replace(Q=(lo, hi))
 
 
-def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limit, free_tune) -> None:
+def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limit, tune_with) -> None:
     """Say why no fill works, the likeliest cause first: a tank that is statically unstable at any fill,
-    a GM loss the geometry fixes above the accepted one, or the level limits (with what they would need:
-    ``free_tune()`` is the tuning without them, or None). Sets the result's ``message`` (and
-    ``least_height``)."""
+    a GM loss the geometry fixes above the accepted one, or the level limits, with what they would need
+    (``tune_with(link)`` tunes the row with another design link, or is None). Sets the result's
+    ``message`` (and ``least_height``).
+
+    The least height is found by bisection on the tank's height, each trial a tuning (to 1 cm), where the
+    design tuned without the level limits shows that height alone can do (its level stays above the duct's
+    top, or the bottom); otherwise the message gives what that design needs."""
+    import dataclasses
+
     lam = setup.link.constants[0]  # μj/Q² of the modelled absorber: the geometry's, whatever the fill
-    head = "no fill of the tank works"
+    head = "no fill of the tank works" if "fill" in setup.shown else "the tank at its given fill does not work"
+    tank = mapping.row.tank
     if lam >= 1.0 - 1e-3:
+        smaller = "narrower or shorter reservoirs, or a shorter tank" if tank.type == "u_tube" else \
+            "a narrower or shorter tank"
         result["message"] = (f"{head}: its free-surface moment takes {100 * lam:.1f} % of GM (ΔGM/GM = μj/Q², the "
                              "same at any fill), so the ship with the tank free is statically unstable; a smaller tank "
-                             "(narrower or shorter reservoirs, or a shorter tank) is needed")
+                             f"({smaller}) is needed")
         return
     if gm_limit is not None and lam > gm_limit * (1.0 + 1e-9):
         result["message"] = (f"{head}: its GM loss ΔGM/GM = μj/Q² = {lam:.4g} is fixed by its geometry, whatever the "
                              f"fill, and exceeds the accepted {gm_limit:g}; a smaller tank is needed")
         return
-    free = free_tune()
-    if free is not None and free.status in ("optimal", "acceptable"):
-        need = least_height(mapping, free.params, free.stroke_r * mapping.GM)
-        result["least_height"] = need
-        what = "; ".join(need["needs"]) or "its level limits"
-        result["message"] = (f"{head} within the tank's level limits: tuned without them, its level changes by "
-                             f"{need['level']:.3g} m at fill {need['fill']:.3f} m, which needs {what}")
-    else:
-        result["message"] = (f"{result.message}; no fill meets the tank's level limits and the other limits together "
-                             "(a stroke limit, the Q or κ bounds)")
+    free = None if tune_with is None else tune_with(setup.link.without_limits())
+    if free is None or free.status not in ("optimal", "acceptable"):
+        result["message"] = (f"{head}: no design meets the other limits even without the tank's level limits (a stroke "
+                             "limit, the Q or κ bounds)" if free is not None else result.message)
+        return
+    need = least_height(mapping, free.params, free.stroke_r * mapping.GM)
+    if need["needs"] and "least_fill" not in need:  # the height alone would do: find the least
+        lo, hi = tank.fill_range()[1], need["least_height"]
+
+        def works(height):
+            taller = dataclasses.replace(tank, height=height)
+            return tune_with(taller.link(mapping.vessel, mapping.GM)).status in ("optimal", "acceptable")
+
+        if works(hi):
+            while hi - lo > 0.01:
+                mid = 0.5 * (lo + hi)
+                lo, hi = (lo, mid) if works(mid) else (mid, hi)
+            need["least_height"] = hi
+            need["needs"] = [f"a tank height of at least {hi:.2f} m (it has {tank.fill_range()[1]:g} m; found by "
+                             "tuning at each height)"]
+    result["least_height"] = need
+    what = "; ".join(need["needs"]) or "its level limits"
+    result["message"] = (f"{head} within the tank's level limits: tuned without them, its level changes by "
+                         f"{need['level']:.3g} m at fill {need['fill']:.3f} m; it needs {what}")
 
 
 def check_sea_level(mapping: VesselMapping, result, excitations) -> None:
@@ -410,8 +433,13 @@ def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2), Q_
     if any(t is None for t in tanks):
         raise ValueError("a robust design over tanks needs a tank in every row (some rows have a point absorber)")
     if any(t != tanks[0] for t in tanks[1:]):
-        raise ValueError("a robust tank design keeps one geometry: every row must give the same tank (type and "
-                         "dimensions); only the fill changes with the loading condition")
+        other = next(m.vessel.name for m, t in zip(mappings, tanks) if t != tanks[0])
+        differ = sorted(tanks[0].COLUMNS[k] for k, v in tanks[0].to_dict().items()
+                        if k in tanks[0].COLUMNS and (type(tanks[0]) is not type(next(t for t in tanks if t != tanks[0]))
+                                                      or getattr(next(t for t in tanks if t != tanks[0]), k) != v))
+        raise ValueError(f"a robust tank design keeps one geometry: row {other!r} gives another tank than row "
+                         f"{mappings[0].vessel.name!r} ({', '.join(differ) or 'the tank type'}); only the fill changes "
+                         "with the loading condition")
     if objective != "minimax":
         raise ValueError(f"a robust tank design minimises the worst condition's band peak (minimax), not {objective!r}")
     limits = []

@@ -456,7 +456,7 @@ def _tank(values: dict, vessel_values: dict) -> tuple[object, float | None, list
     if fill is not None and not (isinstance(fill, float) and lo < fill < hi):
         what = "above the duct's top and below the reservoirs' top" if tank.type == "u_tube" else \
             "above the bottom and below the tank's top"
-        problems.append(Problem(f"the fill must be {what}: between {lo:g} and {hi:g} m", column="tank_fill",
+        problems.append(Problem(f"the fill must be {what}: above {lo:g} m and below {hi:g} m", column="tank_fill",
                                 value=fill))
     outline = tank.outline()
     depth, beam = vessel_values.get("depth"), vessel_values.get("beam")
@@ -621,6 +621,12 @@ class VesselRow:
             problems.append(Problem("a tank room sizes a U-tube for a point absorber; this row gives its tank as built: "
                                     "clear the tank_room_* columns or the tank", column="tank_room_length",
                                     value=vessel.tank_room_length))
+        if vessel is not None and tank is None and vessel.tank_room_length is not None:
+            from ..models import registry
+
+            if not registry.resolve(vessel.system).u_tube:
+                problems.append(Problem(f"a tank room sizes a U-tube, a transversal absorber (System I), not System "
+                                        f"{vessel.system}", column="tank_room_length", value=vessel.tank_room_length))
         if vessel is not None and tank is None and vessel.tank_room_length is not None and vessel.beam is None:
             problems.append(Problem("a U-tube is sized in the tank room across the hull: give the beam too",
                                     column="tank_room_length", value=vessel.tank_room_length))

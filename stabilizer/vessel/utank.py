@@ -117,25 +117,29 @@ ROOM_OUTER = PROPORTIONS["outer"]
 
 
 def size_in_room(period: float, mass: float, stroke: float, beam: float, bottom: float, top: float, length: float,
-                 *, density: float = SEAWATER, points: int = 160) -> dict:
+                 *, density: float = SEAWATER, points: int = 4001) -> dict:
     """The U-tube with the least liquid that gives a tuned absorber in a tank room.
 
     The rule: the room spans the hull, the reservoirs' outer walls at :data:`ROOM_OUTER`·B/2 (so
     W + w_r = 0.95·B); the duct lies on the room's floor (its centreline h_d/2 above ``bottom``) and
     the reservoirs reach the room's top. For reservoir width w_r and duct height h_d the period sets
     the fill, h = g/ω² − W w_r/(2h_d), and the effective mass Q_t/L_t = ``mass`` sets the length,
-    x_t = 2 m_e L_t/(ρ w_r W²). Among the (w_r, h_d) whose level change z = W u/(2 L_t) for the
-    absorber's largest ``stroke`` u stays below the free height and above the duct's top, and whose
-    length fits the room, the one with the least liquid is chosen: a dense grid in (w_r, h_d), then
-    SLSQP from its best point.
+    x_t = 2 m_e L_t/(ρ w_r W²). The level change z = W u/(2 L_t) for the absorber's largest ``stroke``
+    u must stay above the duct's top (h − h_d/2 ≥ z) and below the reservoirs' top, and the length
+    within the room.
+
+    At fixed w_r the liquid grows with h_d (∂/∂h_d of h + h_d/2 and of the duct's area are positive),
+    and h − h_d/2 grows with h_d below √(W w_r): the least liquid is at the least h_d the duct-top limit
+    allows, the smaller root of h_d² − 2(L_t − z)h_d + W w_r = 0. That leaves one variable, w_r,
+    searched on a grid of ``points`` and refined by Brent's method within the feasible cells.
 
     The tank's effective height (the fill below the duct) is where the room puts it, not
     necessarily the point absorber's: the caller evaluates the tank as built.
 
-    Returns ``{"tank": UTubeTank, "fill", "liquid_mass", "level", "x_t", ...}`` or ``{"error": why}``.
+    Returns ``{"tank": UTubeTank, "fill", "liquid_mass", "level", "x_t", "rule"}`` or ``{"error": why}``.
     """
     import numpy as np
-    from scipy.optimize import minimize
+    from scipy.optimize import minimize_scalar
 
     from .tanks import UTubeTank
 
@@ -148,39 +152,37 @@ def size_in_room(period: float, mass: float, stroke: float, beam: float, bottom:
     L = G * period**2 / (4.0 * math.pi**2)  # g/ω²
     outer, room = ROOM_OUTER * beam, top - bottom
 
-    def figures(wr, hd):
+    def design(wr):
+        """(liquid, h_d, fill, x_t, level, feasible) at reservoir width ``wr`` (arrays)."""
         W = outer - wr
-        h = L - W * wr / (2.0 * hd)
-        height = room - hd / 2.0
-        x_t = 2.0 * mass * L / (density * wr * W**2)
         z = W * stroke / (2.0 * L)
-        liquid = density * x_t * (2.0 * wr * (h + hd / 2.0) + (W - wr) * hd)
-        return W, h, height, x_t, z, liquid
+        disc = (L - z) ** 2 - W * wr
+        with np.errstate(invalid="ignore"):
+            hd = (L - z) - np.sqrt(np.where(disc >= 0, disc, np.nan))
+            h = L - W * wr / (2.0 * hd)
+            x_t = 2.0 * mass * L / (density * wr * W**2)
+            liquid = density * x_t * (2.0 * wr * (h + hd / 2.0) + (W - wr) * hd)
+            ok = (disc >= 0) & (hd > 0) & (hd < np.sqrt(W * wr)) & (room - hd / 2.0 - h >= z) & (x_t <= length) \
+                & (W > wr)
+        return np.where(ok, liquid, np.inf), hd, h, x_t, z, ok
 
-    def slack(v):  # ≥ 0 where feasible: free height, duct top, room length
-        wr, hd = v
-        W, h, height, x_t, z, _ = figures(wr, hd)
-        return np.array([height - h - z, h - hd / 2.0 - z, length - x_t, W - wr])
-
-    wr_grid = np.linspace(0.02, 0.45, points) * outer
-    hd_grid = np.linspace(0.005, 0.95, points) * room
-    WR, HD = np.meshgrid(wr_grid, hd_grid)
-    W, h, height, x_t, z, liquid = figures(WR, HD)
-    ok = (height - h - z >= 0) & (h - HD / 2 - z >= 0) & (x_t <= length) & (W > WR)
+    wr = np.linspace(1e-3, 0.5, points) * outer
+    liquid, *_, ok = design(wr)
     if not ok.any():
-        need = W * stroke / (2.0 * L)
-        return {"error": f"no U-tube fits the tank room: a level change of about {float(np.min(need)):.3g} m each way "
-                         f"needs more than the room's {room:.3g} m of height, or a room longer than {length:g} m"}
-    i = np.unravel_index(np.argmin(np.where(ok, liquid, np.inf)), liquid.shape)
-    start = np.array([WR[i], HD[i]])
-    res = minimize(lambda v: figures(*v)[5] / liquid[i], start, method="SLSQP",
-                   bounds=[(wr_grid[0], wr_grid[-1]), (hd_grid[0], hd_grid[-1])],
-                   constraints=[{"type": "ineq", "fun": slack}], options={"ftol": 1e-12, "maxiter": 200})
-    best = res.x if res.success and np.all(slack(res.x) >= -1e-9) and figures(*res.x)[5] <= liquid[i] else start
-    wr, hd = (float(x) for x in best)
-    W, h, height, x_t, z, mass_l = figures(wr, hd)
-    tank = UTubeTank(spacing=W, reservoir_width=wr, duct_height=hd, length=x_t, duct_KG=bottom + hd / 2.0,
-                     height=height, density=density)
+        need = (outer - wr) * stroke / (2.0 * L)
+        return {"error": f"no U-tube fits the tank room: its level change of about {float(np.min(need)):.3g} m each way "
+                         f"above the duct and below the top needs more than the room's {room:.3g} m of height, or a "
+                         f"room longer than {length:g} m"}
+    i = int(np.argmin(liquid))
+    lo, hi = wr[max(i - 1, 0)], wr[min(i + 1, points - 1)]
+    found = minimize_scalar(lambda w: float(design(np.array([w]))[0][0]), bounds=(lo, hi), method="bounded",
+                            options={"xatol": 1e-10 * outer})
+    best = float(found.x) if float(design(np.array([found.x]))[0][0]) <= liquid[i] else float(wr[i])
+    mass_l, hd, h, x_t, z, _ = (float(np.asarray(v)[0]) for v in design(np.array([best])))
+    W = outer - best
+    tank = UTubeTank(spacing=W, reservoir_width=best, duct_height=hd, length=x_t, duct_KG=bottom + hd / 2.0,
+                     height=room - hd / 2.0, density=density)
     return {"tank": tank, "fill": h, "liquid_mass": mass_l, "level": z, "x_t": x_t, "rule":
             f"reservoirs' outer walls at {ROOM_OUTER:g}·B/2, the duct on the room's floor, the reservoirs to its top; "
-            "the least liquid whose level change stays within the reservoirs and whose length fits the room"}
+            "the least liquid whose level change stays within the reservoirs and whose length fits the room (the "
+            "duct as low as the level allows)"}

@@ -90,12 +90,13 @@ def test_level_limits_bind_and_an_impossible_one_names_the_height_needed(tmp_pat
     code, out, err = run(capsys, "tune", tank_file(tmp_path, tank=low), "--json")
     v = json.loads(out)["vessels"][0]
     assert code == 1 and v["status"] == "infeasible"
-    assert "which needs a tank height of at least" in v["message"]
+    assert "it needs a tank height of at least" in v["message"]
     need = v["least_height"]
-    assert need["least_height"] > 0.3 and need["least_height"] == pytest.approx(need["fill"] + need["level"])
-    # with that height the tank works
-    code, out, _ = run(capsys, "tune", tank_file(tmp_path, tank=(UTUBE[0], UTUBE[1][:-3] + f"{need['least_height'] + 0.2:.3f}"),
-                                                 name="t2.csv"), "--json")
+    assert 0.3 < need["least_height"] <= need["fill"] + need["level"] + 1e-9
+    # with that height the tank works (the bisection, to 1 cm, trusts the local tuner at each height)
+    h = need["least_height"]
+    code, out, _ = run(capsys, "tune", tank_file(tmp_path, tank=(UTUBE[0], UTUBE[1][:-3] + f"{h:.4f}"), name="t2.csv"),
+                       "--json")
     assert code == 0, out
 
 
@@ -103,7 +104,7 @@ def test_level_limits_bind_and_an_impossible_one_names_the_height_needed(tmp_pat
     (",absorber_mass [t]", "absorber_mass", "give either the tank or absorber_mass, not both"),
     (",absorber_KG [m]", "absorber_KG", "give either the tank or absorber_KG, not both"),
     (",tank_breadth [m]", "tank_breadth", "a u_tube tank has no such dimension"),
-    (",tank_fill [m]", "tank_fill", "between 0.12 and 1.5 m"),
+    (",tank_fill [m]", "tank_fill", "above 0.12 m and below 1.5 m"),
     (",gm_min [m]", "gm_min", "least fluid GM is a height"),
 ])
 def test_bad_tank_rows_are_refused_naming_the_column(tmp_path, capsys, extra, column, words):
