@@ -148,6 +148,16 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
     else:
         designs["tuned"] = (minimax.params, f"{model.label}: the minimax absorber (no linear rms tuning)")
         out.notes.append(f"{model.label} is nonlinear: statistics from Monte Carlo of the full equations")
+    if mapping.row.tank is not None and linear:  # a tank judged in this sea: does its level stay in it?
+        from .tank_design import sea_level
+
+        for case in ("tuned", "minimax"):
+            level = sea_level(mapping, designs[case][0], [excitation])
+            if not level["ok"]:
+                out.notes.append(f"{case}: the tank's significant level change 2σ = {level['significant_level']:.3g} m "
+                                 f"in this sea exceeds the {level['level_max']:.3g} m it allows at its fill "
+                                 f"{level['fill']:.3f} m: it overflows or runs dry, and the linear statistics do not "
+                                 "hold for it")
     use_mc = monte_carlo if linear else max(monte_carlo, 16)
     out.method = "linear" if linear and not monte_carlo else ("linear and Monte Carlo" if linear else "Monte Carlo")
     if equivalent:

@@ -170,6 +170,10 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
                                        lambda link: tune(mapping.model, start, vary=vary, link=link, **kwargs))
     elif excitations is not None:
         tank_design.check_sea_level(mapping, result, excitations)
+        if result.status == "infeasible" and "fill" in setup.shown:  # the spectral NLP had no level limit
+            result = tank_design.rms_fill_search(mapping, result, excitations, lambda m: tune_vessel(
+                m, objective=objective, band=band, vary=("kappa",), kappa_range=kappa_range, starts=starts,
+                excitations=excitations, gm_loss_max=gm_loss_max))
     return result
 
 

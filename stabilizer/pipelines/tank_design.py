@@ -279,20 +279,65 @@ def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limi
                          f"{need['level']:.3g} m at fill {need['fill']:.3f} m; it needs {what}")
 
 
+def rms_fill_search(mapping: VesselMapping, result, excitations, tune_at):
+    """The fill for a sea state within the level limit there, when the rms tuning with the fill free
+    ran the level over (its spectral NLP holds no level limit): the fills scanned, each with κ tuned for
+    the sea (``tune_at(mapping)``), the rms roll penalised by 100× the relative excess of the
+    significant level 2σ over what the tank allows, then Brent's method; the result is that fill's
+    tuning, ``infeasible`` still if no fill keeps the level in the tank."""
+    from scipy.optimize import minimize_scalar
+
+    tank = mapping.row.tank
+    lo, hi = _inside(tank.tuning_range())
+    cache = {}
+
+    def at(fill):
+        if fill not in cache:
+            r = tune_at(map_vessel(mapping.row.with_fill(float(fill)), mapping.model.family))
+            level = r.get("sea_level") or {}
+            excess = max(0.0, level.get("significant_level", 0.0) / max(level.get("level_max", 1e-300), 1e-300) - 1.0)
+            cache[fill] = (r, float(r.value) * (1.0 + 100.0 * excess))
+        return cache[fill]
+
+    grid = np.linspace(lo, hi, 9)
+    values = [at(f)[1] for f in grid]
+    i = int(np.argmin(values))
+    a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+    minimize_scalar(lambda f: at(f)[1], bounds=(a, b), method="bounded", options={"xatol": 1e-4 * (hi - lo)})
+    best = min(cache.values(), key=lambda rv: rv[1])[0]  # every fill tried is in the cache
+    best["vary"] = ("fill", "kappa")
+    best["fill_search"] = {"fills": len(cache), "reason": "the rms tuning with the fill free ran the level over in the sea"}
+    if best.status == "infeasible":
+        best["message"] = (f"no fill, with κ tuned for the rms roll, keeps the tank's level within it in that sea (more "
+                           f"damping may: --kappa-range; or a taller tank); {best.message}")
+    return best
+
+
+def sea_level(mapping: VesselMapping, params, excitations) -> dict:
+    """The tank's significant level change 2σ [m] at the fill of ``params.Q``, the worst over the sea states
+    (``excitations``: Excitation or (Excitation, probability)), and the level the tank allows there:
+    ``{"significant_level", "level_max", "fill", "ok"}`` (linear statistics of the absorber's stroke)."""
+    from ..analysis.irregular import linear_variance
+
+    tank = mapping.row.tank
+    a = tank.absorber(tank.fill_for_frequency(params.Q * mapping.omega0))
+    worst = 0.0
+    for ex in excitations:
+        ex = ex[0] if isinstance(ex, tuple) else ex
+        sigma_w = math.sqrt(max(linear_variance(mapping.model, params, ex, output=1), 0.0))
+        worst = max(worst, 2.0 * sigma_w * mapping.GM * a.level_per_stroke)
+    return {"significant_level": worst, "level_max": a.level_max, "fill": a.fill,
+            "ok": worst <= a.level_max * (1.0 + LEVEL_RTOL)}
+
+
 def check_sea_level(mapping: VesselMapping, result, excitations) -> None:
     """A tank tuned for a sea state (rms): its significant level change 2σ in each sea state against the
     level it allows at the tuned fill; beyond it the design is ``infeasible`` (the tank overflows or runs
     dry in that sea, and the linear answer no longer holds). Sets ``sea_level``."""
-    from ..analysis.irregular import linear_variance
-
-    tank, model, p = mapping.row.tank, mapping.model, result.params
-    a = tank.absorber(tank.fill_for_frequency(p.Q * mapping.omega0))
-    worst = 0.0
-    for ex in excitations:
-        ex = ex[0] if isinstance(ex, tuple) else ex
-        sigma_w = math.sqrt(max(linear_variance(model, p, ex, output=1), 0.0))
-        worst = max(worst, 2.0 * sigma_w * mapping.GM * a.level_per_stroke)
-    result["sea_level"] = {"significant_level": worst, "level_max": a.level_max, "fill": a.fill}
+    level = sea_level(mapping, result.params, excitations)
+    result["sea_level"] = level
+    worst, allowed = level["significant_level"], level["level_max"]
+    a = mapping.row.tank.absorber(level["fill"])
     if worst > a.level_max * (1.0 + LEVEL_RTOL):
         result["status"], result["success"] = "infeasible", False
         result["message"] = (f"the tank tuned for the sea state (fill {a.fill:.3f} m) has a significant level change "

@@ -297,9 +297,16 @@ def test_rms_tuning_of_tanks(tmp_path, capsys):
     assert code == 0, err
     assert v["tuned"]["sigma_roll_deg"] < v["minimax"]["sigma_roll_deg"] < v["bare"]["sigma_roll_deg"]
     assert "rms tuning" not in " ".join(v.get("notes", []))
-    code, out, err = run(capsys, "seaway", FLUME, "--spectrum", "jonswap", "--hs", "3", "--tp", "20", "--json")
-    notes = " ".join(json.loads(out)["vessels"][0].get("notes", []))  # twice the sea: the tank sloshes over
-    assert "rms tuning: infeasible" in notes and "significant level change" in notes
+    # twice the sea: the rms tuning with the depth free sloshes over (1.03 m of 0.94 m), and a search over the
+    # depth, κ tuned for the sea at each, finds one within the tank
+    code, out, err = run(capsys, "tune", FLUME, "--objective", "rms", "--spectrum", "jonswap", "--hs", "3", "--tp", "20",
+                         "--json")
+    v = json.loads(out)["vessels"][0]
+    assert code == 0 and v["status"] == "optimal" and "fill_search" in v and v["vary"] == ["fill", "kappa"]
+    assert v["sea_level"]["significant_level"] <= v["sea_level"]["level_max"] * (1 + 1e-6)
+    code, out, err = run(capsys, "seaway", TWO, "--spectrum", "jonswap", "--hs", "3", "--tp", "10", "--json")
+    notes = " ".join(json.loads(out)["vessels"][0].get("notes", []))  # the minimax tank overflows in that sea
+    assert "minimax: the tank's significant level change 2σ" in notes
     code, out, err = run(capsys, "tune", TWO, "--objective", "rms", "--spectrum", "jonswap", "--hs", "2", "--tp", "10",
                          "--json")
     for row in json.loads(out)["vessels"]:

@@ -105,7 +105,7 @@ class TuningResult(OptimizeResult):
         if "mass_search" in self:
             out["mass_search"] = _jsonable_dict(self["mass_search"])
         # tanks: what a level limit needs, the level in a sea state, one geometry's shared damping and fills
-        for key in ("least_height", "sea_level", "damping_ratio", "fills", "search"):
+        for key in ("least_height", "sea_level", "fill_search", "damping_ratio", "fills", "search"):
             if key in self:
                 out[key] = _jsonable_dict(self[key])
         return out
