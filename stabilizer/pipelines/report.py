@@ -22,7 +22,7 @@ from ..io import load_vessels
 from ..io.columns import FIELDS
 from ..vessel.mapping import VesselMapping, map_vessel
 from .design import WIDE_BAND, design_robust, design_vessel, reference_params
-from .tank_design import tank_setup
+from .tank_design import fill_chart, tank_setup
 
 __all__ = ["build_design", "DesignReport", "RowDesign", "DETUNE_CURVES", "TRADEOFF_LOSSES", "model_comparison",
            "gm_tradeoff"]
@@ -323,8 +323,6 @@ def _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits) -> R
     tank = mapping.row.tank
     if tank is not None and band[0] < band[1]:
         say(f"fill chart for {row.name!r}")
-        from .tank_design import fill_chart
-
         try:
             row.fill_chart = fill_chart(mapping, params, band)
             row.physical["tank"] = {**row.physical["tank"], "fill_chart": row.fill_chart}

@@ -42,6 +42,16 @@ class TankSetup:
         self.vary, self.shown, self.link, self.Q_bounds = tuple(vary), tuple(shown), link, Q_bounds
 
 
+def tank_fill_of(mapping: VesselMapping, params) -> float:
+    """The fill [m] at which the row's tank has the frequency ratio ``params.Q`` (ω_t = Q·ω0; NaN: none)."""
+    return mapping.row.tank.fill_for_frequency(params.Q * mapping.omega0)
+
+
+def _finite_or_inf(x: float) -> float:
+    """A level or a ratio for a comparison: NaN (a failed quadrature) counts as unbounded, never as 0."""
+    return x if math.isfinite(x) else math.inf
+
+
 def _ratio(tank, fill, mapping) -> float:
     """Q = ω_t(fill)/ω0."""
     return tank.absorber(fill).omega / mapping.omega0
@@ -98,7 +108,7 @@ def tank_figures(mapping: VesselMapping, params, stroke: float, stroke_band: flo
     if row.tank_fill is not None and mapping.Q is not None and abs(params.Q - mapping.Q) <= 1e-12 * mapping.Q:
         fill = row.tank_fill  # the given fill, not tuned: no inversion (a deep tank's depth barely moves Q)
     else:
-        fill = tank.fill_for_frequency(params.Q * mapping.omega0)
+        fill = tank_fill_of(mapping, params)
     a = tank.absorber(fill)
     GM = mapping.GM
     loss = a.free_surface_moment / (v.displacement * GM)
@@ -164,7 +174,7 @@ def least_height(mapping: VesselMapping, result_params, stroke_band: float) -> d
     the band, the least tank height (the fill plus the level change), and, in words, each limit the
     level breaks (``needs``: the height, a U-tube's fill above the duct's top, a flume tank's depth)."""
     tank = mapping.row.tank
-    fill = tank.fill_for_frequency(result_params.Q * mapping.omega0)
+    fill = tank_fill_of(mapping, result_params)
     a = tank.absorber(fill)
     level = stroke_band * a.level_per_stroke
     top = tank.fill_range()[1]
@@ -190,7 +200,7 @@ def add_levels(mapping: VesselMapping, params, records: list) -> list:
     tank = mapping.row.tank
     if tank is None:
         return records
-    fill = tank.fill_for_frequency(params.Q * mapping.omega0)
+    fill = tank_fill_of(mapping, params)
     lo, hi = tank.fill_range()
     if not (math.isfinite(fill) and lo < fill < hi):
         for rec in records:
@@ -223,8 +233,9 @@ def tank_bounds(mapping: VesselMapping, setup: TankSetup, base, Q_range, alpha_r
     asked_hi = [x for x in (Q_range[1] if Q_range else None, b.Q_max) if x is not None]
     hi = min([hi, *asked_hi])
     if not lo <= hi:
-        raise ValueError(f"no fill of the tank gives a frequency ratio Q within the Q limits asked for (its fills give "
-                         f"Q {setup.Q_bounds[0]:.4g}–{setup.Q_bounds[1]:.4g})")
+        raise ValueError(f"no fill of the tank gives a frequency ratio Q within the Q limits asked for (--Q-range, "
+                         f"Q_min/Q_max: they leave Q {lo:.4g}–{hi:.4g}; its fills give Q {setup.Q_bounds[0]:.4g}–"
+                         f"{setup.Q_bounds[1]:.4g})")
     return base.replace(Q=(lo, hi))
 
 
@@ -294,9 +305,10 @@ def rms_fill_search(mapping: VesselMapping, result, excitations, tune_at):
     def at(fill):
         if fill not in cache:
             r = tune_at(map_vessel(mapping.row.with_fill(float(fill)), mapping.model.family))
-            level = r.get("sea_level") or {}
-            excess = max(0.0, level.get("significant_level", 0.0) / max(level.get("level_max", 1e-300), 1e-300) - 1.0)
-            cache[fill] = (r, float(r.value) * (1.0 + 100.0 * excess))
+            level = r.get("sea_level")
+            excess = math.inf if level is None else \
+                max(0.0, _finite_or_inf(level["significant_level"]) / max(level["level_max"], 1e-300) - 1.0)
+            cache[fill] = (r, _finite_or_inf(float(r.value)) * (1.0 + 100.0 * excess))
         return cache[fill]
 
     grid = np.linspace(lo, hi, 9)
@@ -320,12 +332,12 @@ def sea_level(mapping: VesselMapping, params, excitations) -> dict:
     from ..analysis.irregular import linear_variance
 
     tank = mapping.row.tank
-    a = tank.absorber(tank.fill_for_frequency(params.Q * mapping.omega0))
+    a = tank.absorber(tank_fill_of(mapping, params))
     worst = 0.0
     for ex in excitations:
         ex = ex[0] if isinstance(ex, tuple) else ex
-        sigma_w = math.sqrt(max(linear_variance(mapping.model, params, ex, output=1), 0.0))
-        worst = max(worst, 2.0 * sigma_w * mapping.GM * a.level_per_stroke)
+        variance = _finite_or_inf(linear_variance(mapping.model, params, ex, output=1))
+        worst = max(worst, 2.0 * math.sqrt(max(variance, 0.0)) * mapping.GM * a.level_per_stroke)
     return {"significant_level": worst, "level_max": a.level_max, "fill": a.fill,
             "ok": worst <= a.level_max * (1.0 + LEVEL_RTOL)}
 
@@ -385,7 +397,7 @@ def best_fill(mapping: VesselMapping, zeta: float, band, level: bool = False, Q_
     def penalised(Q):
         p = params(Q)
         cert = model.certify(p, band, check=False)
-        return cert.peak_R * (1.0 + 100.0 * max(0.0, cert.stroke_r / allowed(p) - 1.0))
+        return cert.peak_R * (1.0 + 100.0 * max(0.0, _finite_or_inf(cert.stroke_r) / allowed(p) - 1.0))
 
     def peak(Q):
         if level:
@@ -563,6 +575,3 @@ def tune_robust_tank(mappings: list, *, objective="minimax", band=(0.8, 1.2), Q_
         nit=evaluations)
 
 
-def tank_fill_of(mapping: VesselMapping, params) -> float:
-    """The fill [m] at which the row's tank has the frequency ratio ``params.Q``."""
-    return mapping.row.tank.fill_for_frequency(params.Q * mapping.omega0)

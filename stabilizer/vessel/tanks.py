@@ -408,20 +408,10 @@ class FreeSurfaceTank(Tank):
 #: the tank types, by the ``tank`` column's value
 TANK_TYPES = {cls.type: cls for cls in (UTubeTank, FreeSurfaceTank)}
 
-#: every tank column (besides ``tank``): column -> description, for the template and the reader
-TANK_FIELDS = {
-    "tank_spacing": "U-tube: W, the distance between the reservoirs' centres",
-    "tank_reservoir_width": "U-tube: w_r, each reservoir's width athwartships",
-    "tank_duct_height": "U-tube: h_d, the duct's height",
-    "tank_length": "the tank's length x_t fore and aft",
-    "tank_duct_KG": "U-tube: the duct centreline above the keel",
-    "tank_breadth": "free surface: b, the tank's breadth athwartships",
-    "tank_bottom_KG": "free surface: the tank's bottom above the keel",
-    "tank_height": "U-tube: the reservoirs' height above the duct centreline; free surface: the inner height",
-    "tank_fill": "the filling level h_t: U-tube above the duct centreline, free surface the depth; empty: the tool "
-                 "chooses it",
-    "tank_density": "the liquid's density (default 1025 kg/m³, sea water)",
-}
+#: every tank column (besides ``tank``); their units and meanings are the vessel file's column table
+#: (:data:`stabilizer.io.columns.FIELDS`), declared there once
+TANK_FIELDS = ("tank_spacing", "tank_reservoir_width", "tank_duct_height", "tank_length", "tank_duct_KG", "tank_breadth",
+               "tank_bottom_KG", "tank_height", "tank_fill", "tank_density")
 
 
 def make_tank(kind: str, values: dict) -> tuple[Tank | None, list[Problem]]:

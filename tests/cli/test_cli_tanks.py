@@ -235,8 +235,8 @@ def test_the_tank_drawing_matches_its_numbers(example):
         (duct,) = items("duct")
         (a, b), (c, dd) = data_box(duct)
         assert dd - c == pytest.approx(g["duct_height"]) and b - a == pytest.approx(g["spacing"] - g["reservoir_width"])
-        liquid_tops = {round(data_box(e)[1][1], 9) for e in items("liquid")}
-        assert liquid_tops == {round(surface, 9)}
+        liquid_tops = [data_box(e)[1][1] for e in items("liquid")]
+        assert liquid_tops and all(top == pytest.approx(surface, abs=1e-9) for top in liquid_tops)
     else:
         surface = g["bottom_KG"] + t["fill"]
         (liquid,) = items("liquid")
