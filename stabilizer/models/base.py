@@ -165,6 +165,13 @@ class Model(ABC):
     effective_mass: bool = False
     usual_mass_ratio: tuple | None = None
     cost_hint: float = 0.04
+    #: degrees of freedom q = (φ, w_1, …): the roll and one coordinate per absorber
+    dof: int = 2
+
+    @property
+    def states(self) -> int:
+        """The size of the first-order state y = (q, q') the integrators carry: 2·dof."""
+        return 2 * self.dof
 
     # -- parameters --------------------------------------------------------------------
     def params(self, **values):
@@ -194,14 +201,24 @@ class Model(ABC):
         the same code runs on floats, arrays and CasADi symbols (in numpy mode).
         """
 
+    def derivatives(self, y, params, force):
+        """``y'`` of the first-order form, y = (q, q') of :attr:`states` entries, under the moment
+        ``force``: (q', q''). The default is the two-degree-of-freedom form, (φ', w',
+        :meth:`accelerations`); a model of another size gives its own (plain arithmetic, as
+        :meth:`accelerations`)."""
+        phi, w, dphi, dw = y[0], y[1], y[2], y[3]
+        ddphi, ddw = self.accelerations(phi, w, dphi, dw, params, force)
+        return dphi, dw, ddphi, ddw
+
     def rhs(self, tau, y, params, eta, psi=0.0):
-        """First-order form ``y' = f(τ, y)`` with ``y = (φ, w, φ', w')`` under ε cos(ητ + ψ).
+        """First-order form ``y' = f(τ, y)`` with ``y = (q, q')`` (``(φ, w, φ', w')`` for two degrees of
+        freedom) under ε cos(ητ + ψ).
 
         Parameters
         ----------
         tau : float or ndarray
             Dimensionless time τ = ω0 t.
-        y : ndarray, shape ``(4, ...)``
+        y : ndarray, shape ``(states, ...)``
             State; trailing axes broadcast against ``eta`` (a batch of frequencies).
         params : ParameterSet
         eta : float or ndarray
@@ -213,10 +230,8 @@ class Model(ABC):
         -------
         ndarray, shape like ``y``
         """
-        phi, w, dphi, dw = y
         force = params.eps * np.cos(eta * tau + psi)
-        ddphi, ddw = self.accelerations(phi, w, dphi, dw, params, force)
-        return np.stack(np.broadcast_arrays(dphi, dw, ddphi, ddw))
+        return np.stack(np.broadcast_arrays(*self.derivatives(y, params, force)))
 
     # -- steady state ------------------------------------------------------------------
     @abstractmethod

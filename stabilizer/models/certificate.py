@@ -196,6 +196,8 @@ def exact_linear_peaks(model, params, band):
     (peak_R, peak_eta, R_maxima, peak_r, r_eta, r_maxima)
         ``R_maxima`` and ``r_maxima`` are the η of interior local maxima.
     """
+    if not model.closed_form:  # no response polynomials beyond two degrees of freedom: sampled candidates
+        return refined_peaks(model, params, band, n=401)
     eta1, eta2 = float(band[0]), float(band[1])
     u1, u2 = eta1**2, eta2**2
     N, M, F2 = model.linear_polynomials(params)
@@ -348,16 +350,32 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60):
 
 
 def _linear_bracket(model, params, band, candidates, index):
-    """(lower, η, upper, maxima found) of R (index 0) or r (index 1) of a linear model."""
-    A, B, C = model.state_space(params)
-    H = model.transfer(params.replace(eps=1.0))
+    """(lower, η, upper, maxima found) of R (index 0) or r (index 1) of a linear model.
+
+    With several absorbers r = maxₖ|W_k|, and its band maximum is the largest of the absorbers' own:
+    each is bracketed by its own output row, and the brackets combine as (max of the lowers, max of the
+    uppers) — a bound on every absorber is a bound on the largest."""
+    A, B, C, _ = model.state_space(params)
     eps = float(params.eps)
+    if index == 0 or model.closed_form:
+        H = model.transfer(params.replace(eps=1.0))
 
-    def g(e):
-        return abs(H(float(e))[index])
+        def g(e):
+            return abs(H(float(e))[index])
 
-    lower, at, upper, found = hamiltonian_bracket(A, B, C[index:index + 1], band, g, candidates)
-    return eps * lower, at, eps * upper, found
+        lower, at, upper, found = hamiltonian_bracket(A, B, C[index:index + 1], band, g, candidates)
+        return eps * lower, at, eps * upper, found
+    Q = model.coordinates(params.replace(eps=1.0))
+    best = (-math.inf, float(band[0]), -math.inf, [])
+    found_all = []
+    for row in range(1, model.dof):
+        lower, at, upper, found = hamiltonian_bracket(A, B, C[row:row + 1], band,
+                                                      lambda e, row=row: abs(Q(float(e))[row]), candidates)
+        found_all += found
+        if lower > best[0]:
+            best = (lower, at, best[2], found_all)
+        best = (best[0], best[1], max(best[2], upper), found_all)
+    return eps * best[0], best[1], eps * best[2], found_all
 
 
 def certify_linear(model, params, band, *, check: bool = True) -> Certificate:

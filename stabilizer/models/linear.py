@@ -18,6 +18,12 @@ linear computation follows from them, the same for every linear model:
 
 For System I (eq. 5 in complex form) M = [[1, μ̄(1+α)], [1+α, 1]], C = diag(κ0, κ),
 K = [[1, μ̄q²], [q², Q²]], b = (1, 0).
+
+These closed forms are those of two degrees of freedom. A linear model of any other size n
+(:attr:`~stabilizer.models.base.Model.dof`; a hull with two tanks has three) gives n × n matrices
+and takes the general routes of :mod:`.statespace` for the same quantities: LU at each frequency,
+eigenvalues, the Lyapunov equation, the Schur complement and a symbolic linear solve. Its absorber
+amplitude r is the largest absorber's (the tuning bounds each one).
 """
 
 from __future__ import annotations
@@ -27,6 +33,7 @@ from abc import abstractmethod
 
 import numpy as np
 
+from . import statespace
 from .base import Branches, Model, NLPResponse, routh_hurwitz_quartic
 
 __all__ = ["LinearModel", "quartic_h2"]
@@ -78,12 +85,32 @@ class LinearModel(Model):
 
     @abstractmethod
     def matrices(self, params):
-        """(M, C, K, b): the 2×2 mass, damping and stiffness matrices (nested tuples) and the
-        input vector (2,) of the linearised equations (see the module docstring)."""
+        """(M, C, K, b): the n×n mass, damping and stiffness matrices (nested tuples) and the
+        input vector (n,) of the linearised equations, n = :attr:`dof` (see the module docstring)."""
+
+    @property
+    def closed_form(self) -> bool:
+        """Whether the two-degree-of-freedom closed forms apply (else the routes of :mod:`.statespace`)."""
+        return self.dof == 2
+
+    def _general(self, what: str):
+        return ValueError(f"{what} is the closed form of two degrees of freedom; {self.label} has {self.dof}")
 
     # -- equations of motion: the linear equations themselves (models override) ------------
+    def derivatives(self, y, params, force):
+        """(q', q''): the two-degree-of-freedom form, or for any other size M q'' = b·force − C q' − K q
+        solved by LU (CasADi's symbolic solve on expressions)."""
+        if self.closed_form:
+            return super().derivatives(y, params, force)
+        n = self.dof
+        q, dq = [y[i] for i in range(n)], [y[n + i] for i in range(n)]
+        return (*dq, *statespace.accelerations(self.matrices(params), q, dq, force))
+
     def accelerations(self, phi, w, dphi, dw, params, force):
-        """(φ'', w'') of M x'' + C x' + K x = b·force, solved by Cramer's rule."""
+        """(φ'', w'') of M x'' + C x' + K x = b·force, solved by Cramer's rule (two degrees of freedom;
+        other sizes give :meth:`derivatives`)."""
+        if not self.closed_form:
+            raise self._general("accelerations(φ, w, φ', w')")
         M, C, K, b = self.matrices(params)
         (m00, m01), (m10, m11) = M
         f1 = b[0] * force - C[0][0] * dphi - C[0][1] * dw - K[0][0] * phi - K[0][1] * w
@@ -95,7 +122,21 @@ class LinearModel(Model):
     def transfer(self, params):
         """The steady-state phasors as a function ``H(eta) -> (Φ, W)`` with the matrices evaluated
         once: for a scalar η it uses Python complex arithmetic (fast inside quadratures), for an
-        array numpy, skipping the terms whose coefficients vanish. See :meth:`phasors`."""
+        array numpy, skipping the terms whose coefficients vanish. See :meth:`phasors`.
+
+        With more than two degrees of freedom W is the phasor of the absorber with the largest
+        amplitude at each η (:meth:`coordinates` gives every one)."""
+        if not self.closed_form:
+            every = self.coordinates(params)
+
+            def H_general(eta):
+                Q = every(eta)
+                k = 1 + np.argmax(np.abs(Q[1:]), axis=0)
+                if np.ndim(eta) == 0:
+                    return complex(Q[0]), complex(Q[k])
+                return Q[0], Q[k, np.arange(Q.shape[1])]
+
+            return H_general
         *square, vector = self.matrices(params)
         M, C, K = (tuple(tuple(float(v) for v in row) for row in X) for X in square)
         b = tuple(float(v) for v in vector)
@@ -144,6 +185,25 @@ class LinearModel(Model):
 
         return H
 
+    def coordinates(self, params):
+        """Every coordinate's phasor as a function ``eta -> Q``, Q of shape (dof,) for a scalar η and
+        (dof, N) for N frequencies (:func:`.statespace.phasors`; two degrees of freedom: (Φ, W) of
+        :meth:`transfer`)."""
+        if self.closed_form:
+            H = self.transfer(params)
+
+            def two(eta):
+                return np.array(H(eta) if np.ndim(eta) == 0 else H(np.asarray(eta, dtype=float)))
+
+            return two
+        matrices, eps = statespace.numeric(self.matrices(params)), float(params.eps)
+
+        def general(eta):
+            Q = statespace.phasors(matrices, eps, np.atleast_1d(np.asarray(eta, dtype=float)))
+            return Q[:, 0] if np.ndim(eta) == 0 else Q
+
+        return general
+
     def phasors(self, params, eta):
         """Steady-state phasors (Φ, W) at ``eta`` (shape ``(N,)``): φ = Re(Φ e^{iητ}).
 
@@ -154,7 +214,9 @@ class LinearModel(Model):
         return self.transfer(params)(np.asarray(eta, dtype=float))
 
     def characteristic(self, params):
-        """(a0, a1, a2, a3, a4) of det(M s² + C s + K) (plain arithmetic)."""
+        """(a0, a1, a2, a3, a4) of det(M s² + C s + K) (plain arithmetic; two degrees of freedom)."""
+        if not self.closed_form:
+            raise self._general("the characteristic quartic")
         M, C, K, _ = self.matrices(params)
         (m00, m01), (m10, m11) = M
         (c00, c01), (c10, c11) = C
@@ -169,14 +231,20 @@ class LinearModel(Model):
     def gm_loss(self, params):
         """ΔGM/GM = K12·K21/(K11·K22): the roll stiffness lost when the absorber is free to take
         its static position (the stiffness matrix's Schur complement; ship models: μj/Q²; the
-        classical TMD: 0). Plain arithmetic."""
+        classical TMD: 0). Plain arithmetic; with more absorbers, the Schur complement of K's absorber
+        block (:func:`.statespace.gm_loss`)."""
+        if not self.closed_form:
+            return statespace.gm_loss(self.matrices(params))
         (k00, k01), (k10, k11) = self.matrices(params)[2]
         return _mul(k01, k10) / (k00 * k11)
 
     def stable(self, params) -> bool:
         """Asymptotic stability of the linearised equations (independent of η), by
         Routh–Hurwitz on the characteristic quartic; its constant term a4 = det K is the
-        static limit (System I: the absorber's spring must beat gravity, Q² > μ̄q⁴)."""
+        static limit (System I: the absorber's spring must beat gravity, Q² > μ̄q⁴). Other sizes: the
+        eigenvalues of the state matrix."""
+        if not self.closed_form:
+            return statespace.stable(self.matrices(params))
         a0, a1, a2, a3, a4 = (float(a) for a in self.characteristic(params))
         if not a0 > 0:
             return False
@@ -189,6 +257,10 @@ class LinearModel(Model):
         coupled system gives an unbounded amplitude (inf).
         """
         eta = np.atleast_1d(np.asarray(eta, dtype=float))
+        if not self.closed_form:  # every absorber's amplitude; r is the largest
+            Q = np.abs(self.coordinates(params)(eta))
+            R, r = Q[0][:, None], np.max(Q[1:], axis=0)[:, None]
+            return Branches(R=R, r=r, w0=np.zeros_like(R), stable=np.full(R.shape, self.stable(params)))
         with np.errstate(divide="ignore", invalid="ignore"):
             A2, r2 = self.response_squared(params, eta)
             R, r = params.eps * np.sqrt(A2), params.eps * np.sqrt(r2)
@@ -209,13 +281,15 @@ class LinearModel(Model):
         return branches.R[:, 0], branches.r[:, 0]
 
     def state_space(self, params):
-        """(A, B, C) of x' = A x + B u, y = C x with x = (φ, w, φ', w'), u = ε cos ητ and
-        y = (φ, w): A = [[0, I], [−M⁻¹K, −M⁻¹C]], B = [0; M⁻¹b]."""
+        """(A, B, C, D) of x' = A x + B u, y = C x + D u (python-control's convention) with x = (q, q'),
+        u = ε cos ητ and y = q: A = [[0, I], [−M⁻¹K, −M⁻¹C]], B = [0; M⁻¹b], D = 0."""
+        if not self.closed_form:
+            return statespace.state_space(self.matrices(params))
         M, C, K, b = (np.array(m, dtype=float) for m in self.matrices(params))
         Minv = np.linalg.inv(M)
         A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ C]])
         B = np.concatenate([np.zeros(2), Minv @ b])[:, None]
-        return A, B, np.hstack([np.eye(2), np.zeros((2, 2))])
+        return A, B, np.hstack([np.eye(2), np.zeros((2, 2))]), np.zeros((2, 1))
 
     # -- symbolic forms (floats, arrays or CasADi expressions) ---------------------------
     def response_squared(self, params, eta):
@@ -225,7 +299,12 @@ class LinearModel(Model):
         The same quantities as :meth:`phasors`, with +, −, ×, ÷ only, so that floats, numpy
         arrays and CasADi expressions all work; terms with a constant zero coefficient are left
         out (smaller expressions, fewer array operations).
+
+        With more than two degrees of freedom: ((R/ε)², ((r_1/ε)², …)), one entry per absorber, from
+        :func:`.statespace.response_squared`.
         """
+        if not self.closed_form:
+            return statespace.response_squared(self.matrices(params), eta)
         M, C, K, b = self.matrices(params)
         e2 = eta * eta
 
@@ -242,24 +321,36 @@ class LinearModel(Model):
 
     def numerator(self, params):
         """(n2, n1, n0) of the roll numerator (M₁₁s² + C₁₁s + K₁₁)b₀ − (M₀₁s² + C₀₁s + K₀₁)b₁."""
+        if not self.closed_form:
+            raise self._general("the roll numerator")
         M, C, K, b = self.matrices(params)
         return tuple(X[1][1] * b[0] - X[0][1] * b[1] for X in (M, C, K))
 
     def h2(self, params):
         """∫₀^∞ (R/ε)² dη: the roll variance under unit white-noise excitation (closed form,
-        :func:`quartic_h2`; valid for a stable model)."""
+        :func:`quartic_h2`; valid for a stable model). Other sizes: the Lyapunov equation
+        (:func:`.statespace.h2`, numbers only)."""
+        if not self.closed_form:
+            return statespace.h2(self.matrices(params))
         return quartic_h2(self.characteristic(params), self.numerator(params))
 
     def hurwitz(self, params):
         """(a4, a1a2a3 − a0a3² − a1²a4): positive for a stable model (a0 > 0 given), the
         conditions under which :meth:`h2` holds."""
+        if not self.closed_form:
+            raise self._general("the Hurwitz conditions of the quartic")
         a0, a1, a2, a3, a4 = self.characteristic(params)
         return a4, a1 * a2 * a3 - a0 * a3 * a3 - a1 * a1 * a4
 
     def nlp_response(self, nlp, params, eta) -> NLPResponse:
-        """R² and r² of :meth:`response_squared` at the points; stationarity from R²."""
+        """R² and r² of :meth:`response_squared` at the points; stationarity from R². With more than
+        one absorber r² stacks every absorber's at every point (each stroke is bounded)."""
         A2, r2 = self.response_squared(params, eta)
         eps2 = params.eps * params.eps
+        if not self.closed_form:
+            import casadi as ca
+
+            r2 = ca.vertcat(*r2)
         return NLPResponse(R2=eps2 * A2, r2=eps2 * r2)
 
     def certify(self, params, band, *, check: bool = True):
@@ -271,7 +362,10 @@ class LinearModel(Model):
 
     def linear_polynomials(self, params):
         """(N, Mden, F2): |roll numerator|², |determinant|² and |stroke numerator|² as
-        coefficient arrays in u = η² (low → high): (R/ε)² = N/Mden, (r/ε)² = F2/Mden."""
+        coefficient arrays in u = η² (low → high): (R/ε)² = N/Mden, (r/ε)² = F2/Mden (two degrees of
+        freedom)."""
+        if not self.closed_form:
+            raise self._general("the response polynomials")
         from numpy.polynomial import polynomial as P
 
         M, C, K, b = (np.array(m, dtype=float) for m in self.matrices(params))

@@ -317,12 +317,15 @@ def parse_band(text: str):
 def parse_vary(text: str):
     names = {"q": "Q", "kappa": "kappa", "κ": "kappa", "alpha": "alpha", "α": "alpha", "mass": "mu", "mu": "mu",
              "μ": "mu", "fill": "fill", "loss": "loss", "k": "loss"}
+    # a registered plug-in model's own design variables, as it spells them (e.g. a second tank's Q2)
+    plugin = {n for m in registry.loaded() for n in m.design}
     out = []
     for item in (t.strip() for t in text.split(",") if t.strip()):
-        if item.lower() not in names:
+        if item.lower() not in names and item not in plugin:
+            extra = f", a registered model's {', '.join(sorted(plugin))}" if plugin else ""
             raise _bad(item, "valid are Q, kappa, alpha, mass (ship model), fill (a tank) and loss (a U-tube's duct "
-                             "loss coefficient) (comma-separated)")
-        out.append(names[item.lower()])
+                             f"loss coefficient){extra} (comma-separated)")
+        out.append(names.get(item.lower(), item) if item not in plugin else item)
     if not out:
         raise ValueError("invalid value '': name at least one of Q, kappa, alpha, mass, fill, loss")
     return tuple(dict.fromkeys(out))

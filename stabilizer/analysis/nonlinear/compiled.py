@@ -5,22 +5,25 @@ Dormand–Prince tableau (the coefficients of scipy's DOP853, used at a fixed st
 paper's settings N = 24 gives steady states to ~1e-10 against DOP853 at rtol 1e-12).
 Because the excitation ε cos ητ is T-periodic, every period starts at τ = 0.
 
-The right-hand side is the model's own ``Model.accelerations`` (eqs. 3 and 14, checked
-against the sympy derivation) evaluated on CasADi symbols, with the model's parameters as
+The right-hand side is the model's own ``Model.derivatives`` (its ``accelerations`` for two degrees
+of freedom: eqs. 3 and 14, checked against the sympy derivation; any size of state y = (q, q'))
+evaluated on CasADi symbols, with the model's parameters as
 symbolic inputs (:meth:`~stabilizer.models.parameters.ParameterSet.symbolic`), so one compiled
 function serves every parameter set of the model.
 
 Functions (each mapped over a batch of frequencies on demand):
 
-* ``samples(y0, p, η) → (Y, A)``: the states Y (4 × N) at the N step ends and the
-  accelerations A (2 × N) there (for quintic Hermite interpolation of the extremes);
+* ``samples(y0, p, η) → (Y, A)``: the states Y (S × N, S = 2·dof) at the N step ends and the
+  accelerations A (dof × N) there (for quintic Hermite interpolation of the extremes);
 * ``flow(y0, p, η) → (y_T, J)``: the state after one period and its Jacobian
-  ∂y_T/∂(y0, η) (4 × 5): the monodromy matrix and the η-derivative for shooting and
+  ∂y_T/∂(y0, η) (S × (S + 1)): the monodromy matrix and the η-derivative for shooting and
   continuation.
 
-Compiled C is cached in ``$STABILIZER_CACHE`` (default ``~/.cache/stabilizer``), keyed by
-CasADi's version, the model and the step count; without a C compiler the CasADi virtual
-machine is used (about twice as slow).
+Compiled C is cached in ``$STABILIZER_CACHE`` (default ``~/.cache/stabilizer``), keyed by a hash of
+the generated C code itself (with the compiler's command), so a change anywhere in what the
+equations depend on (a model's method, a parameter set's derived property, CasADi) makes a new
+library, never a stale one; without a C compiler the CasADi virtual machine is used (about twice
+as slow).
 """
 
 from __future__ import annotations
@@ -28,7 +31,6 @@ from __future__ import annotations
 import contextlib
 import functools
 import hashlib
-import inspect
 import os
 import shutil
 import subprocess
@@ -42,7 +44,7 @@ from ...models.base import Model
 from ...models.registry import get_model
 
 __all__ = ["PeriodMap", "period_map", "DEFAULT_STEPS", "param_vector", "symbolic_params", "ForcedIntegrator",
-           "forced_integrator", "model_source"]
+           "forced_integrator"]
 
 #: steps per forcing period
 DEFAULT_STEPS = 24
@@ -59,20 +61,6 @@ def symbolic_params(model: Model, v):
     return model.params_type.symbolic([v[i] for i in range(n)])
 
 
-def model_source(model: Model) -> str:
-    """The source of a model's equations of motion (accelerations and, where it has them,
-    matrices): part of the compiled code's cache key."""
-    parts = [model.name, ",".join(model.params_type.field_names())]
-    for name in ("accelerations", "matrices"):
-        fn = getattr(type(model), name, None)
-        if fn is not None:
-            try:
-                parts.append(inspect.getsource(fn))
-            except (OSError, TypeError):  # defined where the source is not available
-                parts.append(repr(fn))
-    return "|".join(parts)
-
-
 @contextlib.contextmanager
 def _symbolic_numpy(ca):
     """CasADi's numpy mode while building: numpy functions on CasADi symbols stay symbolic."""
@@ -86,9 +74,9 @@ def _symbolic_numpy(ca):
             ca.GlobalOptions.setNumpyMode(mode)
 
 
-def _batch(y0, p, eta):
-    """States (4, B), parameters (P, B) and frequencies (B,) of a batch, broadcast to B = columns of y0."""
-    y0 = np.asarray(y0, float).reshape(4, -1)
+def _batch(y0, p, eta, states):
+    """States (S, B), parameters (P, B) and frequencies (B,) of a batch, broadcast to B = columns of y0."""
+    y0 = np.asarray(y0, float).reshape(states, -1)
     b = y0.shape[1]
     p = np.asarray(p, float)
     n = p.shape[0]
@@ -127,8 +115,17 @@ def _cache_dir() -> Path:
     return path
 
 
-def _compile(function, key: str):
-    """``function`` as a compiled shared library (cached on disk), or itself without gcc."""
+#: the compiler's flags (part of the cache key)
+FLAGS = ("-O3", "-fPIC", "-shared")
+
+
+def _compile(function):
+    """``function`` as a compiled shared library, or itself without a C compiler.
+
+    The C code is generated every time (milliseconds) and the library is cached on disk under a hash
+    of that code and the compiler's command: whatever the equations depend on, a changed equation is a
+    changed key (a key from the Python source of some methods missed, e.g., a parameter set's derived
+    properties)."""
     import casadi as ca
 
     compiler = shutil.which("gcc") or shutil.which("cc")
@@ -137,16 +134,17 @@ def _compile(function, key: str):
                       RuntimeWarning, stacklevel=3)
         return function
     cache = _cache_dir()
-    library = cache / f"{key}.so"
-    if not library.exists():
-        with tempfile.TemporaryDirectory(dir=cache) as tmp:
-            source = Path(tmp) / f"{key}.c"
-            gen = ca.CodeGenerator(source.name, {"with_header": False})
-            gen.add(function)
-            gen.generate(tmp + os.sep)
+    with tempfile.TemporaryDirectory(dir=cache) as tmp:
+        source = Path(tmp) / f"{function.name()}.c"
+        gen = ca.CodeGenerator(source.name, {"with_header": False})
+        gen.add(function)
+        gen.generate(tmp + os.sep)
+        code = source.read_bytes()
+        digest = hashlib.sha256(b"|".join([code, compiler.encode(), " ".join(FLAGS).encode()])).hexdigest()
+        library = cache / f"{function.name()}_{digest[:20]}.so"
+        if not library.exists():
             partial = Path(tmp) / library.name
-            subprocess.run([compiler, "-O3", "-fPIC", "-shared", str(source), "-o", str(partial), "-lm"],
-                           check=True, capture_output=True)
+            subprocess.run([compiler, *FLAGS, str(source), "-o", str(partial), "-lm"], check=True, capture_output=True)
             os.replace(partial, library)  # atomic: another process may compile the same
     return ca.external(function.name(), str(library))
 
@@ -158,46 +156,41 @@ class PeriodMap:
         import casadi as ca
 
         self.model, self.steps = model, steps
+        #: the state's size S = 2·dof and the degrees of freedom
+        self.states, self.dof = model.states, model.dof
         with _symbolic_numpy(ca):
             self._build(ca)
         self._maps: dict = {}
 
     def _build(self, ca):
         A, B, C = _dop853()
-        N = self.steps
+        N, S, dof = self.steps, self.states, self.dof
         n = len(self.model.params_type.SPEC)
-        y = ca.SX.sym("y", 4)
+        y = ca.SX.sym("y", S)
         tau = ca.SX.sym("tau")
         pv = ca.SX.sym("p", n)
         eta = ca.SX.sym("eta")
         P = symbolic_params(self.model, pv)
 
         def f(t, s):
-            a = self.model.accelerations(s[0], s[1], s[2], s[3], P, P.eps * ca.cos(eta * t))
-            return ca.vertcat(s[2], s[3], a[0], a[1])
+            return ca.vertcat(*self.model.derivatives([s[i] for i in range(S)], P, P.eps * ca.cos(eta * t)))
 
         h = 2.0 * ca.pi / eta / N
         y_next = _rk_step(lambda i, yi: f(tau + C[i] * h, yi), y, h, A, B)
-        acc = f(tau + h, y_next)[2:]
+        acc = f(tau + h, y_next)[dof:2 * dof]
         step = ca.Function("step", [y, tau, pv, eta], [y_next, tau + h, acc])
         loop = step.mapaccum("loop", N, [0, 1], [0, 1])
         # MX keeps the N steps a loop in the generated code (SX would inline them all)
-        y0 = ca.MX.sym("y0", 4)
+        y0 = ca.MX.sym("y0", S)
         pm = ca.MX.sym("p", n)
         em = ca.MX.sym("eta")
         Ys, _, As = loop(y0, 0.0, pm, em)
-        key = self._key()
-        samples = ca.Function(f"samples_{key}", [y0, pm, em], [Ys, As])
+        stem = f"sys{_safe(self.model.name)}_n{self.steps}"
+        samples = ca.Function(f"samples_{stem}", [y0, pm, em], [Ys, As])
         yT = Ys[:, N - 1]
-        flow = ca.Function(f"flow_{key}", [y0, pm, em], [yT, ca.jacobian(yT, ca.vertcat(y0, em))])
-        self.samples = _compile(samples, f"samples_{key}")
-        self.flow = _compile(flow, f"flow_{key}")
-
-    def _key(self) -> str:
-        import casadi as ca
-
-        digest = hashlib.sha1(f"{ca.__version__}|{self.steps}|{model_source(self.model)}".encode()).hexdigest()
-        return f"sys{_safe(self.model.name)}_n{self.steps}_{digest[:12]}"
+        flow = ca.Function(f"flow_{stem}", [y0, pm, em], [yT, ca.jacobian(yT, ca.vertcat(y0, em))])
+        self.samples = _compile(samples)
+        self.flow = _compile(flow)
 
     def _mapped(self, which: str, n: int):
         fn = self._maps.get((which, n))
@@ -208,23 +201,25 @@ class PeriodMap:
 
     # -- batched calls ----------------------------------------------------------------
     def run_samples(self, y0, p, eta):
-        """States (4, B, N) and accelerations (2, B, N) over one period for a batch."""
-        y0, P, E = _batch(y0, p, eta)
+        """States (S, B, N) and accelerations (dof, B, N) over one period for a batch."""
+        S = self.states
+        y0, P, E = _batch(y0, p, eta, S)
         b = y0.shape[1]
         Ys, As = self._mapped("samples", b)(y0, P, E)
         N = self.steps
-        return np.asarray(Ys).reshape(4, b, N), np.asarray(As).reshape(2, b, N)
+        return np.asarray(Ys).reshape(S, b, N), np.asarray(As).reshape(self.dof, b, N)
 
     def run_flow(self, y0, p, eta):
-        """End states (4, B) and Jacobians (B, 4, 5) after one period for a batch."""
-        y0, P, E = _batch(y0, p, eta)
+        """End states (S, B) and Jacobians (B, S, S + 1) after one period for a batch."""
+        S = self.states
+        y0, P, E = _batch(y0, p, eta, S)
         b = y0.shape[1]
         yT, J = self._mapped("flow", b)(y0, P, E)
-        J = np.asarray(J).reshape(4, b, 5).transpose(1, 0, 2)
+        J = np.asarray(J).reshape(S, b, S + 1).transpose(1, 0, 2)
         return np.asarray(yT), J
 
     def advance(self, y0, p, eta):
-        """Only the end states (4, B) after one period."""
+        """Only the end states (S, B) after one period."""
         Ys, _ = self.run_samples(y0, p, eta)
         return Ys[:, :, -1]
 
@@ -258,6 +253,8 @@ class ForcedIntegrator:
         import casadi as ca
 
         self.model = model
+        #: the state's size S = 2·dof
+        self.states = model.states
         with _symbolic_numpy(ca):
             self._build(ca)
         self._maps: dict = {}
@@ -265,49 +262,43 @@ class ForcedIntegrator:
     def _build(self, ca):
         A, B, C = _dop853()
         self.nodes = C.copy()
-        n = len(self.model.params_type.SPEC)
-        y = ca.SX.sym("y", 4)
+        n, S = len(self.model.params_type.SPEC), self.states
+        y = ca.SX.sym("y", S)
         pv = ca.SX.sym("p", n)
         h = ca.SX.sym("h")
         F = ca.SX.sym("F", 12)
         P = symbolic_params(self.model, pv)
 
         def f(i, s):
-            a = self.model.accelerations(s[0], s[1], s[2], s[3], P, F[i])
-            return ca.vertcat(s[2], s[3], a[0], a[1])
+            return ca.vertcat(*self.model.derivatives([s[i] for i in range(S)], P, F[i]))
 
         y_next = _rk_step(f, y, h, A, B)
         step = ca.Function("fstep", [y, pv, h, F], [y_next])
         loop = step.mapaccum("floop", self.CHUNK, [0], [0])
-        y0 = ca.MX.sym("y0", 4)
+        y0 = ca.MX.sym("y0", S)
         pm = ca.MX.sym("p", n)
         hm = ca.MX.sym("h")
         Fm = ca.MX.sym("F", 12, self.CHUNK)
         Ys = loop(y0, pm, hm, Fm)
-        key = self._key()
-        self.chunk = _compile(ca.Function(f"forced_{key}", [y0, pm, hm, Fm], [Ys]), f"forced_{key}")
-
-    def _key(self) -> str:
-        import casadi as ca
-
-        digest = hashlib.sha1(f"{ca.__version__}|forced|{self.CHUNK}|{model_source(self.model)}".encode()).hexdigest()
-        return f"sys{_safe(self.model.name)}_c{self.CHUNK}_{digest[:12]}"
+        stem = f"sys{_safe(self.model.name)}_c{self.CHUNK}"
+        self.chunk = _compile(ca.Function(f"forced_{stem}", [y0, pm, hm, Fm], [Ys]))
 
     def run(self, y0, p, h, forcing):
         """Integrate ``forcing.shape[2] // 12``·CHUNK... steps for a batch.
 
         Parameters
         ----------
-        y0 : (4, B) initial states
+        y0 : (S, B) initial states
         p : (P,) parameters (ε unused: the forcing is given)
         h : float, the step
         forcing : (B, 12, S) excitation at the stage times of S steps (S a multiple of CHUNK)
 
         Returns
         -------
-        (4, B, S) states at the step ends.
+        (S, B, steps) states at the step ends.
         """
-        y = np.asarray(y0, float).reshape(4, -1)
+        S_ = self.states
+        y = np.asarray(y0, float).reshape(S_, -1)
         b = y.shape[1]
         S = forcing.shape[2]
         if S % self.CHUNK:
@@ -318,11 +309,11 @@ class ForcedIntegrator:
             self._maps[b] = fn
         p = np.asarray(p, float).ravel()
         P = np.broadcast_to(p.reshape(-1, 1), (p.size, b))
-        out = np.empty((4, b, S))
+        out = np.empty((S_, b, S))
         for start in range(0, S, self.CHUNK):
             F = forcing[:, :, start:start + self.CHUNK]  # (B, 12, CHUNK)
             Fm = np.concatenate(list(F), axis=1) if b > 1 else F[0]
-            Ys = np.asarray(fn(y, P, np.full(b, h), Fm)).reshape(4, b, self.CHUNK)
+            Ys = np.asarray(fn(y, P, np.full(b, h), Fm)).reshape(S_, b, self.CHUNK)
             out[:, :, start:start + self.CHUNK] = Ys
             y = Ys[:, :, -1]
         return out

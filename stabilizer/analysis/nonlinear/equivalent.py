@@ -115,7 +115,8 @@ def _statistics(M, C, K, eta, weight):
 
 def _stable(M, C, K) -> bool:
     Minv = np.linalg.inv(M)
-    A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ C]])
+    n = Minv.shape[0]
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
     return bool(np.all(np.linalg.eigvals(A).real < 0.0))
 
 

@@ -38,6 +38,9 @@ class HarmonicBalance:
     def __init__(self, model: Model, harmonics: int, points: int | None = None):
         import casadi as ca
 
+        if model.dof != 2:
+            raise ValueError(f"the multi-harmonic balance is written for two degrees of freedom; {model.label} has "
+                             f"{model.dof} (a linear model's harmonic balance is its exact phasor response)")
         self.model, self.H = model, harmonics
         self.M = points or max(64, 8 * harmonics + 8)
         self.size = 2 * (2 * harmonics + 1)  # unknowns: both coordinates

@@ -39,7 +39,7 @@ class PeriodicResult:
 
     Record arrays (one entry per orbit at a requested η): ``eta``, ``branch``, ``R``
     (max |φ|), ``phi_max``, ``phi_min``, ``w_max``, ``w_min``, ``w_mean``, ``stable``,
-    ``floquet_max`` (largest |multiplier|), ``multipliers`` (M × 4), ``states`` (4 × M).
+    ``floquet_max`` (largest |multiplier|), ``multipliers`` (M × S), ``states`` (S × M), S = 2·dof.
     ``path`` holds each branch's continuation points (η, R-proxy) for plotting.
     """
 
@@ -191,11 +191,12 @@ class Continuation:
 
 def shooting_residual(pm, p):
     """g(y0, η) = P(y0; η) − y0 and its Jacobian [M − I, ∂P/∂η] from the period map."""
-    eye = np.hstack([np.eye(4), np.zeros((4, 1))])
+    S = pm.states
+    eye = np.hstack([np.eye(S), np.zeros((S, 1))])
 
     def residual(X):
-        yT, J = pm.run_flow(X[:4, None], p, np.array([X[4]]))
-        return yT[:, 0] - X[:4], J[0] - eye
+        yT, J = pm.run_flow(X[:S, None], p, np.array([X[S]]))
+        return yT[:, 0] - X[:S], J[0] - eye
 
     return residual
 
@@ -227,7 +228,8 @@ def periodic_orbits(model: Model | str, params, eta, *, tol: float = 1e-10, swee
         raise ValueError("periodic orbits need finite frequencies > 0")
     pm = period_map(model, steps)
     p = param_vector(params)
-    cont = Continuation(shooting_residual(pm, p), 4, grid, tol)
+    S = pm.states
+    cont = Continuation(shooting_residual(pm, p), S, grid, tol)
     landed, paths = [], []
     if grid.size == 1:  # one frequency: shooting from the states reached from rest and by sweeps into it
         _single_frequency(model, params, grid[0], cont, landed, sweeps)
@@ -255,7 +257,7 @@ def periodic_orbits(model: Model | str, params, eta, *, tol: float = 1e-10, swee
             paths.append(path)
             for e1, y1, J1 in cont.land(path):
                 if not on_known_branch(e1, y1):
-                    landed.append((e1, y1, J1[:, :4] + np.eye(4), branch))  # monodromy M
+                    landed.append((e1, y1, J1[:, :S] + np.eye(S), branch))  # monodromy M
 
     trace_from(*seeds[0], (+1,))
     for sim in sims:
@@ -280,7 +282,8 @@ def _single_frequency(model, params, e, cont, landed, sweeps) -> None:
     for y0 in starts:
         y, ok, J = cont.correct_fixed_eta(y0, e)
         if ok and not any(np.max(np.abs(y1 - y)) < 1e-6 for _, y1, _, _ in landed):
-            landed.append((e, y, J[:, :4] + np.eye(4), len(landed)))
+            S = cont.n
+            landed.append((e, y, J[:, :S] + np.eye(S), len(landed)))
 
 
 def _result(model, params, pm, p, grid, landed, paths) -> PeriodicResult:

@@ -111,10 +111,10 @@ def monte_carlo(model: Model | str, params, excitation, *, realisations: int = 1
         forcing[b] = values.T
     if progress:
         progress(f"integrating {realisations} realisations × {steps} steps")
-    Y = integrator.run(np.zeros((4, realisations)), param_vector(params), h, forcing)
+    Y = integrator.run(np.zeros((integrator.states, realisations)), param_vector(params), h, forcing)
     keep = slice(int(trans / h), steps)
     phi = Y[0, :, keep]
-    w = Y[1, :, keep]
+    sigma_w = max(math.sqrt(np.mean(np.var(Y[k, :, keep], axis=1))) for k in range(1, model.dof))  # the largest absorber's
     var = np.var(phi, axis=1)
     mean_var = float(np.mean(var))
     from scipy.stats import t as student
@@ -125,7 +125,7 @@ def monte_carlo(model: Model | str, params, excitation, *, realisations: int = 1
     tz = (phi.shape[1] * h * realisations) / max(up, 1)
     return MonteCarloResult(
         sigma_phi=math.sqrt(mean_var), ci_low=math.sqrt(max(mean_var - half, 0.0)),
-        ci_high=math.sqrt(mean_var + half), standard_error=se_var / (2 * math.sqrt(mean_var)), sigma_w=float(math.sqrt(np.mean(np.var(w, axis=1)))),
+        ci_high=math.sqrt(mean_var + half), standard_error=se_var / (2 * math.sqrt(mean_var)), sigma_w=float(sigma_w),
         per_realisation=np.sqrt(var), zero_crossing_period=float(tz), duration=float((steps - keep.start) * h),
         transient=float(keep.start * h), realisations=realisations, seed=seed, max_phi=float(np.max(np.abs(phi))),
     )

@@ -148,29 +148,40 @@ def _extreme(v, dv, av, h, sign):
 
 
 def orbit_extremes(pm, y0, p, eta):
-    """max/min of φ and w and the mean of w over one period from the states y0 (4, B)."""
+    """max/min of φ and w and the mean of w over one period from the states y0 (S, B).
+
+    With several absorbers w is, in each column, the absorber of the largest amplitude
+    max(|max w|, |min w|) over the period (the one the stroke limit binds)."""
     eta = np.asarray(eta, float).ravel()
+    S, dof = pm.states, pm.dof
     Ys, As = pm.run_samples(y0, p, eta)
     acc0 = _accelerations_at(pm, y0, p, eta)
     # prepend the start of the period so that each row covers [0, T] with N + 1 samples
-    Y = np.concatenate([np.asarray(y0, float).reshape(4, -1)[:, :, None], Ys], axis=2)
+    Y = np.concatenate([np.asarray(y0, float).reshape(S, -1)[:, :, None], Ys], axis=2)
     A = np.concatenate([acc0[:, :, None], As], axis=2)
     h = 2.0 * np.pi / eta / pm.steps
-    phi, w, dphi, dw = Y
-    out = (_extreme(phi, dphi, A[0], h, 1), _extreme(phi, dphi, A[0], h, -1),
-           _extreme(w, dw, A[1], h, 1), _extreme(w, dw, A[1], h, -1))
-    # mean of a smooth periodic signal: the trapezoid rule on the step ends is spectrally accurate
-    w_mean = np.mean(w[:, :-1], axis=1)
-    return (*out, w_mean)
+    phi, dphi = Y[0], Y[dof]
+    out = (_extreme(phi, dphi, A[0], h, 1), _extreme(phi, dphi, A[0], h, -1))
+    absorbers = []
+    for k in range(1, dof):
+        w, dw = Y[k], Y[dof + k]
+        # mean of a smooth periodic signal: the trapezoid rule on the step ends is spectrally accurate
+        absorbers.append((_extreme(w, dw, A[k], h, 1), _extreme(w, dw, A[k], h, -1), np.mean(w[:, :-1], axis=1)))
+    if len(absorbers) == 1:
+        return (*out, *absorbers[0])
+    stacked = np.array(absorbers)  # (m, 3, B)
+    k = np.argmax(np.maximum(np.abs(stacked[:, 0]), np.abs(stacked[:, 1])), axis=0)
+    cols = np.arange(stacked.shape[2])
+    return (*out, stacked[k, 0, cols], stacked[k, 1, cols], stacked[k, 2, cols])
 
 
 def _accelerations_at(pm, y, p, eta):
-    """(φ'', w'') at τ = 0, where the excitation is ε cos 0 = ε, from the model's equations of
+    """q'' (dof, B) at τ = 0, where the excitation is ε cos 0 = ε, from the model's equations of
     motion (vectorised)."""
-    y = np.asarray(y, float).reshape(4, -1)
+    y = np.asarray(y, float).reshape(pm.states, -1)
     params = pm.model.params_type.symbolic(np.asarray(p, float).ravel().tolist())
-    ddphi, ddw = pm.model.accelerations(y[0], y[1], y[2], y[3], params, params.eps)
-    return np.stack(np.broadcast_arrays(ddphi, ddw))
+    derivatives = pm.model.derivatives(list(y), params, params.eps)
+    return np.stack(np.broadcast_arrays(*derivatives[pm.dof:2 * pm.dof]))
 
 
 # ---------------------------------------------------------------------------------------
@@ -185,15 +196,16 @@ def _newton(pm, y, p, eta, tol, max_iter=10, max_step=0.5):
     b = y.shape[1]
     done = np.zeros(b, bool)
     failed = np.zeros(b, bool)
-    eye = np.eye(4)
-    mult = np.full((b, 4), np.nan, complex)
+    S = pm.states
+    eye = np.eye(S)
+    mult = np.full((b, S), np.nan, complex)
     for _ in range(max_iter):
         yT, J = pm.run_flow(y, p, eta)
         finite = np.all(np.isfinite(yT), axis=0) & np.all(np.isfinite(J), axis=(1, 2)) & ~failed
         failed |= ~finite
         G = np.where(finite[None, :], yT - y, 0.0)
         done = finite & (np.max(np.abs(G), axis=0) < 0.1 * tol)
-        M = J[:, :, :4]
+        M = J[:, :, :S]
         if finite.any():
             mult[finite] = np.linalg.eigvals(M[finite])
         live = finite & ~done
@@ -334,17 +346,17 @@ def simulate(model: Model | str, params, eta, *, sweep: str = "rest", tol: float
     big = max_periods if shoot else max_periods
     kwargs = dict(tol=tol, max_periods=big, shoot_every=20 if shoot else 10**9, keep=keep)
     if sweep == "rest":
-        y, periods, converged, shot, history = _settle(pm, np.zeros((4, n)), p, eta,
+        y, periods, converged, shot, history = _settle(pm, np.zeros((pm.states, n)), p, eta,
                                                        shoot_after=20 if shoot else 10**9, **kwargs)
         order = np.arange(n)
     else:
         order = np.argsort(eta) if sweep == "up" else np.argsort(-eta)
-        y = np.zeros((4, n))
+        y = np.zeros((pm.states, n))
         periods = np.zeros(n, int)
         converged = np.zeros(n, bool)
         shot = np.zeros(n, bool)
         history = [None] * n
-        state = np.zeros((4, 1))
+        state = np.zeros((pm.states, 1))
         for i in order:
             yi, pi, ci, si, hi = _settle(pm, state.copy(), p, eta[i:i + 1],
                                          shoot_after=1 if shoot else 10**9, **kwargs)

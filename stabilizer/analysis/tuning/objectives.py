@@ -172,6 +172,14 @@ class _Mean(Objective):
 
 
 class _H2(Objective):
+    def check_model(self, model) -> None:
+        """Linear models with the closed-form quartic (two degrees of freedom): the NLP needs h2 and
+        its Hurwitz conditions as expressions."""
+        super().check_model(model)
+        if not getattr(model, "closed_form", True):
+            raise ValueError(f"objective 'h2' needs the closed-form white-noise variance of two degrees of "
+                             f"freedom; {model.label} has {model.dof}: use 'rms' with a sea state, or 'minimax'")
+
     def fixed_points(self, band, eta_star, n_nodes, has_stroke):
         if has_stroke:
             return np.array([]), np.array([])
@@ -283,15 +291,15 @@ def _h2_lyapunov(model, p) -> float:
     finite differences of its equations of motion (a route independent of the closed form)."""
     from scipy.linalg import solve_continuous_lyapunov
 
-    h = 1e-6
-    A = np.zeros((4, 4))
+    h, S = 1e-6, model.states
+    A = np.zeros((S, S))
     p0 = p.replace(eps=0.0)
-    for j in range(4):
-        e = np.zeros(4)
+    for j in range(S):
+        e = np.zeros(S)
         e[j] = h
         A[:, j] = (model.rhs(0.0, e, p0, 1.0) - model.rhs(0.0, -e, p0, 1.0)) / (2 * h)
     # input: the unit excitation enters as the rhs difference at rest with ε = 1, cos(0) = 1
-    B = model.rhs(0.0, np.zeros(4), p.replace(eps=1.0), 0.0) - model.rhs(0.0, np.zeros(4), p0, 0.0)
+    B = model.rhs(0.0, np.zeros(S), p.replace(eps=1.0), 0.0) - model.rhs(0.0, np.zeros(S), p0, 0.0)
     P = solve_continuous_lyapunov(A, -np.outer(B, B))
     return float(p.eps**2 * math.pi * P[0, 0])
 
