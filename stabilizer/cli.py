@@ -205,15 +205,16 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status. Output is terminal-safe (``terminal_safe``)."""
+    from .io.atomic import command_scope
     from .output.progress import TerminalSafe
 
     args, streams = None, (sys.stdout, sys.stderr)
     sys.stdout, sys.stderr = TerminalSafe(sys.stdout), TerminalSafe(sys.stderr, keep="\n\t\r")
     try:
-        args = build_parser().parse_args(argv)
-        from . import cli_commands
-
-        return getattr(cli_commands, f"cmd_{args.command}")(args)
+        with command_scope():  # the files this command reads, which its outputs may not replace
+            args = build_parser().parse_args(argv)
+            from . import cli_commands
+            return getattr(cli_commands, f"cmd_{args.command}")(args)
     except UsageError as exc:
         print(exc, file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -6,14 +6,19 @@ nothing (:func:`atomic_write_set`). Temporaries are named ``.NAME.part-PID-XXXXX
 killed process left behind (its PID no longer running, or, without a PID, older than an hour)
 are removed the next time the same file is written (:func:`clean_stale`).
 
-No output replaces a file the process has read as input (:func:`remember_input`, called by the
-input reader): a moment table or a scatter diagram named inside a vessel file is protected as
-much as the vessel file. An output path that is a symbolic link is written through to the file it
+No output of a command replaces a file the same command has read as input (:func:`remember_input`,
+called by the input reader): a moment table or a scatter diagram named inside a vessel file is
+protected as much as the vessel file. The record belongs to one command, :func:`command_scope` (the
+command line opens one per command; a Python user may open one around a read and a write), not to
+the process: outside a scope nothing is recorded, so a library user who has read a file may later
+write it. An output path that is a symbolic link is written through to the file it
 names (the link stays), unless it leads into ``/proc``, ``/dev`` or ``/sys``.
 """
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import os
 import re
 import tempfile
@@ -21,7 +26,7 @@ import time
 from pathlib import Path
 
 __all__ = ["atomic_write", "atomic_write_text", "atomic_write_set", "clean_stale", "remember_input", "output_target",
-           "STALE_SECONDS"]
+           "command_scope", "STALE_SECONDS"]
 
 #: a temporary without a PID (an older version's) counts as stale after this many seconds
 STALE_SECONDS = 3600.0
@@ -72,15 +77,29 @@ def clean_stale(directory, base: str) -> list[str]:
     return removed
 
 
-#: (device, inode) → path of every file this process has read as input
-_INPUTS: dict = {}
+#: (device, inode) → path of every file the current command has read as input (None: no command open)
+_INPUTS: contextvars.ContextVar = contextvars.ContextVar("stabilizer_inputs", default=None)
+
+
+@contextlib.contextmanager
+def command_scope():
+    """One command's record of the files it reads, which its outputs may not replace (module
+    docstring). Scopes nest: an inner one starts empty and the outer one is back after it."""
+    token = _INPUTS.set({})
+    try:
+        yield
+    finally:
+        _INPUTS.reset(token)
 #: where a link may not lead an output
 SYSTEM_DIRECTORIES = ("/proc", "/dev", "/sys")
 
 
 def remember_input(info: os.stat_result, path) -> None:
-    """Record a file read as input (its ``fstat``), so that no output replaces it."""
-    _INPUTS[(info.st_dev, info.st_ino)] = os.fspath(path)
+    """Record a file read as input (its ``fstat``) in the open :func:`command_scope`, so that no output
+    of that command replaces it (outside a scope: nothing is recorded)."""
+    inputs = _INPUTS.get()
+    if inputs is not None:
+        inputs[(info.st_dev, info.st_ino)] = os.fspath(path)
 
 
 def output_target(path) -> str:
@@ -89,7 +108,7 @@ def output_target(path) -> str:
     Raises
     ------
     OptionError
-        If the path is a file this process read as input, or a link into ``/proc``, ``/dev`` or
+        If the path is a file this command read as input, or a link into ``/proc``, ``/dev`` or
         ``/sys`` (``/dev/stdout`` and the like: outputs are files, not streams).
     """
     from ..errors import OptionError
@@ -113,7 +132,7 @@ def output_target(path) -> str:
         info = os.stat(target)
     except OSError:
         return target
-    source = _INPUTS.get((info.st_dev, info.st_ino))
+    source = (_INPUTS.get() or {}).get((info.st_dev, info.st_ino))
     try:  # still that file (not a new one that got a deleted input's inode number)
         same = source is not None and os.path.samefile(source, target)
     except OSError:

@@ -182,3 +182,21 @@ def test_template_header_reads_back(tmp_path):
 @pytest.mark.parametrize("file", sorted(p.name for p in VESSELS.glob("*.csv")))
 def test_shipped_vessel_files_read(file):
     assert read_vessels(VESSELS / file)
+
+
+def test_the_input_record_belongs_to_one_command(tmp_path):
+    """Issue 20, per-command state: inside a command scope an output may not replace a file the command
+    read; outside any scope (a library user) nothing is recorded, and a later command starts clean."""
+    from stabilizer.errors import OptionError
+    from stabilizer.io.atomic import command_scope, output_target
+    from stabilizer.io.vessels import read_vessels
+
+    src = tmp_path / "ship.csv"
+    src.write_text((Path(__file__).parents[2] / "vessels" / "trawler.csv").read_text())
+    with command_scope():
+        read_vessels(src)
+        with pytest.raises(OptionError, match="is the input file"):
+            output_target(src)
+    assert output_target(src) == str(src)  # the command is over: its record went with it
+    read_vessels(src)  # a library read, outside any command
+    assert output_target(src) == str(src)
