@@ -1,7 +1,10 @@
 """A progress bar on stderr: count, rate and time left.
 
-On a terminal the bar redraws in place; otherwise (a log file, CI) it prints a line at most
-every :data:`LOG_INTERVAL` seconds and at the end, so logs stay short.
+On a terminal the bar is rich's (``rich.progress``: it redraws in place, fits the terminal's width
+and falls back to ASCII on a terminal that cannot show the bar's characters). Otherwise (a log file,
+CI) it prints a plain line at most every :data:`LOG_INTERVAL` seconds and at the end. That path is
+kept here because rich does worse at it: on a stream that is not a terminal it shows nothing until the
+work ends, and a log of hour-long work needs a line every few seconds.
 """
 
 from __future__ import annotations
@@ -30,11 +33,43 @@ class ProgressBar:
         self.start = time.perf_counter()
         self.last = -1e9
         self.finished = False
+        self._rich = None  # (Progress, task) once drawn on a terminal
 
-    def line(self, done: int, total: int, reused: int) -> str:
+    def _rate(self, done: int, reused: int) -> float:
         elapsed = time.perf_counter() - self.start
         fresh = done - reused
-        rate = fresh / elapsed if elapsed > 0 and fresh > 0 else 0.0
+        return fresh / elapsed if elapsed > 0 and fresh > 0 else 0.0
+
+    def _draw(self, done: int, total: int, reused: int) -> None:
+        """The terminal's bar, drawn by rich on the raw stream (its cursor codes must pass; the label,
+        which can hold a vessel's name, is made terminal-safe here and rich's markup is off)."""
+        if self._rich is None:
+            from rich.console import Console
+            from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
+                                       TimeRemainingColumn)
+
+            raw = getattr(self.stream, "raw_stream", self.stream)
+            console = Console(file=raw, highlight=False, markup=False, emoji=False)
+            progress = Progress(TextColumn("{task.description}", markup=False), BarColumn(bar_width=self.width),
+                                MofNCompleteColumn(), TextColumn("{task.fields[rate]}", markup=False),
+                                TextColumn("ETA"), TimeRemainingColumn(), TextColumn("elapsed"), TimeElapsedColumn(),
+                                console=console, transient=False, auto_refresh=False)
+            progress.start()
+            self._rich = progress, progress.add_task(terminal_safe(self.label, keep=""), total=total,
+                                                     completed=reused, rate="–/s")
+        progress, task = self._rich
+        rate = self._rate(done, reused)
+        description = terminal_safe(self.label, keep="") + (f" ({reused} resumed)" if reused else "")
+        progress.update(task, completed=done, total=total, rate=f"{rate:.1f}/s" if rate else "–/s",
+                        description=description)
+        progress.refresh()
+        if done >= total:
+            progress.stop()
+
+    def line(self, done: int, total: int, reused: int) -> str:
+        """The plain line of a log (not a terminal)."""
+        elapsed = time.perf_counter() - self.start
+        rate = self._rate(done, reused)
         eta = (total - done) / rate if rate > 0 else None
         frac = done / total if total else 1.0
         filled = int(round(frac * self.width))
@@ -52,8 +87,7 @@ class ProgressBar:
         end = done >= total
         if self.tty:
             if end or now - self.last >= 0.1:
-                self.stream.write("\r" + self.line(done, total, reused) + ("\n" if end else ""))
-                self.stream.flush()
+                self._draw(done, total, reused)
                 self.last = now
         elif end or now - self.last >= LOG_INTERVAL:
             self.stream.write(self.line(done, total, reused) + "\n")
@@ -62,10 +96,9 @@ class ProgressBar:
         self.finished = end
 
     def close(self) -> None:
-        """End an unfinished bar's line (after an interruption)."""
-        if self.tty and not self.finished and not self.quiet:
-            self.stream.write("\n")
-            self.stream.flush()
+        """End an unfinished bar (after an interruption): rich restores the cursor and ends the line."""
+        if self._rich is not None and not self.finished:
+            self._rich[0].stop()
 
 
 def reporter(command: str, quiet: bool = False, always: bool = True):
@@ -105,6 +138,12 @@ class TerminalSafe:
 
     def __init__(self, stream, keep: str = "\n\t"):
         self._stream, self._keep = stream, keep
+
+    @property
+    def raw_stream(self):
+        """The wrapped stream, for a writer that makes its own text safe and must pass its own control
+        codes (the terminal's progress bar)."""
+        return self._stream
 
     def write(self, text: str) -> int:
         self._stream.write(terminal_safe(text, self._keep))
