@@ -207,7 +207,6 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status. Output is terminal-safe (``terminal_safe``)."""
     from .io.atomic import command_scope
     from .output.progress import TerminalSafe
-
     args, streams = None, (sys.stdout, sys.stderr)
     sys.stdout, sys.stderr = TerminalSafe(sys.stdout), TerminalSafe(sys.stderr, keep="\n\t\r")
     try:

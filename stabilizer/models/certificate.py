@@ -48,6 +48,8 @@ from fractions import Fraction
 import numpy as np
 from numpy.polynomial import polynomial as P
 
+from ..memo import once
+
 __all__ = ["Certificate", "certify", "certify_linear", "certify_refined", "exact_linear_peaks", "refined_peaks",
            "hamiltonian_bracket", "positive_on", "positive_on_box", "TOLERANCE", "DELTA"]
 
@@ -378,6 +380,7 @@ def _linear_bracket(model, params, band, candidates, index):
     return eps * best[0], best[1], eps * best[2], found_all
 
 
+@once
 def certify_linear(model, params, band, *, check: bool = True) -> Certificate:
     """Certified band maxima of a linear model (the Hamiltonian proof; see the module docstring).
 
@@ -419,6 +422,7 @@ def _single_frequency(model, params, eta) -> Certificate:
                        float(r[0]), True, "the response at the one frequency, evaluated directly")
 
 
+@once
 def certify_refined(model, params, band) -> Certificate:
     """Band maxima by dense sampling and Brent refinement only (any model): lower bounds, no proof."""
     if band[0] == band[1]:
@@ -571,6 +575,7 @@ def cases_cover(conditions, lo, hi, *, max_depth=16) -> bool:
     return True
 
 
+@once
 def certify(model, params, band) -> Certificate:
     """Certified band maxima of R and r by the model's own certificate route
     (:meth:`~stabilizer.models.base.Model.certify`).

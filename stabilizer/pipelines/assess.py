@@ -80,6 +80,19 @@ def _own_alpha(mapping, base):
     return bounds
 
 
+def linear_statistics(mapping: VesselMapping, params, excitation, limit, *, duration_s=None, angle=None,
+                      extra=None) -> RollStatistics:
+    """The linear roll statistics of one design in one sea: σ from the spectral variance
+    (:func:`~stabilizer.analysis.irregular.linear_variance`) and, with an exposure ``duration_s``, the
+    zero-crossing period from its rate moment m2 and the most probable maximum; pass/fail against
+    ``limit`` [deg]. The one route of the assessment and of the study."""
+    s2 = linear_variance(mapping.model, params, excitation)
+    if duration_s is None:
+        return roll_statistics(math.sqrt(s2), criterion_deg=limit)
+    m2 = linear_variance(mapping.model, params, excitation, moment=2)
+    return _stats(math.sqrt(s2), m2, mapping, duration_s, limit, angle, extra)
+
+
 def _stats(sigma, m2, mapping, duration_s, limit, angle, extra=None):
     s = roll_statistics(sigma, m2_rad=m2, omega0=mapping.omega0, duration_s=duration_s, criterion_deg=limit)
     more = dict(extra or {})
@@ -169,9 +182,6 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
     for case, (params, source) in designs.items():
         extra = {}
         if linear:
-            s2 = linear_variance(model, params, excitation)
-            m2 = linear_variance(model, params, excitation, moment=2)
-            sigma = math.sqrt(s2)
             if equivalent:
                 extra["equivalent_linearisation"] = _equivalent(params, excitation, mapping, duration_s, limit)
         if use_mc:
@@ -182,11 +192,14 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
             extra["monte_carlo"] = {"sigma_roll_deg": math.degrees(mc.sigma_phi),
                                     "ci_low_deg": math.degrees(mc.ci_low), "ci_high_deg": math.degrees(mc.ci_high),
                                     "realisations": mc.realisations, "seed": mc.seed}
-            if not linear:
-                sigma = mc.sigma_phi
-                # zero-crossing period from the simulated series: m2 = σ² (2π/Tz)²
-                m2 = sigma**2 * (2 * math.pi / mc.zero_crossing_period) ** 2
-        out.cases[case] = _stats(sigma, m2, mapping, duration_s, limit, angle, extra)
+        if linear:
+            out.cases[case] = linear_statistics(mapping, params, excitation, limit, duration_s=duration_s, angle=angle,
+                                                extra=extra)
+        else:
+            sigma = mc.sigma_phi
+            # zero-crossing period from the simulated series: m2 = σ² (2π/Tz)²
+            m2 = sigma**2 * (2 * math.pi / mc.zero_crossing_period) ** 2
+            out.cases[case] = _stats(sigma, m2, mapping, duration_s, limit, angle, extra)
         out.designs[case] = ({"Q": None, "kappa": None, "alpha": None, "source": source} if case == "bare" else
                              {"Q": params.Q, "kappa": params.kappa, "alpha": params.alpha, "source": source})
     return out

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field, replace
 
 from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, get_objective, tune
 from ..errors import InputError
+from ..memo import once
 from ..vessel.data import BOUND_FIELDS
 from ..vessel.mapping import VesselMapping, vessel_excitation
 from ..waves.excitation import Excitation
@@ -105,11 +106,13 @@ def excitations_for(mapping: VesselMapping, sea=None):
     raise TypeError(f"a sea state is a Seaway, a ScatterDiagram or an Excitation, not {type(sea).__name__}")
 
 
+@once
 def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=None,
                 Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
                 eta_star=None, starts=4, excitations=None, gm_loss_max: float | None = None,
                 roll_max_deg: float | None = None, on_start=None, explain: bool = True) -> TuningResult:
-    """Tune one vessel row (see :func:`vessel_bounds`); ``excitations`` for the rms objective.
+    """Tune one vessel row (see :func:`vessel_bounds`); ``excitations`` for the rms objective. Computed once
+    per :func:`~stabilizer.memo.scope` (the design and its sea-state assessment share it).
 
     ``gm_loss_max`` (default the row's ``gm_loss_max`` column) limits the free-surface GM loss.
     With the mass among the varied variables (``"mu"``), ``roll_max_deg`` asks for the least
@@ -162,15 +165,15 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
         if result.status == "infeasible":
             hints = [_stroke_estimate(mapping, limit)] if limit is not None else []
             hints += _static_hint(mapping, start, bounds, vary)
-            result["message"] = "; ".join([result.message, *hints])
+            result = result.derive(message="; ".join([result.message, *hints]))
         return result
-    result["vary"] = setup.shown
+    result = result.derive(vary=setup.shown)
     if result.status == "infeasible" and explain:  # what the limits would need (tunings by bisection)
-        tank_design.explain_infeasible(mapping, result, setup, gm_limit,
-                                       None if excitations is not None else
-                                       lambda link: tune(mapping.model, start, vary=vary, link=link, **kwargs))
+        result = tank_design.explain_infeasible(mapping, result, setup, gm_limit,
+                                                None if excitations is not None else
+                                                lambda link: tune(mapping.model, start, vary=vary, link=link, **kwargs))
     elif excitations is not None:
-        tank_design.check_sea_level(mapping, result, excitations)
+        result = tank_design.check_sea_level(mapping, result, excitations)
         if result.status == "infeasible" and "fill" in setup.shown:  # the spectral NLP had no level limit
             result = tank_design.rms_fill_search(mapping, result, excitations, lambda m: tune_vessel(
                 m, objective=objective, band=band, vary=("kappa",), kappa_range=kappa_range, starts=starts,
@@ -233,16 +236,15 @@ def least_mass(model, start, roll_max: float, *, vary, bounds, gm_loss_max=None,
     lo, hi = bounds.mu
     # the best design with the mass free: under the GM-loss limit, or the static stability Q² > μj
     best = tune(model, start, vary=vary, bounds=bounds, gm_loss_max=gm_loss_max, **kwargs)
-    best["mass_search"] = {"roll_max": roll_max, "tunings": 1, "mu_bracket": [lo, best.mu]}
+    best = best.derive(mass_search={"roll_max": roll_max, "tunings": 1, "mu_bracket": [lo, best.mu]})
     if best.status not in ("optimal", "acceptable"):
         return best
     if best.certified_peak_R > roll_max:
         limit = f" and the accepted GM loss {gm_loss_max:g}" if gm_loss_max is not None else ""
-        best["status"], best["success"] = "infeasible", False
-        best["message"] = (f"no absorber mass within the bounds{limit} meets the roll target "
-                           f"{math.degrees(roll_max):.4g}°: the best is {math.degrees(best.certified_peak_R):.4g}° "
-                           f"at μ = {best.mu:.4g}")
-        return best
+        return best.derive(status="infeasible", success=False,
+                           message=f"no absorber mass within the bounds{limit} meets the roll target "
+                                   f"{math.degrees(roll_max):.4g}°: the best is {math.degrees(best.certified_peak_R):.4g}° "
+                                   f"at μ = {best.mu:.4g}")
     calls = []
 
     def excess(mu):
@@ -268,9 +270,8 @@ def least_mass(model, start, roll_max: float, *, vary, bounds, gm_loss_max=None,
                                          gm_loss_max=gm_loss_max, **kwargs)
     if result.status not in ("optimal", "acceptable") or result.certified_peak_R > roll_max * (1.0 + 1e-9):
         result = best  # the bracket's top meets the target by construction
-    result["vary"] = tuple(vary)
-    result["mass_search"] = {"roll_max": roll_max, "tunings": len(calls) + 1, "mu_bracket": [lo, top]}
-    return result
+    return result.derive(vary=tuple(vary),
+                         mass_search={"roll_max": roll_max, "tunings": len(calls) + 1, "mu_bracket": [lo, top]})
 
 
 def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:
@@ -695,10 +696,11 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
     notes = design_warnings(mapping, result.params, band, physical)
     if physical.tank is not None:
         if not physical.tank["gm_ok"] and result.status in ("optimal", "acceptable"):
-            result["status"], result["success"] = "infeasible", False
-            result["message"] = (f"the tank leaves a fluid GM of {physical.tank['GM_fluid']:.3f} m, below gm_min = "
-                                 f"{physical.tank['gm_min']:g} m (IS Code Part A 2.2): no fill helps (a tank's free-surface "
-                                 "moment does not depend on its fill); a smaller tank does")
+            result = result.derive(
+                status="infeasible", success=False,
+                message=f"the tank leaves a fluid GM of {physical.tank['GM_fluid']:.3f} m, below gm_min = "
+                        f"{physical.tank['gm_min']:g} m (IS Code Part A 2.2): no fill helps (a tank's free-surface "
+                        "moment does not depend on its fill); a smaller tank does")
     damping = None
     if hull_note:
         notes = [hull_note, *notes]
@@ -712,16 +714,15 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
             raise
         except (ValueError, ArithmeticError) as exc:  # the linear design stands; the design as built says why not
             notes = [*notes, f"quadratic damping: the design as built could not be computed ({exc})"]
-            result["status"], result["success"] = "failed", False
-            result["message"] = f"with its quadratic damping: {exc}"
+            result = result.derive(status="failed", success=False, message=f"with its quadratic damping: {exc}")
             return VesselDesign(mapping=mapping, result=result, physical=physical, detuning=rows,
                                 cert_band=tuple(band), notes=notes)
         if physical.tank is not None:  # the tank as built, with the linear design's record beside it
             physical = replace(physical, tank=damping.tank_as_built(row_mapping, physical.tank))
         notes = [*notes, *damping.warnings]
         if damping.status not in ("converged", "evaluated") and result.status in ("optimal", "acceptable"):
-            result["status"], result["success"] = damping.status, False
-            result["message"] = f"with its quadratic damping: {damping.message}"
+            result = result.derive(status=damping.status, success=False,
+                                   message=f"with its quadratic damping: {damping.message}")
     return VesselDesign(mapping=mapping, result=result, physical=physical, detuning=rows, cert_band=tuple(band),
                         notes=notes, damping=damping)
 

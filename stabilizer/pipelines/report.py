@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import __version__
+from ..memo import scope as memo_scope
 from ..analysis.response import FrequencyResponse, frequency_response
 from ..io import load_vessels
 from ..io.columns import FIELDS
@@ -383,6 +384,18 @@ def _nonlinear_difference(row) -> str:
             f"harmonic balance there {math.degrees(hb_at):.3f}° ({diff:+.2f} %)")
 
 
+def _assess_row(row, sea, criterion, band, say) -> None:
+    """The row's roll statistics in its sea state (its regular-wave tuning shared with the design)."""
+    from .assess import assess
+
+    say(f"irregular sea state for {row.name!r}")
+    try:
+        row.seastate = assess(row.mapping, sea, criterion=criterion, band=band if band[0] < band[1] else (0.8, 1.2),
+                              equivalent=True)
+    except Exception as exc:  # noqa: BLE001 - see _row
+        row.error = (row.error + "; " if row.error else "") + f"irregular seas: {_describe(exc)}"
+
+
 def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robust=None,
                  nonlinear=True, command="", progress=None, seaway=None, criterion=None, sheet=None,
                  skip_invalid=False, family=None, gm_loss_max=None, roll_max=None,
@@ -429,7 +442,14 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robus
     mappings = [map_row(v, family) for v in vessels]
     limits = {"gm_loss_max": gm_loss_max, "roll_max_deg": roll_max}
     vary = None if vary is None else tuple(vary)  # None: each row's default (a tank's fill)
-    rows = [_row(m, objective, tuple(band), vary, nonlinear, say, limits) for m in mappings]
+    seas = [seaway if seaway is not None else m.row.sea_state for m in mappings]
+    rows = []
+    for m, sea in zip(mappings, seas):
+        with memo_scope():  # the row's work, each piece once: its design, figures and sea-state statistics
+            row = _row(m, objective, tuple(band), vary, nonlinear, say, limits)
+            if sea is not None:
+                _assess_row(row, sea, criterion, band, say)
+        rows.append(row)
     report = DesignReport(
         source=path, sha256=_sha256(path), command=command,
         created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
@@ -437,19 +457,6 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robus
         seaway=seaway,
         invalid=loaded.rejected_dicts(), sheet=loaded.sheet,
     )
-    seas = [seaway if seaway is not None else m.row.sea_state for m in mappings]
-    if any(s is not None for s in seas):
-        from .assess import assess
-
-        for row, sea in zip(rows, seas):
-            if sea is None:
-                continue
-            say(f"irregular sea state for {row.name!r}")
-            try:
-                row.seastate = assess(row.mapping, sea, criterion=criterion, band=band if band[0] < band[1]
-                                      else (0.8, 1.2), equivalent=True)
-            except Exception as exc:  # noqa: BLE001 - see _row
-                row.error = (row.error + "; " if row.error else "") + f"irregular seas: {_describe(exc)}"
     models = {m.model for m in mappings}
     if robust is None:  # by default only where one absorber can serve the rows: one system, one tank or none
         tanks = [m.row.tank for m in mappings]

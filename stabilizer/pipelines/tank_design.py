@@ -239,11 +239,11 @@ def tank_bounds(mapping: VesselMapping, setup: TankSetup, base, Q_range, alpha_r
     return base.replace(Q=(lo, hi))
 
 
-def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limit, tune_with) -> None:
+def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limit, tune_with):
     """Say why no fill works, the likeliest cause first: a tank that is statically unstable at any fill,
     a GM loss the geometry fixes above the accepted one, or the level limits, with what they would need
-    (``tune_with(link)`` tunes the row with another design link, or is None). Sets the result's
-    ``message`` (and ``least_height``).
+    (``tune_with(link)`` tunes the row with another design link, or is None). Returns the result derived
+    with that ``message`` (and ``least_height``).
 
     The least height is found by bisection on the tank's height, each trial a tuning (to 1 cm), where the
     design tuned without the level limits shows that height alone can do (its level stays above the duct's
@@ -256,19 +256,16 @@ def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limi
     if lam >= 1.0 - 1e-3:
         smaller = "narrower or shorter reservoirs, or a shorter tank" if tank.type == "u_tube" else \
             "a narrower or shorter tank"
-        result["message"] = (f"{head}: its free-surface moment takes {100 * lam:.1f} % of GM (ΔGM/GM = μj/Q², the "
-                             "same at any fill), so the ship with the tank free is statically unstable; a smaller tank "
-                             f"({smaller}) is needed")
-        return
+        return result.derive(message=f"{head}: its free-surface moment takes {100 * lam:.1f} % of GM (ΔGM/GM = μj/Q², "
+                                     "the same at any fill), so the ship with the tank free is statically unstable; a "
+                                     f"smaller tank ({smaller}) is needed")
     if gm_limit is not None and lam > gm_limit * (1.0 + 1e-9):
-        result["message"] = (f"{head}: its GM loss ΔGM/GM = μj/Q² = {lam:.4g} is fixed by its geometry, whatever the "
-                             f"fill, and exceeds the accepted {gm_limit:g}; a smaller tank is needed")
-        return
+        return result.derive(message=f"{head}: its GM loss ΔGM/GM = μj/Q² = {lam:.4g} is fixed by its geometry, "
+                                     f"whatever the fill, and exceeds the accepted {gm_limit:g}; a smaller tank is needed")
     free = None if tune_with is None else tune_with(setup.link.without_limits())
     if free is None or free.status not in ("optimal", "acceptable"):
-        result["message"] = (f"{head}: no design meets the other limits even without the tank's level limits (a stroke "
-                             "limit, the Q or κ bounds)" if free is not None else result.message)
-        return
+        return result.derive(message=f"{head}: no design meets the other limits even without the tank's level limits "
+                                     "(a stroke limit, the Q or κ bounds)" if free is not None else result.message)
     need = least_height(mapping, free.params, free.stroke_r * mapping.GM)
     if need["needs"] and "least_fill" not in need:  # the height alone would do: find the least
         lo, hi = tank.fill_range()[1], need["least_height"]
@@ -284,10 +281,10 @@ def explain_infeasible(mapping: VesselMapping, result, setup: TankSetup, gm_limi
             need["least_height"] = hi
             need["needs"] = [f"a tank height of at least {hi:.2f} m (it has {tank.fill_range()[1]:g} m; found by "
                              "tuning at each height)"]
-    result["least_height"] = need
     what = "; ".join(need["needs"]) or "its level limits"
-    result["message"] = (f"{head} within the tank's level limits: tuned without them, its level changes by "
-                         f"{need['level']:.3g} m at fill {need['fill']:.3f} m; it needs {what}")
+    return result.derive(least_height=need,
+                         message=f"{head} within the tank's level limits: tuned without them, its level changes by "
+                                 f"{need['level']:.3g} m at fill {need['fill']:.3f} m; it needs {what}")
 
 
 def rms_fill_search(mapping: VesselMapping, result, excitations, tune_at):
@@ -317,12 +314,13 @@ def rms_fill_search(mapping: VesselMapping, result, excitations, tune_at):
     a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
     minimize_scalar(lambda f: at(f)[1], bounds=(a, b), method="bounded", options={"xatol": 1e-4 * (hi - lo)})
     best = min(cache.values(), key=lambda rv: rv[1])[0]  # every fill tried is in the cache
-    best["vary"] = ("fill", "kappa")
-    best["fill_search"] = {"fills": len(cache), "reason": "the rms tuning with the fill free ran the level over in the sea"}
+    changes = {"vary": ("fill", "kappa"),
+               "fill_search": {"fills": len(cache), "reason": "the rms tuning with the fill free ran the level over in "
+                                                              "the sea"}}
     if best.status == "infeasible":
-        best["message"] = (f"no fill, with κ tuned for the rms roll, keeps the tank's level within it in that sea (more "
-                           f"damping may: --kappa-range; or a taller tank); {best.message}")
-    return best
+        changes["message"] = (f"no fill, with κ tuned for the rms roll, keeps the tank's level within it in that sea "
+                              f"(more damping may: --kappa-range; or a taller tank); {best.message}")
+    return best.derive(**changes)
 
 
 def sea_level(mapping: VesselMapping, params, excitations) -> dict:
@@ -342,20 +340,20 @@ def sea_level(mapping: VesselMapping, params, excitations) -> dict:
             "ok": worst <= a.level_max * (1.0 + LEVEL_RTOL)}
 
 
-def check_sea_level(mapping: VesselMapping, result, excitations) -> None:
+def check_sea_level(mapping: VesselMapping, result, excitations):
     """A tank tuned for a sea state (rms): its significant level change 2σ in each sea state against the
     level it allows at the tuned fill; beyond it the design is ``infeasible`` (the tank overflows or runs
-    dry in that sea, and the linear answer no longer holds). Sets ``sea_level``."""
+    dry in that sea, and the linear answer no longer holds). Returns the result derived with ``sea_level``."""
     level = sea_level(mapping, result.params, excitations)
-    result["sea_level"] = level
-    worst, allowed = level["significant_level"], level["level_max"]
+    worst = level["significant_level"]
     a = mapping.row.tank.absorber(level["fill"])
-    if worst > a.level_max * (1.0 + LEVEL_RTOL):
-        result["status"], result["success"] = "infeasible", False
-        result["message"] = (f"the tank tuned for the sea state (fill {a.fill:.3f} m) has a significant level change "
+    if not worst > a.level_max * (1.0 + LEVEL_RTOL):
+        return result.derive(sea_level=level)
+    return result.derive(sea_level=level, status="infeasible", success=False,
+                         message=(f"the tank tuned for the sea state (fill {a.fill:.3f} m) has a significant level change "
                              f"2σ = {worst:.3g} m, beyond the {a.level_max:.3g} m it allows at that fill: it overflows or "
                              "runs dry in that sea and the linear answer does not hold; tune for regular waves at a design "
-                             "wave height (--objective minimax, the level limits are constraints there)")
+                             "wave height (--objective minimax, the level limits are constraints there)"))
 
 
 def _chart_row(row, GM: float):

@@ -247,3 +247,39 @@ def test_ferry_whole_tank_water_as_effective_mass_is_statically_unstable_on_the_
     (row,) = json.loads(out)["vessels"]
     assert code == 1 and row["status"] == "infeasible" and row["model"] == "ship"
     assert "statically unstable for every Q up to 1.5" in row["message"] and "30–50 % of its water" in row["message"]
+
+
+def test_the_trawler_design_does_each_piece_of_work_once(monkeypatch):
+    """Issue 20, computed once: the trawler's design with a sea state makes each tuning and each
+    certificate once (the physical design, the detuning table and the tuner share the tuned design's
+    certificate; the sea-state assessment reuses the design's regular-wave tuning). The computations
+    themselves are counted, under the memo, by what they were asked."""
+    from collections import Counter
+
+    from stabilizer.models import certificate
+    from stabilizer.pipelines import design
+    from stabilizer.pipelines.report import build_design
+    from stabilizer.waves.spectra import Seaway
+
+    calls = Counter()
+
+    def counting(fn, key):
+        inner = fn.uncached
+
+        def wrapped(*args, **kwargs):
+            calls[(fn.__name__, key(*args, **kwargs))] += 1
+            return inner(*args, **kwargs)
+
+        monkeypatch.setattr(fn, "uncached", wrapped)
+
+    counting(certificate.certify_linear, lambda model, params, band, check=True: (model.name, params, tuple(band), check))
+    counting(design.tune_vessel, lambda mapping, **kw: (id(mapping), repr(sorted(kw.items()))))
+    trawler = Path(__file__).parents[2] / "vessels" / "trawler.csv"
+    report = build_design(trawler, seaway=Seaway("jonswap", 3.0, 9.0), nonlinear=False)
+    assert report.rows[0].ok and report.rows[0].seastate is not None
+    repeats = {k: n for k, n in calls.items() if n > 1}
+    assert not repeats, repeats
+    tunings = [k for k in calls if k[0] == "tune_vessel"]
+    # the design, the paper model's design beside it, and the GM-loss trade-off's nine tunings; the
+    # assessment's regular-wave tuning is the design's own
+    assert len(tunings) == 11

@@ -13,18 +13,19 @@ import pytest
 HEAVY = ["pandas", "matplotlib", "pint", "scipy", "casadi"]
 ROOT = Path(__file__).resolve().parents[2] / "stabilizer"
 
-#: each layer and the layers it may import (besides itself); ``errors`` is the standard-library base
+#: each layer and the layers it may import (besides itself); ``errors`` and ``memo`` are the standard-library base
 ALLOWED = {
     "errors": set(),
-    "models": {"errors"},
-    "waves": {"errors"},
-    "vessel": {"errors", "models", "waves"},
-    "analysis": {"errors", "models", "waves"},
-    "io": {"errors", "models", "waves", "vessel"},
-    "pipelines": {"errors", "models", "waves", "vessel", "analysis", "io"},
-    "output": {"errors", "models", "waves", "vessel", "analysis", "io", "pipelines"},
-    "cli": {"errors", "models", "waves", "vessel", "analysis", "io", "pipelines", "output", "root"},
-    "root": {"errors", "models", "waves", "vessel", "analysis", "io", "pipelines", "output"},
+    "memo": set(),
+    "models": {"errors", "memo"},
+    "waves": {"errors", "memo"},
+    "vessel": {"errors", "memo", "models", "waves"},
+    "analysis": {"errors", "memo", "models", "waves"},
+    "io": {"errors", "memo", "models", "waves", "vessel"},
+    "pipelines": {"errors", "memo", "models", "waves", "vessel", "analysis", "io"},
+    "output": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines"},
+    "cli": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines", "output", "root"},
+    "root": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines", "output"},
 }
 
 

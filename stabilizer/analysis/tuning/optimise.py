@@ -91,7 +91,31 @@ class TuningResult(OptimizeResult):
     (certified max r), ``status``, ``success``, ``iterations``, ``message``,
     ``ipopt_status``, ``starts`` (per start), ``refinements``, ``conditions``,
     ``certificates`` (per condition), ``model_object``.
+
+    Immutable: a result is not changed after it is returned (item assignment, attribute assignment,
+    deletion and the dict's mutating methods raise ``TypeError``). A later step that revises it (a
+    tank's GM check, the design as built) makes a new result with :meth:`derive`, which holds the one
+    it came from (``derived_from``).
     """
+
+    def _refuse(self, *args, **kwargs):
+        raise TypeError("a TuningResult is immutable: make a revised one with .derive(...)")
+
+    __setitem__ = __delitem__ = __setattr__ = __delattr__ = _refuse
+    update = pop = popitem = setdefault = clear = __ior__ = _refuse
+
+    def __reduce__(self):  # pickled as its items (unpickling must not go through __setitem__)
+        return type(self), (dict(self),)
+
+    def __copy__(self):
+        return type(self)(dict(self))
+
+    def derive(self, **changes) -> "TuningResult":
+        """A new result with ``changes``, holding this one as ``derived_from`` (``success`` follows a
+        changed ``status``: only "optimal" is a success)."""
+        if "status" in changes and "success" not in changes:
+            changes["success"] = changes["status"] == "optimal"
+        return type(self)({**self, **changes, "derived_from": self})
 
     def to_dict(self) -> dict:
         """The JSON contract of ``stabilizer tune``."""

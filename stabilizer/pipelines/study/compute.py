@@ -47,11 +47,11 @@ def _blank(case: Case, sea) -> dict:
 
 def run_case(case: Case) -> list[dict]:
     """The result records of one case (never raises for a bad case: the record says why)."""
-    from ...analysis.irregular import linear_variance
     from ...analysis.tuning import get_objective
     from ...vessel.mapping import map_vessel, vessel_excitation
     from ...waves.spectra import Seaway
-    from ...waves.statistics import criterion_value, roll_statistics
+    from ...waves.statistics import criterion_value
+    from ..assess import linear_statistics
     from ..design import design_vessel
 
     seas = list(case.sea_states) or [None]
@@ -111,10 +111,8 @@ def run_case(case: Case) -> list[dict]:
             continue
         try:
             ex = vessel_excitation(mapping, seaway)
-            stats = {}
-            for label, params in (("bare", model.bare(p)), ("tuned", p)):
-                sigma = math.sqrt(linear_variance(model, params, ex))
-                stats[label] = roll_statistics(sigma, criterion_deg=limit)
+            stats = {label: linear_statistics(mapping, params, ex, limit)
+                     for label, params in (("bare", model.bare(p)), ("tuned", p))}
         except Exception as exc:  # noqa: BLE001 - a case's failure is its record
             rec["message"] = (rec["message"] + "; " if rec["message"] else "") + f"sea-state statistics: {exc}"
             continue
