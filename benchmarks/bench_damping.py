@@ -31,6 +31,7 @@ from stabilizer.pipelines.design import tune_vessel
 from stabilizer.vessel import map_vessel
 from stabilizer.vessel.mapping import vessel_excitation
 from stabilizer.waves.spectra import Seaway
+from stabilizer.pipelines.spec import DesignSpec, Goal
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -47,9 +48,9 @@ def median_time(fn, repeats):
 def main(repeats: int = 5) -> dict:
     mapping = map_vessel(read_vessels(ROOT / "examples" / "trawler_utube_two_loadings.csv")[0])
     band = (0.8, 1.2)
-    linear = tune_vessel(mapping, band=band)  # build the NLP once
+    linear = tune_vessel(mapping, DesignSpec(goal=Goal("minimax", band)))  # build the NLP once
     q = damping_tuning(mapping, linear, band, vary=("fill", "loss"))  # and the integrators' caches
-    figures = {"linear": median_time(lambda: tune_vessel(mapping, band=band), repeats),
+    figures = {"linear": median_time(lambda: tune_vessel(mapping, DesignSpec(goal=Goal("minimax", band))), repeats),
                "quadratic": median_time(lambda: damping_tuning(mapping, linear, band, vary=("fill", "loss")), repeats)}
     figures["with_start"] = figures["linear"] + figures["quadratic"]
     print(f"linear     tune {1e3 * figures['linear']:7.1f} ms   {linear.status}, peak roll "

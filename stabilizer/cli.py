@@ -206,7 +206,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status. Output is terminal-safe (``terminal_safe``)."""
     from .io.atomic import command_scope
-    from .output.progress import TerminalSafe
+    from .output.progress import TerminalSafe, close_all
     args, streams = None, (sys.stdout, sys.stderr)
     sys.stdout, sys.stderr = TerminalSafe(sys.stdout), TerminalSafe(sys.stderr, keep="\n\t\r")
     try:
@@ -227,6 +227,7 @@ def main(argv: list[str] | None = None) -> int:
         os.dup2(devnull, sys.stdout.fileno())
         return 1
     finally:
+        close_all()  # no bar left drawn (its cursor hidden) by an error or an interruption
         sys.stdout, sys.stderr = streams
 
 

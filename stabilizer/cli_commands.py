@@ -162,22 +162,20 @@ def cmd_tune(args) -> int:
                              given=_sea(args, given=True), scatter=args.scatter, file=args.file, robust=args.robust,
                              name=args.name, system=args.system, stroke_max=args.stroke_max, Q_range=args.Q_range,
                              kappa_range=args.kappa_range, alpha_range=args.alpha_range)
-    ranges = {"Q": args.Q_range, "kappa": args.kappa_range, "alpha": args.alpha_range}
-    common = dict(objective=args.objective, band=band, vary=args.vary, starts=args.starts, gm_loss_max=args.gm_loss_max,
-                  roll_max=args.roll_max, on_start=ProgressBar("stabilizer tune: starts") if args.starts >= 32 else None)
+    on_start = ProgressBar("stabilizer tune: starts") if args.starts >= 32 else None
     if args.file is None:
         given = {par.name: getattr(args, par.dest) for par in parameter_options()}
-        done = tune_parameters(inputs.resolve_model(args.system, args.model), given, stroke_max=args.stroke_max, ranges=ranges,
-                               excitation=_sea(args), **common)
+        model, spec = inputs.resolve_model(args.system, args.model), inputs.design_spec(args, band, sea=_sea(args))
+        done = tune_parameters(model, inputs.tuning_start(model, given, spec), spec, stroke_max=args.stroke_max,
+                               on_start=on_start)
         _out(args, done.to_dict(), lambda: text.parameter_tuning(done))
     else:
         mappings, rms = _mappings(args), args.objective == "rms"
         if rms and args.spectrum is None:
             inputs.own_sea_states(mappings, args.loaded, args.file)
-        done = design_rows(mappings, stroke_max_m=args.stroke_max, sea=_sea(args) if rms else None, robust=args.robust,
-                           source=args.file, progress=_say("tune", always=False), **common,
-                           on_row=ProgressBar("stabilizer tune: rows") if len(mappings) >= 32 else None,
-                           **{f"{k}_range": v for k, v in ranges.items()})
+        spec = inputs.design_spec(args, band, sea=_sea(args) if rms else None, stroke_max_m=args.stroke_max)
+        done = design_rows(mappings, spec, robust=args.robust, source=args.file, progress=_say("tune", always=False),
+                           on_start=on_start, on_row=ProgressBar("stabilizer tune: rows") if len(mappings) >= 32 else None)
         _out(args, done.to_dict() | _invalid(args), lambda: text.vessel_designs(done.designs, done.robust))
     failed = text.failures("tune", done.results())
     print("\n".join(failed), file=sys.stderr) if failed else None
@@ -198,11 +196,10 @@ def cmd_design(args) -> int:
     from .pipelines.report import build_design
 
     say = _say("design", args.quiet)
-    report = build_design(args.file, objective=args.objective, band=band, vary=args.vary, robust=args.robust,
-                          nonlinear=args.nonlinear, command=text.command_line(sys.argv, args.command, args.file),
-                          progress=say, seaway=seaway, criterion=args.criterion, sheet=args.sheet,
-                          skip_invalid=args.skip_invalid, family=args.model, gm_loss_max=args.gm_loss_max,
-                          roll_max=args.roll_max, external_tables=args.external)
+    report = build_design(args.file, inputs.design_spec(args, band), robust=args.robust, nonlinear=args.nonlinear,
+                          command=text.command_line(sys.argv, args.command, args.file), progress=say, seaway=seaway,
+                          criterion=args.criterion, sheet=args.sheet, skip_invalid=args.skip_invalid, family=args.model,
+                          external_tables=args.external)
     say("writing the report")
     files = write_report(report, stem, pdf=args.pdf)
     _out(args, report.summary(files), lambda: text.design_summary(report, files))

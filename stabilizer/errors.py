@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-__all__ = ["Problem", "InputError", "OptionError"]
+__all__ = ["Problem", "InputError", "OptionError", "SpecError"]
 
 
 @dataclass(frozen=True)
@@ -80,3 +80,10 @@ class InputError(ValueError):
 class OptionError(ValueError):
     """A choice given to a pipeline that is not valid; the message names the option (as the
     command line spells it), the value and what would be valid."""
+
+
+class SpecError(OptionError):
+    """An invalid design spec (:class:`~stabilizer.pipelines.spec.DesignSpec`) or a setting of one that
+    cannot apply: the message names the spec's field (``DesignSpec.vary``), with the command-line option
+    that sets it where there is one, the value and what would be valid. A ``ValueError`` (and an
+    :class:`OptionError`, so the command line answers it as bad input, exit 2)."""

@@ -33,6 +33,7 @@ class _Memo:
         self.reused: Counter = Counter()
 
 
+_MISSING = object()
 _CURRENT: contextvars.ContextVar = contextvars.ContextVar("stabilizer_memo", default=None)
 
 
@@ -70,6 +71,7 @@ def once(fn):
     (by value where they are hashable, by identity where they are not) returns the earlier result."""
     signature = inspect.signature(fn)
     name = fn.__qualname__
+    ident = (fn.__module__, fn.__qualname__, id(fn))  # two functions never share results
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
@@ -79,19 +81,19 @@ def once(fn):
         bound = signature.bind(*args, **kwargs)
         bound.apply_defaults()
         keep = []
-        key = (name, tuple((k, _key_part(v, keep)) for k, v in bound.arguments.items()))
+        key = (ident, tuple((k, _key_part(v, keep)) for k, v in bound.arguments.items()))
         try:
-            found = memo.results[key]
-        except KeyError:
-            result = wrapper.uncached(*args, **kwargs)
-            memo.results[key] = result
-            memo.keep.extend(keep)
-            memo.computed[name] += 1
-            return result
+            found = memo.results.get(key, _MISSING)
         except TypeError:  # an argument whose hash works but whose comparison fails: no sharing
             return wrapper.uncached(*args, **kwargs)
-        memo.reused[name] += 1
-        return found
+        if found is not _MISSING:
+            memo.reused[name] += 1
+            return found
+        result = wrapper.uncached(*args, **kwargs)  # outside any handler: its errors are its own
+        memo.results[key] = result
+        memo.keep.extend(keep)
+        memo.computed[name] += 1
+        return result
 
     #: the computation itself (what a scope calls once per distinct call; tests count its calls)
     wrapper.uncached = fn

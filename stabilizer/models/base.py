@@ -186,6 +186,17 @@ class Model(ABC):
         """The optimiser's first start for the design variables (default: the nominal rule)."""
         return dict(self.nominal)
 
+    @property
+    def default_vary(self) -> tuple:
+        """The variables a tuning varies when none are named: every design variable but the absorber's
+        height and mass (Q and κ for the built-in models; each absorber's Q and κ for a model with
+        several)."""
+        return tuple(v for v in self.design if v not in ("alpha", "mu"))
+
+    def absorber_mass_ratio(self, params):
+        """The absorbers' total mass over the body's, Σ m_k / M (default the one absorber's μ)."""
+        return params.mu
+
     def design_constraints(self, params) -> list:
         """Extra constraints of the tuning NLP, ``[(expression, lower, upper), ...]``, in the
         (symbolic) parameters of one condition. Default: none."""
@@ -206,6 +217,9 @@ class Model(ABC):
         ``force``: (q', q''). The default is the two-degree-of-freedom form, (φ', w',
         :meth:`accelerations`); a model of another size gives its own (plain arithmetic, as
         :meth:`accelerations`)."""
+        if self.dof != 2:
+            raise NotImplementedError(f"{self.label} has {self.dof} degrees of freedom: it must give its own "
+                                      "derivatives(y, params, force) (the default is the two-degree-of-freedom form)")
         phi, w, dphi, dw = y[0], y[1], y[2], y[3]
         ddphi, ddw = self.accelerations(phi, w, dphi, dw, params, force)
         return dphi, dw, ddphi, ddw

@@ -296,6 +296,8 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60):
         return lower, at, lower, [at]
     if undamped:  # a pole on the imaginary axis in the band: |G| is unbounded there, and the
         return lower, at, math.inf, [at]  # test (which needs iηI − A invertible) proves nothing
+    if any(p.real > UNDAMPED * max(1.0, abs(p)) for p in poles):  # unstable: no steady state to bound
+        return lower, at, math.inf, [at]
     if lower == 0.0:
         return 0.0, at, 0.0, []
 
@@ -376,7 +378,8 @@ def _linear_bracket(model, params, band, candidates, index):
         found_all += found
         if lower > best[0]:
             best = (lower, at, best[2], found_all)
-        best = (best[0], best[1], max(best[2], upper), found_all)
+        top = upper if not upper <= best[2] else best[2]  # a NaN bound stays NaN (never closed)
+        best = (best[0], best[1], top, found_all)
     return eps * best[0], best[1], eps * best[2], found_all
 
 

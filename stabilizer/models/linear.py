@@ -93,6 +93,22 @@ class LinearModel(Model):
         """Whether the two-degree-of-freedom closed forms apply (else the routes of :mod:`.statespace`)."""
         return self.dof == 2
 
+    def design_constraints(self, params) -> list:
+        """With more than two degrees of freedom: static stability, the GM loss below 1 (the absorbers'
+        static coupling must not beat the roll stiffness; K's Schur complement), as the ship models ask
+        Q² > μj. Two degrees of freedom: none (the models give their own)."""
+        if self.closed_form:
+            return []
+        return [(1.0 - statespace.gm_loss(self.matrices(params)), 1e-3, float("inf"))]
+
+    def slowest_decay(self, params) -> float:
+        """The slowest decay rate of free oscillations [1/τ]: with more than two degrees of freedom the
+        least −Re λ of the state matrix (every absorber's damping counts)."""
+        if self.closed_form:
+            return super().slowest_decay(params)
+        rates = -np.linalg.eigvals(statespace.state_space(self.matrices(params))[0]).real
+        return max(float(np.min(rates)), 1e-3)
+
     def _general(self, what: str):
         return ValueError(f"{what} is the closed form of two degrees of freedom; {self.label} has {self.dof}")
 

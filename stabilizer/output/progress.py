@@ -12,7 +12,7 @@ from __future__ import annotations
 import sys
 import time
 
-__all__ = ["ProgressBar", "reporter", "TerminalSafe", "terminal_safe"]
+__all__ = ["ProgressBar", "reporter", "TerminalSafe", "terminal_safe", "close_all"]
 
 LOG_INTERVAL = 5.0
 
@@ -53,8 +53,10 @@ class ProgressBar:
             progress = Progress(TextColumn("{task.description}", markup=False), BarColumn(bar_width=self.width),
                                 MofNCompleteColumn(), TextColumn("{task.fields[rate]}", markup=False),
                                 TextColumn("ETA"), TimeRemainingColumn(), TextColumn("elapsed"), TimeElapsedColumn(),
-                                console=console, transient=False, auto_refresh=False)
+                                console=console, transient=False, auto_refresh=False,
+                                redirect_stdout=False, redirect_stderr=False)  # our streams stay ours (--json)
             progress.start()
+            _LIVE.add(self)
             self._rich = progress, progress.add_task(terminal_safe(self.label, keep=""), total=total,
                                                      completed=reused, rate="–/s")
         progress, task = self._rich
@@ -64,7 +66,13 @@ class ProgressBar:
                         description=description)
         progress.refresh()
         if done >= total:
-            progress.stop()
+            self._stop()
+
+    def _stop(self) -> None:
+        if self._rich is not None:
+            self._rich[0].stop()
+            self._rich = None  # a next cycle (the next row's multi-start) draws a new bar
+        _LIVE.discard(self)
 
     def line(self, done: int, total: int, reused: int) -> str:
         """The plain line of a log (not a terminal)."""
@@ -84,6 +92,8 @@ class ProgressBar:
         if self.quiet:
             return
         now = time.perf_counter()
+        if self.finished and done < total:  # a new cycle of the same bar: time it afresh
+            self.start, self.last, self.finished = now, -1e9, False
         end = done >= total
         if self.tty:
             if end or now - self.last >= 0.1:
@@ -97,8 +107,18 @@ class ProgressBar:
 
     def close(self) -> None:
         """End an unfinished bar (after an interruption): rich restores the cursor and ends the line."""
-        if self._rich is not None and not self.finished:
-            self._rich[0].stop()
+        self._stop()
+
+
+#: the terminal bars being drawn (:func:`close_all` ends them, whatever stopped the work)
+_LIVE: set = set()
+
+
+def close_all() -> None:
+    """End every bar still drawn (the command line calls it on the way out: an error or an interruption
+    mid-work must not leave the terminal's cursor hidden)."""
+    for bar in list(_LIVE):
+        bar.close()
 
 
 def reporter(command: str, quiet: bool = False, always: bool = True):

@@ -30,6 +30,7 @@ from ..waves.spectra import Seaway
 from ..waves.statistics import RollStatistics, criterion_value, rayleigh_exceedance, roll_statistics
 from ..analysis.nonlinear.equivalent import has_equivalent
 from .design import tune_vessel, vessel_bounds
+from .spec import DesignSpec, Goal
 
 __all__ = ["assess", "assess_scatter", "Assessment", "linearity", "assess_rows", "SeawayRun", "assess_scatter_rows",
            "linearity_rows"]
@@ -143,7 +144,7 @@ def assess(mapping: VesselMapping, seaway: Seaway, *, criterion=None, duration_s
                      roll_moment=mapping.row.moment_source, model=model.family)
     base = mapping.params(kappa=mapping.kappa if mapping.kappa is not None else 0.1)
     designs = {"bare": (model.bare(base), "absorber locked: μ → 0 at the same ω0, κ0, ε")}
-    minimax = tune_vessel(mapping, band=band)
+    minimax = tune_vessel(mapping, DesignSpec(goal=Goal("minimax", band)))
     designs["minimax"] = (minimax.params, f"tuned for regular waves (minimax over η {band[0]:g}–{band[1]:g})")
     linear = model.linear
     equivalent = equivalent and has_equivalent(model)
@@ -209,8 +210,8 @@ def _rms_tune(mapping: VesselMapping, base, excitations):
     """The absorber tuned for the rms roll in these sea states: Q and κ at the row's own height (the
     hull rule's α kept), or a tank's fill and κ (its μ and α follow the fill)."""
     if mapping.row.tank is not None:  # the row's own default: a given fill stays
-        return tune_vessel(mapping, objective="rms", excitations=excitations)
-    return tune(mapping.model, base, objective="rms", vary=("Q", "kappa"), bounds=_own_alpha(mapping, base),
+        return tune_vessel(mapping, DesignSpec(goal=Goal("rms")), excitations=excitations)
+    return tune(mapping.model, base, objective="rms", vary=mapping.model.default_vary, bounds=_own_alpha(mapping, base),
                 excitations=excitations)
 
 
@@ -275,7 +276,7 @@ def assess_scatter(mapping: VesselMapping, scatter, *, criterion=None, duration_
     base = mapping.params(kappa=mapping.kappa if mapping.kappa is not None else 0.1)
     say(f"rms tuning of {v.name!r} over {len(excitations)} sea states")
     rms = _rms_tune(mapping, base, list(zip(excitations, scatter.probabilities)))
-    minimax = tune_vessel(mapping, band=band)
+    minimax = tune_vessel(mapping, DesignSpec(goal=Goal("minimax", band)))
     designs = {"bare": model.bare(base), "tuned": rms.params, "minimax": minimax.params}
     states = []
     summary = {c: {"mean_sigma_deg": 0.0, "p_pass": 0.0} for c in designs}

@@ -464,12 +464,13 @@ class _LinearAt:
                 return {"linear_roll_deg": self.roll * H / H0, "linear_feasible": True}
         from ..vessel.mapping import map_vessel
         from .design import tune_vessel
+        from .spec import DesignSpec, Goal
 
         shown = ["fill" if v == "Q" and m.row.tank is not None else v for v in self.qvary if v != "loss"]
         single = self.band[0] == self.band[1]  # the harmonic objective's one frequency
-        r = tune_vessel(map_vessel(m.row.replace(wave_height=H), m.model.family), band=self.band,
-                        objective="harmonic" if single else "minimax", eta_star=self.band[0] if single else None,
-                        vary=tuple(dict.fromkeys([*shown, "kappa"])), starts=2, explain=False)
+        goal = Goal("harmonic" if single else "minimax", self.band)
+        r = tune_vessel(map_vessel(m.row.replace(wave_height=H), m.model.family),
+                        DesignSpec(goal=goal, vary=tuple(dict.fromkeys([*shown, "kappa"])), starts=2), explain=False)
         ok = r.status in ("optimal", "acceptable", "not certified")
         self.infeasible = not ok  # on a linear hull: infeasible at every larger height too
         return {"linear_roll_deg": math.degrees(r.certified_peak_R) if ok else None, "linear_feasible": ok}

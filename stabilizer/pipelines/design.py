@@ -20,9 +20,11 @@ import math
 from dataclasses import dataclass, field, replace
 
 
-from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, get_objective, tune
+from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, tune
 from ..errors import InputError
 from ..memo import once
+from ..memo import scope as memo_scope
+from .spec import DesignSpec, Goal, SpecError
 from ..vessel.data import BOUND_FIELDS
 from ..vessel.mapping import VesselMapping, vessel_excitation
 from ..waves.excitation import Excitation
@@ -107,19 +109,21 @@ def excitations_for(mapping: VesselMapping, sea=None):
 
 
 @once
-def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=None,
-                Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
-                eta_star=None, starts=4, excitations=None, gm_loss_max: float | None = None,
-                roll_max_deg: float | None = None, on_start=None, explain: bool = True) -> TuningResult:
-    """Tune one vessel row (see :func:`vessel_bounds`); ``excitations`` for the rms objective. Computed once
-    per :func:`~stabilizer.memo.scope` (the design and its sea-state assessment share it).
+def tune_vessel(mapping: VesselMapping, spec: DesignSpec = DesignSpec(), *, excitations=None, on_start=None,
+                explain: bool = True) -> TuningResult:
+    """Tune one vessel row as ``spec`` asks (see :func:`vessel_bounds`). Computed once per
+    :func:`~stabilizer.memo.scope` (the design and its sea-state assessment share it).
 
-    ``gm_loss_max`` (default the row's ``gm_loss_max`` column) limits the free-surface GM loss.
-    With the mass among the varied variables (``"mu"``), ``roll_max_deg`` asks for the least
+    ``excitations`` are the spectral objective's (default from ``spec.sea``, :func:`excitations_for`);
+    ``on_start(done, total, 0)`` reports the multi-start; ``explain`` false skips the tunings that say
+    what an infeasible tank would need.
+
+    ``spec.gm_loss_max`` (default the row's ``gm_loss_max`` column) limits the free-surface GM loss.
+    With the mass among the varied variables (``"mu"``), ``spec.roll_max_deg`` asks for the least
     effective mass whose tuned peak roll meets it (:func:`least_mass`); without it, a GM-loss
     limit makes the tuning the best roll for that accepted loss.
 
-    ``vary`` None is the row's default (:func:`~stabilizer.pipelines.tank_design.tank_setup`: Q and κ;
+    ``spec.vary`` None is the row's default (:func:`~stabilizer.pipelines.tank_design.tank_setup`: Q and κ;
     for a tank, its fill and κ, the fill only when ``tank_fill`` is empty). A tank's fill is tuned
     through Q under its level limits; the result's ``vary`` names ``fill``.
 
@@ -131,12 +135,15 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     """
     from . import tank_design
 
-    setup = tank_design.tank_setup(mapping, vary)
+    if excitations is None and spec.goal.spectral:
+        excitations = excitations_for(mapping, spec.sea)
+    Q_range, kappa_range, alpha_range = spec.Q_range, spec.kappa_range, spec.alpha_range
+    setup = tank_design.tank_setup(mapping, spec.vary)
     vary = setup.vary
     check_vary(mapping.model, vary)
     start = reference_params(mapping)
-    limit = stroke_max_m if stroke_max_m is not None else mapping.bounds.stroke_max
-    gm_limit = gm_loss_max if gm_loss_max is not None else mapping.bounds.gm_loss_max
+    limit = spec.stroke_max_m if spec.stroke_max_m is not None else mapping.bounds.stroke_max
+    gm_limit = spec.gm_loss_max if spec.gm_loss_max is not None else mapping.bounds.gm_loss_max
     if gm_limit is not None and mapping.model.gm_loss(start) is None:
         gm_limit = None  # the model has no static roll coupling: no GM loss to limit
     if setup.link is None:
@@ -153,13 +160,15 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     if excitations is not None:
         limit = None  # the rms objective takes no stroke limit (nor a tank's level limits: they hold at a wave height)
         link = None if link is None else link.without_limits()
-    kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=None if limit is None else limit / mapping.GM,
-                  eta_star=eta_star, starts=starts, excitations=excitations, gm_loss_max=gm_limit, on_start=on_start)
-    if "mu" in vary and roll_max_deg is not None:
-        return least_mass(mapping.model, start, math.radians(roll_max_deg), vary=vary, **kwargs)
+    kwargs = dict(objective=spec.objective, band=spec.band, bounds=bounds,
+                  stroke_max=None if limit is None else limit / mapping.GM, eta_star=spec.eta_star, starts=spec.starts,
+                  excitations=excitations, gm_loss_max=gm_limit, on_start=on_start)
+    if "mu" in vary and spec.roll_max_deg is not None:
+        return least_mass(mapping.model, start, math.radians(spec.roll_max_deg), vary=vary, **kwargs)
     if "mu" in vary and gm_limit is None:
-        raise ValueError("varying the absorber mass needs a roll target (--roll-max) or an accepted GM loss "
-                         "(--gm-loss-max or a gm_loss_max column): more mass rolls less until the tank takes the vessel's GM")
+        raise ValueError("varying the absorber mass needs a roll target (roll_max_deg, --roll-max) or an accepted GM "
+                         "loss (gm_loss_max, --gm-loss-max or a gm_loss_max column): more mass rolls less until the "
+                         "tank takes the vessel's GM")
     result = tune(mapping.model, start, vary=vary, link=link, **kwargs)
     if setup.link is None:
         if result.status == "infeasible":
@@ -175,9 +184,10 @@ def tune_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2),
     elif excitations is not None:
         result = tank_design.check_sea_level(mapping, result, excitations)
         if result.status == "infeasible" and "fill" in setup.shown:  # the spectral NLP had no level limit
-            result = tank_design.rms_fill_search(mapping, result, excitations, lambda m: tune_vessel(
-                m, objective=objective, band=band, vary=("kappa",), kappa_range=kappa_range, starts=starts,
-                excitations=excitations, gm_loss_max=gm_loss_max))
+            kappa_only = DesignSpec(goal=spec.goal, vary=("kappa",), kappa_range=kappa_range, starts=spec.starts,
+                                    gm_loss_max=spec.gm_loss_max, sea=spec.sea)
+            result = tank_design.rms_fill_search(mapping, result, excitations,
+                                                 lambda m: tune_vessel(m, kappa_only, excitations=excitations))
     return result
 
 
@@ -296,23 +306,24 @@ def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:
     return out
 
 
-def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=None,
-                Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4,
-                gm_loss_max=None) -> TuningResult:
-    """One absorber for every loading condition: minimise the worst condition.
+def tune_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()) -> TuningResult:
+    """One absorber for every loading condition, as ``spec`` asks: minimise the worst condition.
 
     The design variables are those of the first row; ``result.condition_params`` holds
     each row's parameters. Every row's bound columns (``Q_min`` … ``alpha_max``) and hull
-    hold for that row's own Q, κ and α.
+    hold for that row's own Q, κ and α; ``spec``'s ranges narrow the first row's bounds and its
+    ``gm_loss_max`` holds in every condition.
     """
+    vary, gm_loss_max = spec.vary, spec.gm_loss_max
+    Q_range, kappa_range, alpha_range = spec.Q_range, spec.kappa_range, spec.alpha_range
     if any(m.row.tank is not None for m in mappings):  # one geometry, a fill per condition
         from .tank_design import tune_robust_tank
 
         if vary is not None and not set(vary) <= {"fill", "kappa", "Q"}:
             raise ValueError("a robust tank design varies each condition's fill and the tank's damping (fill, kappa)")
-        return tune_robust_tank(mappings, objective=objective, band=band, Q_range=Q_range, kappa_range=kappa_range,
-                                alpha_range=alpha_range, gm_loss_max=gm_loss_max)
-    vary = tuple(vary) if vary is not None else ("Q", "kappa")
+        return tune_robust_tank(mappings, objective=spec.objective, band=spec.band, Q_range=Q_range,
+                                kappa_range=kappa_range, alpha_range=alpha_range, gm_loss_max=gm_loss_max)
+    vary = vary if vary is not None else mappings[0].model.default_vary
     models = {m.model for m in mappings}
     if len(models) > 1:
         raise ValueError(f"robust tuning needs one absorber system; the rows have "
@@ -333,11 +344,12 @@ def tune_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8
         raise ValueError(f"the absorber height of row {mappings[0].vessel.name!r} is outside the hull or the "
                          "alpha bounds of another loading condition; vary alpha or move the absorber")
     if "mu" in vary and gm_loss_max is None and not any(math.isfinite(c.gm_loss) for c in conditions):
-        raise ValueError("varying the absorber mass needs an accepted GM loss (--gm-loss-max or gm_loss_max columns)")
+        raise ValueError("varying the absorber mass needs an accepted GM loss (gm_loss_max, --gm-loss-max or "
+                         "gm_loss_max columns)")
     if gm_loss_max is None or mappings[0].model.gm_loss(start) is None:
         gm_loss_max = None
-    return tune(mappings[0].model, start, objective=objective, band=band, vary=vary, bounds=bounds,
-                conditions=conditions, eta_star=eta_star, starts=starts, gm_loss_max=gm_loss_max)
+    return tune(mappings[0].model, start, objective=spec.objective, band=spec.band, vary=vary, bounds=bounds,
+                conditions=conditions, eta_star=spec.eta_star, starts=spec.starts, gm_loss_max=gm_loss_max)
 
 
 def _shared_bounds(bounds: Bounds, mappings, conditions) -> Bounds:
@@ -458,7 +470,8 @@ def physical_design(mapping: VesselMapping, params, band) -> PhysicalDesign:
     from .tank_design import tank_figures
 
     v, model = mapping.vessel, mapping.model
-    mass = v.absorber_mass if params.mu == mapping.mu else params.mu * v.displacement
+    ratio = model.absorber_mass_ratio(params)  # every absorber's mass (a model with several sums them)
+    mass = v.absorber_mass if ratio == mapping.mu else ratio * v.displacement
     loss = model.gm_loss(params)
     cert = model.certify(params, band)
     _, r_worst = model.largest_response(params, [cert.peak_eta])
@@ -643,29 +656,22 @@ class VesselDesign:
                                                          if not isinstance(v, dict)}}])
 
 
-def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2), vary=None,
-                  Q_range=None, kappa_range=None, alpha_range=None, stroke_max_m: float | None = None,
-                  eta_star=None, starts=4, sea=None, detune: bool = True, gm_loss_max: float | None = None,
-                  roll_max_deg: float | None = None, on_start=None) -> VesselDesign:
+def design_vessel(mapping: VesselMapping, spec: DesignSpec = DesignSpec(), *, detune: bool = True,
+                  on_start=None) -> VesselDesign:
     """A vessel row to a certified design in physical terms (see the module docstring).
 
     Parameters
     ----------
     mapping : VesselMapping
         The row, mapped onto its model (:func:`~stabilizer.vessel.mapping.map_vessel`).
-    objective, band, vary, eta_star, starts :
-        As for :func:`~stabilizer.analysis.tuning.tune`; for the harmonic objective the band is
-        the single frequency (η*, η*).
-    Q_range, kappa_range, alpha_range : (float, float), optional
-        Narrow the design bounds (the hull and the row's bound columns always apply).
-    stroke_max_m : float, optional
-        Stroke limit [m], instead of the row's ``stroke_max``.
-    sea : Seaway, ScatterDiagram or Excitation, optional
-        The sea state(s) of the rms objective (default: the row's own; see :func:`excitations_for`).
+    spec : DesignSpec
+        What is asked (:mod:`~stabilizer.pipelines.spec`): the objective and its band (for the harmonic
+        objective the single frequency (η*, η*)), the variables, the ranges that narrow the design
+        bounds (the hull and the row's bound columns always apply), the stroke, GM-loss and roll
+        limits, the sea state(s) of the rms objective (default the row's own; see
+        :func:`excitations_for`) and the multi-start count.
     detune : bool
         Also compute the detuning table.
-    gm_loss_max, roll_max_deg : float, optional
-        The accepted GM loss and, with the mass varied, the roll target (see :func:`tune_vessel`).
     on_start : callable, optional
         Progress of the multi-start, ``on_start(done, total, 0)`` (see :func:`~stabilizer.analysis.tuning.tune`).
 
@@ -676,16 +682,14 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
     """
     from . import damping_design
 
-    excitations = excitations_for(mapping, sea) if get_objective(objective).spectral else None
-    quadratic = damping_design.damping_wanted(mapping, vary)
-    user_vary, vary = vary, damping_design.linear_vary(mapping, vary)
+    band, sea = spec.band, spec.sea
+    excitations = excitations_for(mapping, sea) if spec.goal.spectral else None
+    quadratic = damping_design.damping_wanted(mapping, spec.vary)
+    linear = spec.replace(vary=damping_design.linear_vary(mapping, spec.vary))
     row_mapping = mapping
 
     def tune_at(m):
-        return tune_vessel(m, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
-                           alpha_range=alpha_range, stroke_max_m=stroke_max_m, eta_star=eta_star, starts=starts,
-                           excitations=excitations, gm_loss_max=gm_loss_max, roll_max_deg=roll_max_deg,
-                           on_start=on_start)
+        return tune_vessel(m, linear, excitations=excitations, on_start=on_start)
 
     if quadratic and excitations is None:  # a quadratic hull: the linear design with its equivalent damping
         mapping, result, hull_note = damping_design.hull_equivalent(mapping, tune_at)
@@ -707,7 +711,7 @@ def design_vessel(mapping: VesselMapping, *, objective="minimax", band=(0.8, 1.2
     if quadratic:
         seaway = sea if sea is not None else row_mapping.row.sea_state
         try:
-            damping = damping_design.design_damping(row_mapping, result, band, vary=user_vary, excitations=excitations,
+            damping = damping_design.design_damping(row_mapping, result, band, vary=spec.vary, excitations=excitations,
                                                     linear_roll_deg=physical.roll_deg, linear_tank=physical.tank,
                                                     seaway=seaway if isinstance(seaway, Seaway) else None)
         except InputError:
@@ -741,6 +745,12 @@ def design_warnings(mapping: VesselMapping, params, band, physical: PhysicalDesi
         from .tank_design import tank_warnings
 
         out += tank_warnings(physical.tank, band)
+    model = mapping.model
+    if model.dof != 2:  # the physical figures are one absorber's: say so, and where the others' are
+        others = [v for v in model.design if v not in ("Q", "kappa", "alpha", "mu")]
+        out.append(f"{model.label}: {model.dof - 1} absorbers; the absorber mass is their total, but the period T_a, "
+                   "damping b, ζ_a, KG_B, stroke and U-tube figures are the first absorber's (Q, κ); the others' tuned "
+                   f"values are in the tuning ({', '.join(others)}), the roll and the stroke limit cover every one")
     u = physical.u_tube or {}
     if "error" in u:
         out.append(f"U-tube: {u['error']}")
@@ -805,21 +815,18 @@ class RobustDesign:
         return dict(**self.result.to_dict(), conditions=self.rows)
 
 
-def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0.8, 1.2), vary=None,
-                  Q_range=None, kappa_range=None, alpha_range=None, eta_star=None, starts=4,
-                  gm_loss_max=None) -> RobustDesign:
+def design_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()) -> RobustDesign:
     """One absorber for every row (loading conditions), with each row's physical design.
 
     Parameters
     ----------
     mappings : list of VesselMapping
         The rows (one absorber system).
-    objective, band, vary, eta_star, starts :
-        As for :func:`~stabilizer.analysis.tuning.tune`.
-    Q_range, kappa_range, alpha_range : (float, float), optional
-        Narrow the first row's design bounds (every row's hull and bound columns also apply).
-    gm_loss_max : float, optional
-        The accepted GM loss in every condition (each row's gm_loss_max column also applies).
+    spec : DesignSpec
+        The objective and band, the variables, the ranges that narrow the first row's design bounds
+        (every row's hull and bound columns also apply), and the accepted GM loss in every condition
+        (each row's gm_loss_max column also applies); a stroke limit, roll target and sea state do not
+        apply to the robust design.
 
     Returns
     -------
@@ -832,10 +839,10 @@ def design_robust(mappings: list[VesselMapping], *, objective="minimax", band=(0
     """
     from .damping_design import linear_vary
 
+    vary, band = spec.vary, spec.band
     losses = (vary is not None and "loss" in vary) or any(m.row.losses.any for m in mappings)
-    vary = linear_vary(mappings[0], vary)  # one absorber for every row: linear damping (κ stands in for a loss)
-    r = tune_robust(mappings, objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
-                    alpha_range=alpha_range, eta_star=eta_star, starts=starts, gm_loss_max=gm_loss_max)
+    # one absorber for every row: linear damping (κ stands in for a loss)
+    r = tune_robust(mappings, spec.replace(vary=linear_vary(mappings[0], vary)))
     rows = []
     for m, p in zip(mappings, r.condition_params):
         physical = physical_design(m, p, band)
@@ -861,54 +868,58 @@ class ParameterTuning:
         return [("", self.result)]
 
 
-def tune_parameters(model, given: dict, *, objective="minimax", band=(0.8, 1.2), vary=None, ranges=None,
-                    stroke_max=None, starts=4, excitation=None, gm_loss_max=None, roll_max=None,
+def parameter_bounds(model, spec: DesignSpec) -> Bounds:
+    """The model's default design bounds narrowed by ``spec``'s ranges (parameter mode, no vessel)."""
+    ranges = {"Q": spec.Q_range, "kappa": spec.kappa_range, "alpha": spec.alpha_range}
+    bounds = default_bounds(model)
+    return bounds.replace(**{k: v for k, v in ranges.items() if v is not None and k in bounds.names()})
+
+
+def tune_parameters(model, params, spec: DesignSpec = DesignSpec(), *, stroke_max: float | None = None,
                     on_start=None) -> ParameterTuning:
-    """Tune from parameter values: the model's default bounds narrowed by ``ranges`` (name →
-    (lower, upper)); design values not given start from the model's rule (see
-    :func:`~stabilizer.pipelines.inputs.tuning_start`); ``excitation`` for the rms objective;
-    ``gm_loss_max`` the accepted GM loss; ``roll_max`` [deg] the target of the least-mass search
-    (with ``"mu"`` varied, :func:`least_mass`).
+    """Tune from parameter values (no vessel), as ``spec`` asks, from the start ``params``.
+
+    The model's default bounds are narrowed by ``spec``'s ranges (:func:`parameter_bounds`);
+    ``stroke_max`` is the stroke limit in units of l; ``spec.sea`` is the spectral objective's
+    :class:`~stabilizer.waves.excitation.Excitation`; ``spec.gm_loss_max`` the accepted GM loss and
+    ``spec.roll_max_deg`` the target of the least-mass search (with ``"mu"`` varied, :func:`least_mass`).
 
     Raises
     ------
-    OptionError
-        For missing or invalid values and impossible settings.
+    SpecError
+        Naming the spec's field (and its command-line option) for settings that cannot apply.
     """
-    from ..errors import OptionError
-    from .inputs import tuning_start
-
-    vary = tuple(vary) if vary is not None else ("Q", "kappa")
+    vary = spec.vary if spec.vary is not None else model.default_vary
     if "fill" in vary:
-        raise OptionError("option --vary: fill is the knob of a tank as built: give a vessel file whose row has a tank "
-                          "(the tank column and its dimensions)")
+        raise SpecError("DesignSpec.vary (option --vary): fill is the knob of a tank as built: give a vessel file whose "
+                        "row has a tank (the tank column and its dimensions)")
     try:
         check_vary(model, vary)
     except ValueError as exc:
-        raise OptionError(f"option --vary: {exc}") from None
-    if given.get("eps") is not None and not given["eps"] > 0:
-        raise OptionError(f"option --eps: invalid value {given['eps']:g}: tuning needs an excitation ε > 0 (with ε = 0 "
-                          "every design rolls 0°, and there is nothing to reduce)")
-    bounds = default_bounds(model)
-    bounds = bounds.replace(**{k: v for k, v in (ranges or {}).items() if v is not None and k in bounds.names()})
-    params = tuning_start(model, given, vary, bounds)
-    kwargs = dict(objective=objective, band=band, bounds=bounds, stroke_max=stroke_max, starts=starts,
-                  eta_star=band[0] if objective == "harmonic" else None, gm_loss_max=gm_loss_max,
-                  excitations=None if excitation is None else [excitation], on_start=on_start)
+        raise SpecError(f"DesignSpec.vary (option --vary): {exc}") from None
+    if not params.eps > 0:
+        raise SpecError(f"eps (option --eps): invalid value {params.eps:g}: tuning needs an excitation ε > 0 (with ε = 0 "
+                        "every design rolls 0°, and there is nothing to reduce)")
+    band = spec.band
+    kwargs = dict(objective=spec.objective, band=band, bounds=parameter_bounds(model, spec), stroke_max=stroke_max,
+                  starts=spec.starts, eta_star=spec.eta_star, gm_loss_max=spec.gm_loss_max,
+                  excitations=None if spec.sea is None else [spec.sea], on_start=on_start)
     try:
-        if "mu" in vary and roll_max is None and gm_loss_max is None:
-            raise ValueError("option --vary: varying the absorber mass needs --roll-max or --gm-loss-max (more mass "
-                             "rolls less until the tank takes the vessel's GM)")
-        if "mu" in vary and roll_max is not None:
-            result = least_mass(model, params, math.radians(roll_max), vary=vary, **kwargs)
+        if "mu" in vary and spec.roll_max_deg is None and spec.gm_loss_max is None:
+            raise SpecError("DesignSpec.vary (option --vary): varying the absorber mass needs roll_max_deg "
+                            "(--roll-max) or gm_loss_max (--gm-loss-max) (more mass rolls less until the tank takes "
+                            "the vessel's GM)")
+        if "mu" in vary and spec.roll_max_deg is not None:
+            result = least_mass(model, params, math.radians(spec.roll_max_deg), vary=vary, **kwargs)
         else:
             result = tune(model, params, vary=vary, **kwargs)
+    except SpecError:
+        raise
     except ValueError as exc:
-        raise OptionError(str(exc)) from None
-    band_ = (band[0], band[0]) if objective == "harmonic" else band
+        raise SpecError(str(exc)) from None
     unproven = () if result.certificate["certified"] else ("tuned",)
     return ParameterTuning(result, detuning(model, result.params, band),
-                           tuning_warnings(model, result.params, band_, unproven=unproven))
+                           tuning_warnings(model, result.params, band, unproven=unproven))
 
 
 @dataclass
@@ -949,14 +960,12 @@ class RowFailure:
         return {"name": self.name, "status": self.status, "message": self.message}
 
 
-def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=None, Q_range=None,
-                kappa_range=None, alpha_range=None, stroke_max_m=None, starts=4, sea=None, robust=False,
-                source="", progress=None, gm_loss_max=None, roll_max=None, on_start=None, on_row=None) -> DesignSet:
+def design_rows(mappings, spec: DesignSpec = DesignSpec(), *, robust=False, source="", progress=None, on_start=None,
+                on_row=None) -> DesignSet:
     """:func:`design_vessel` for every row, and :func:`design_robust` over them if asked.
 
-    ``sea`` as for :func:`design_vessel` (None: each row's own sea state for the rms objective);
-    ``gm_loss_max`` and ``roll_max`` [deg] as for :func:`tune_vessel`; ``on_row(done, total)``
-    is called as each row finishes (a progress bar).
+    ``spec.sea`` as for :func:`design_vessel` (None: each row's own sea state for the rms objective);
+    ``on_row(done, total)`` is called as each row finishes (a progress bar).
 
     Raises
     ------
@@ -966,14 +975,12 @@ def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=None, Q_
     from ..errors import OptionError
 
     say = progress or (lambda message: None)
-    kwargs = dict(objective=objective, band=band, vary=vary, Q_range=Q_range, kappa_range=kappa_range,
-                  alpha_range=alpha_range, eta_star=band[0] if objective == "harmonic" else None, starts=starts)
     designs, failed = [], []
     for i, m in enumerate(mappings):
         say(f"tuning {m.vessel.name!r} ({i + 1}/{len(mappings)})")
         try:
-            designs.append(design_vessel(m, stroke_max_m=stroke_max_m, sea=sea, gm_loss_max=gm_loss_max,
-                                         roll_max_deg=roll_max, on_start=on_start, **kwargs))
+            with memo_scope():  # the row's work, each piece once
+                designs.append(design_vessel(m, spec, on_start=on_start))
         except ValueError as exc:  # the row's data cannot be tuned as asked: bad input
             raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
         except Exception as exc:  # noqa: BLE001 - a failure in one row's computing is that row's alone
@@ -984,9 +991,9 @@ def design_rows(mappings, *, objective="minimax", band=(0.8, 1.2), vary=None, Q_
     if robust:
         say(f"robust tuning over {len(mappings)} conditions")
         try:
-            shared = design_robust(mappings, gm_loss_max=gm_loss_max, **kwargs)
+            shared = design_robust(mappings, spec)
         except ValueError as exc:
             raise OptionError(f"{source}: --robust: {exc}") from None
     own = [m.row.sea_state for m in mappings if m.vessel.name not in {f.name for f in failed}] \
-        if get_objective(objective).spectral and sea is None else None
-    return DesignSet(objective, tuple(band), designs, shared, own, failed)
+        if spec.goal.spectral and spec.sea is None else None
+    return DesignSet(spec.objective, spec.band, designs, shared, own, failed)

@@ -117,15 +117,33 @@ def _only_own(model, given: dict) -> None:
                       f"parameter{hint}; its parameters are {', '.join(p.cli_option for p in model.params_type.SPEC)}")
 
 
-def tuning_start(model, given: dict, vary, bounds):
-    """The start of a tuning from parameter values: the design values not given come from the
-    model's nominal rule and defaults, or the middle of the bounds when varied.
+def design_spec(args, band, *, sea=None, stroke_max_m=None):
+    """The :class:`~stabilizer.pipelines.spec.DesignSpec` of the ``tune`` and ``design`` commands' options
+    (``args``, an argparse namespace): the objective with its checked ``band``, ``--vary``, the ranges,
+    ``--gm-loss-max``, ``--roll-max`` and ``--starts``; the ``sea`` of a spectral objective and the stroke
+    limit in metres (vessel files) as given."""
+    from .spec import DesignSpec, Goal
+
+    return DesignSpec(goal=Goal(args.objective, band), vary=args.vary, Q_range=getattr(args, "Q_range", None),
+                      kappa_range=getattr(args, "kappa_range", None), alpha_range=getattr(args, "alpha_range", None),
+                      stroke_max_m=stroke_max_m, gm_loss_max=args.gm_loss_max, roll_max_deg=args.roll_max, sea=sea,
+                      starts=getattr(args, "starts", 4))
+
+
+def tuning_start(model, given: dict, design_spec):
+    """The start of a tuning from parameter values (``given``: name → value or None) for ``design_spec``:
+    the design values not given come from the model's nominal rule and defaults, or the middle of the
+    bounds (:func:`~stabilizer.pipelines.design.parameter_bounds`) when varied.
 
     Raises
     ------
     OptionError
         For a missing non-design value, a missing fixed design value, or an invalid value.
     """
+    from .design import parameter_bounds
+
+    vary = design_spec.vary if design_spec.vary is not None else model.default_vary
+    bounds = parameter_bounds(model, design_spec)
     spec = model.params_type.SPEC
     _only_own(model, given)
     values = {par.name: given.get(par.name) for par in spec}

@@ -23,6 +23,7 @@ from ..io import load_vessels
 from ..io.columns import FIELDS
 from ..vessel.mapping import VesselMapping, map_vessel
 from .design import WIDE_BAND, design_robust, design_vessel, reference_params
+from .spec import DesignSpec
 from .tank_design import fill_chart, tank_setup
 
 __all__ = ["build_design", "DesignReport", "RowDesign", "DETUNE_CURVES", "TRADEOFF_LOSSES", "model_comparison",
@@ -227,7 +228,7 @@ def _wide_eta(band):
     return np.unique(np.concatenate([np.linspace(*WIDE_BAND, 541), inside]))
 
 
-def model_comparison(row, options: dict) -> dict | None:
+def model_comparison(row, spec: DesignSpec) -> dict | None:
     """The ship-model design beside the paper-model design of the same row (``None`` for a row
     whose model is the paper's, or a system without a paper model), and the paper-model tank
     installed on the ship: its T_a, b and height evaluated by the ship model.
@@ -244,8 +245,8 @@ def model_comparison(row, options: dict) -> dict | None:
     except ValueError:
         return None
     own = paper_map.model.design
-    paper = design_vessel(paper_map, detune=False,
-                          **{**options, "vary": tuple(v for v in (options.get("vary") or ("Q", "kappa")) if v in own)})
+    paper = design_vessel(paper_map, spec.replace(vary=tuple(v for v in (spec.vary or model.default_vary) if v in own)),
+                          detune=False)
 
     def entry(params, physical, m):
         return {"model": m.model.family, "status": None, "Q": params.Q, "kappa": params.kappa,
@@ -268,7 +269,7 @@ def model_comparison(row, options: dict) -> dict | None:
             "roll_ratio": installed["roll_deg"] / ship["roll_deg"] if ship["roll_deg"] > 0 else None}
 
 
-def gm_tradeoff(mapping: VesselMapping, options: dict, losses=TRADEOFF_LOSSES) -> dict | None:
+def gm_tradeoff(mapping: VesselMapping, spec: DesignSpec, losses=TRADEOFF_LOSSES) -> dict | None:
     """The best roll reduction for each accepted GM loss (the mass, Q, κ tuned; the height kept):
     what a designer discusses with an owner. ``None`` for a model without a GM loss (none, or
     zero whatever the mass, as System II's axial absorber) or without a tunable mass."""
@@ -276,11 +277,11 @@ def gm_tradeoff(mapping: VesselMapping, options: dict, losses=TRADEOFF_LOSSES) -
     loss = model.gm_loss(reference_params(mapping))
     if "mu" not in model.design or loss is None or not float(loss) > 0.0:
         return None
-    vary = tuple(dict.fromkeys((*(options.get("vary") or ("Q", "kappa")), "mu")))
+    vary = tuple(dict.fromkeys((*(spec.vary or model.default_vary), "mu")))
     out = {"gm_loss": [], "reduction_bare": [], "roll_deg": [], "absorber_mass_t": [], "status": []}
     for loss in losses:
         try:
-            d = design_vessel(mapping, detune=False, **{**options, "vary": vary, "gm_loss_max": loss})
+            d = design_vessel(mapping, spec.replace(vary=vary, gm_loss_max=loss, roll_max_deg=None), detune=False)
             values = (d.physical.reduction_bare, d.physical.roll_deg, d.physical.absorber_mass, d.result.status)
         except ValueError as exc:
             values = (None, None, None, f"failed: {exc}")
@@ -290,12 +291,12 @@ def gm_tradeoff(mapping: VesselMapping, options: dict, losses=TRADEOFF_LOSSES) -
     return out
 
 
-def _row(mapping: VesselMapping, objective, band, vary, nonlinear, say, limits=None) -> RowDesign:
+def _row(mapping: VesselMapping, spec: DesignSpec, nonlinear, say) -> RowDesign:
     """One row's design and checks; any failure in them is this row's failure (shown in the report,
     exit 1), never the other rows'."""
     row = RowDesign(mapping=mapping)
     try:
-        return _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits)
+        return _row_steps(row, mapping, spec, nonlinear, say)
     except Exception as exc:  # noqa: BLE001 - one row's failure must not take the others down
         row.error = (row.error + "; " if row.error else "") + f"failed: {_describe(exc)}"
         return row
@@ -307,13 +308,12 @@ def _describe(exc: BaseException) -> str:
     return text if isinstance(exc, ValueError) else f"{type(exc).__name__}: {text}"
 
 
-def _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits) -> RowDesign:
+def _row_steps(row, mapping, spec: DesignSpec, nonlinear, say) -> RowDesign:
     model = mapping.model
-    eta_star = band[0] if objective == "harmonic" else None
-    options = dict(objective=objective, band=band, vary=vary, eta_star=eta_star)
+    objective, band = spec.objective, spec.band
     say(f"tuning {row.name!r} ({model.family} model)")
     try:
-        design = design_vessel(mapping, **options, **(limits or {}))
+        design = design_vessel(mapping, spec)
     except Exception as exc:  # noqa: BLE001 - see _row
         row.error = f"tuning failed: {_describe(exc)}"
         return row
@@ -335,8 +335,10 @@ def _row_steps(row, mapping, objective, band, vary, nonlinear, say, limits) -> R
     if model.family != "paper" and objective != "harmonic" and tank is None:
         say(f"paper-model design and GM-loss trade-off for {row.name!r}")
         try:
-            row.comparison = model_comparison(row, {k: v for k, v in options.items()})
-            row.tradeoff = gm_tradeoff(mapping, options)
+            # the comparisons take the objective and the variables; the row's limits are its design's own
+            plain = DesignSpec(goal=spec.goal, vary=spec.vary)
+            row.comparison = model_comparison(row, plain)
+            row.tradeoff = gm_tradeoff(mapping, plain)
         except Exception as exc:  # noqa: BLE001 - see _row
             row.notes.append(f"the comparison with the paper model failed: {_describe(exc)}")
     near = _plot_band(band) if band[0] < band[1] else _plot_band((0.8 * band[0], 1.2 * band[0]))
@@ -396,9 +398,8 @@ def _assess_row(row, sea, criterion, band, say) -> None:
         row.error = (row.error + "; " if row.error else "") + f"irregular seas: {_describe(exc)}"
 
 
-def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robust=None,
-                 nonlinear=True, command="", progress=None, seaway=None, criterion=None, sheet=None,
-                 skip_invalid=False, family=None, gm_loss_max=None, roll_max=None,
+def build_design(path, spec: DesignSpec = DesignSpec(), *, robust=None, nonlinear=True, command="", progress=None,
+                 seaway=None, criterion=None, sheet=None, skip_invalid=False, family=None,
                  external_tables=False) -> DesignReport:
     """Map, tune and check every row of a vessel file; see the module docstring.
 
@@ -406,8 +407,10 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robus
     ----------
     path : str or Path
         Vessel CSV file.
-    objective, band, vary :
-        As for :func:`stabilizer.tuning.tune`.
+    spec : DesignSpec
+        What each row's design is asked for (:mod:`~stabilizer.pipelines.spec`): the objective and
+        band, the variables (None: each row's default, a tank's fill), the accepted GM loss and the
+        roll target of a varied mass (see :func:`~stabilizer.pipelines.design.tune_vessel`).
     robust : bool, optional
         Also tune one absorber for all rows (default: when the file has several rows of one
         system).
@@ -429,9 +432,6 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robus
         The dynamics family (``"ship"``, the default where a system has one, or ``"paper"``).
         A ship-model row also gets the paper-model design beside it and the trade-off of roll
         reduction against accepted GM loss.
-    gm_loss_max, roll_max :
-        The accepted GM loss and the roll target [deg] of a varied mass (see
-        :func:`~stabilizer.pipelines.design.tune_vessel`).
     """
     from .inputs import map_row
 
@@ -440,13 +440,12 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robus
     loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid, external_tables=external_tables)
     vessels = loaded.vessels
     mappings = [map_row(v, family) for v in vessels]
-    limits = {"gm_loss_max": gm_loss_max, "roll_max_deg": roll_max}
-    vary = None if vary is None else tuple(vary)  # None: each row's default (a tank's fill)
+    objective, band, vary = spec.objective, spec.band, spec.vary
     seas = [seaway if seaway is not None else m.row.sea_state for m in mappings]
     rows = []
     for m, sea in zip(mappings, seas):
         with memo_scope():  # the row's work, each piece once: its design, figures and sea-state statistics
-            row = _row(m, objective, tuple(band), vary, nonlinear, say, limits)
+            row = _row(m, spec, nonlinear, say)
             if sea is not None:
                 _assess_row(row, sea, criterion, band, say)
         rows.append(row)
@@ -466,8 +465,7 @@ def build_design(path, *, objective="minimax", band=(0.8, 1.2), vary=None, robus
     if robust:
         say("robust design over all rows")
         try:
-            r = design_robust(mappings, objective=objective, band=band, vary=vary, gm_loss_max=gm_loss_max,
-                              eta_star=band[0] if objective == "harmonic" else None)
+            r = design_robust(mappings, spec)
             report.robust = r.result
             report.robust_rows = r.rows
         except Exception as exc:  # noqa: BLE001 - the rows' designs stand without the robust one

@@ -72,7 +72,7 @@ def tank_setup(mapping: VesselMapping, vary) -> TankSetup:
     """
     tank = mapping.row.tank
     if tank is None:
-        vary = tuple(vary) if vary is not None else ("Q", "kappa")
+        vary = tuple(vary) if vary is not None else mapping.model.default_vary
         if "fill" in vary:
             raise ValueError("cannot vary 'fill': the row has no tank (give the tank column, u_tube or free_surface, "
                              "and its dimensions)")

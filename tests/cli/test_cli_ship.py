@@ -13,6 +13,7 @@ from stabilizer.io import read_vessels
 from stabilizer.models import SHIP_I
 from stabilizer.pipelines.design import tune_vessel
 from stabilizer.vessel import map_vessel
+from stabilizer.pipelines.spec import DesignSpec
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIP = str(ROOT / "vessels" / "paper_ship.csv")
@@ -126,7 +127,7 @@ def test_gm_loss_limit_is_a_constraint_and_is_reported(capsys):
     doc = json.loads(out)
     assert code == 0 and doc["status"] == "optimal"
     assert doc["gm_loss"] == pytest.approx(0.12, rel=1e-6) and doc["gm_loss"] <= 0.12 * (1 + 1e-6)
-    free = tune_vessel(map_vessel(read_vessels(SHIP)[0]), vary=("Q", "kappa"))
+    free = tune_vessel(map_vessel(read_vessels(SHIP)[0]), DesignSpec(vary=("Q", "kappa")))
     assert free.gm_loss > 0.5  # the paper's ship: its whole tank water as the moving mass
 
 

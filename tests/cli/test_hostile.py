@@ -216,10 +216,10 @@ def test_a_crash_in_one_row_fails_that_row_alone(tmp_path, capsys, monkeypatch):
 
     real = pipeline.design_vessel
 
-    def flaky(mapping, **kwargs):
+    def flaky(mapping, *args, **kwargs):
         if mapping.vessel.name == "bad":
             raise ZeroDivisionError("float division by zero")
-        return real(mapping, **kwargs)
+        return real(mapping, *args, **kwargs)
 
     path = vessel_file(tmp_path, name="good", rows=[ROW.replace("Stern trawler, tank 0.1 m above G", "bad")])
     monkeypatch.setattr(pipeline, "design_vessel", flaky)

@@ -85,6 +85,9 @@ class HullTwoTanks(LinearModel):
     def bare(self, p):
         return p.replace(mu=0.0, mu2=0.0)
 
+    def absorber_mass_ratio(self, p):
+        return p.mu + p.mu2
+
     def vessel_quantities(self, vessel):
         return ship_quantities(vessel)
 
@@ -261,4 +264,28 @@ def test_vessel_row_maps_and_designs(tmp_path, capsys):
     assert tuning["status"] == "optimal" and tuning["system"] == "two-tanks"
     assert {"Q", "kappa", "Q2", "kappa2"} <= set(tuning) and tuning["certificate"]["certified"]
     assert row["physical"]["reduction_bare"] > 0.5
+    assert row["physical"]["absorber_mass"] == pytest.approx(28.8, rel=1e-12)  # both tanks' mass, not one's
+    assert any("2 absorbers" in w and "Q2, kappa2" in w for w in row["warnings"])
     assert "two tank ship" in (tmp_path / "report.html").read_text()
+
+
+def test_the_default_vary_tunes_every_tank(capsys, tmp_path):
+    """Without --vary a model's default is every absorber's Q and κ (Model.default_vary), not only the first's."""
+    assert MODEL.default_vary == ("Q", "kappa", "Q2", "kappa2")
+    fixed = [x for name in ("eps", "mu", "alpha", "kappa0", "inertia_ratio", "mu2", "alpha2")
+             for x in (MODEL.params_type.parameter(name).cli_option, repr(P[name]))]
+    code, out, err = run(capsys, "tune", "--system", "two-tanks", *fixed, "--band", "0.8:1.2", "--json")
+    assert code == 0, err
+    assert json.loads(out)["vary"] == ["Q", "kappa", "Q2", "kappa2"]
+
+
+def test_an_unstable_design_is_never_certified():
+    """Tanks heavy enough that their static coupling beats the roll stiffness (ΔGM/GM > 1): the response
+    |G(iη)| exists but there is no steady state, so the certificate stays open, and the tuning keeps
+    the GM loss below 1 (the general models' static-stability constraint)."""
+    p = MODEL.params(**dict(P, mu=0.04, mu2=0.04, Q=0.9, Q2=0.9))
+    assert MODEL.gm_loss(p) > 1 and not MODEL.stable(p)
+    c = MODEL.certify(p, (0.8, 1.2))
+    assert not c.certified and c.upper_R == float("inf")
+    (expr, lo, hi), = MODEL.design_constraints(p)
+    assert expr < lo  # the tuner's constraint excludes it

@@ -273,7 +273,7 @@ def test_the_trawler_design_does_each_piece_of_work_once(monkeypatch):
         monkeypatch.setattr(fn, "uncached", wrapped)
 
     counting(certificate.certify_linear, lambda model, params, band, check=True: (model.name, params, tuple(band), check))
-    counting(design.tune_vessel, lambda mapping, **kw: (id(mapping), repr(sorted(kw.items()))))
+    counting(design.tune_vessel, lambda mapping, spec=None, **kw: (id(mapping), spec, repr(sorted(kw.items()))))
     trawler = Path(__file__).parents[2] / "vessels" / "trawler.csv"
     report = build_design(trawler, seaway=Seaway("jonswap", 3.0, 9.0), nonlinear=False)
     assert report.rows[0].ok and report.rows[0].seastate is not None

@@ -14,6 +14,7 @@ from stabilizer.pipelines.design import design_robust, design_vessel
 from stabilizer.vessel import map_vessel
 from stabilizer.waves.excitation import white_noise
 from stabilizer.waves.spectra import Seaway
+from stabilizer.pipelines.spec import DesignSpec, Goal
 
 TRAWLER = read_vessels("vessels/trawler.csv")[0]
 P = ShipParams(eps=0.014, mu=0.15 / 41.6, alpha=-0.16, kappa0=0.1, kappa=0.5, Q=0.98, inertia_ratio=41.6)
@@ -30,7 +31,7 @@ def test_every_objective_certifies_on_the_ship_model(objective):
 
 def test_rms_objective_in_a_sea_state_and_under_white_noise():
     m = map_vessel(TRAWLER)
-    d = design_vessel(m, objective="rms", sea=Seaway("jonswap", 2.0, 10.2), detune=False)
+    d = design_vessel(m, DesignSpec(goal=Goal("rms"), sea=Seaway("jonswap", 2.0, 10.2)), detune=False)
     assert d.result.status == "optimal" and d.result.model == "ship"
     r = tune(SHIP_I, P, objective="rms", vary=("Q", "kappa"), excitations=[white_noise(1.0)])
     h2 = tune(SHIP_I, P, objective="h2", vary=("Q", "kappa"))
@@ -42,7 +43,7 @@ def test_robust_design_shares_the_tank_over_two_loading_conditions():
     light = TRAWLER.replace(name="trawler light", displacement=850e3, KG=4.0,
                             roll_period=TRAWLER.vessel.roll_period * 0.96)
     maps = [map_vessel(TRAWLER), map_vessel(light)]
-    r = design_robust(maps, vary=("Q", "kappa"), gm_loss_max=0.2)
+    r = design_robust(maps, DesignSpec(vary=("Q", "kappa"), gm_loss_max=0.2))
     assert r.result.status == "optimal", r.result.message
     (p1, p2) = r.result.condition_params
     assert p2.mu == pytest.approx(p1.mu * 950 / 850, rel=1e-12)  # one tank: μ_i = m/M_i

@@ -13,6 +13,7 @@ from stabilizer.models.certificate import certify
 from stabilizer.pipelines.design import (detuning, physical_design, robust_conditions, tune_robust, tune_vessel,
                                       vessel_bounds)
 from stabilizer.vessel import map_vessel
+from stabilizer.pipelines.spec import DesignSpec
 from ..helpers import PAPER
 
 SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0], "paper")
@@ -109,7 +110,7 @@ def test_vessel_bounds_keep_the_absorber_in_the_hull():
     assert v.KG - lo * SHIP.GM == pytest.approx(v.KM, abs=1e-12)  # at KM (no depth given)
     deep = map_vessel(v.replace(depth=6.0), "paper")
     assert v.KG - vessel_bounds(deep).alpha[0] * deep.GM == pytest.approx(6.0)
-    r = tune_vessel(SHIP, vary=("Q", "kappa", "alpha"))
+    r = tune_vessel(SHIP, DesignSpec(vary=("Q", "kappa", "alpha")))
     kgb = physical_design(SHIP, r.params, r.band).KG_B
     assert -1e-9 <= kgb <= v.KM + 1e-9
 

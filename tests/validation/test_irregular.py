@@ -21,6 +21,7 @@ from stabilizer.waves.spectra import Seaway
 from stabilizer.models.tmd import from_den_hartog, to_den_hartog
 from stabilizer.analysis.tuning import Bounds, tune
 from stabilizer.vessel import map_vessel
+from stabilizer.pipelines.spec import DesignSpec, Goal
 SHIP = map_vessel(read_vessels("vessels/paper_ship.csv")[0], "paper")
 DESIGN = SHIP.params(Q=0.8532, kappa=0.3646)  # the ship's minimax tank
 
@@ -140,7 +141,7 @@ def test_rms_design_keeps_the_vessels_excitation():
     from stabilizer.pipelines.design import physical_design, tune_vessel
 
     ex = vessel_excitation(SHIP, Seaway("jonswap", 2.0, 8.63))
-    rms = tune_vessel(SHIP, objective="rms", excitations=[ex])
+    rms = tune_vessel(SHIP, DesignSpec(goal=Goal("rms")), excitations=[ex])
     minimax = tune_vessel(SHIP)
     assert rms.params.eps == SHIP.eps == minimax.params.eps
     a, b = physical_design(SHIP, rms.params, (0.8, 1.2)), physical_design(SHIP, minimax.params, (0.8, 1.2))

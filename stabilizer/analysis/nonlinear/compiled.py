@@ -32,6 +32,7 @@ import contextlib
 import functools
 import hashlib
 import os
+import platform
 import shutil
 import subprocess
 import tempfile
@@ -134,18 +135,29 @@ def _compile(function):
                       RuntimeWarning, stacklevel=3)
         return function
     cache = _cache_dir()
-    with tempfile.TemporaryDirectory(dir=cache) as tmp:
+    with tempfile.TemporaryDirectory() as tmp:  # generated outside the cache: a read-only cache still serves
         source = Path(tmp) / f"{function.name()}.c"
         gen = ca.CodeGenerator(source.name, {"with_header": False})
         gen.add(function)
         gen.generate(tmp + os.sep)
         code = source.read_bytes()
-        digest = hashlib.sha256(b"|".join([code, compiler.encode(), " ".join(FLAGS).encode()])).hexdigest()
-        library = cache / f"{function.name()}_{digest[:20]}.so"
+        digest = hashlib.sha256(b"|".join([code, compiler.encode(), " ".join(FLAGS).encode(),
+                                           platform.machine().encode()])).hexdigest()
+        name = f"{function.name()}_{digest[:20]}.so"
+        library = cache / name
         if not library.exists():
-            partial = Path(tmp) / library.name
-            subprocess.run([compiler, *FLAGS, str(source), "-o", str(partial), "-lm"], check=True, capture_output=True)
-            os.replace(partial, library)  # atomic: another process may compile the same
+            if not os.access(cache, os.W_OK):  # a shared cache we may not write: our own beside it
+                cache = Path(tempfile.gettempdir()) / f"stabilizer-cache-{os.getuid()}"
+                cache.mkdir(mode=0o700, exist_ok=True)
+                library = cache / name
+        if not library.exists():
+            partial = Path(tempfile.mkdtemp(dir=cache)) / name
+            try:
+                subprocess.run([compiler, *FLAGS, str(source), "-o", str(partial), "-lm"], check=True,
+                               capture_output=True)
+                os.replace(partial, library)  # atomic: another process may compile the same
+            finally:
+                shutil.rmtree(partial.parent, ignore_errors=True)
     return ca.external(function.name(), str(library))
 
 

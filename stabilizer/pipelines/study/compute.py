@@ -53,6 +53,7 @@ def run_case(case: Case) -> list[dict]:
     from ...waves.statistics import criterion_value
     from ..assess import linear_statistics
     from ..design import design_vessel
+    from ..spec import DesignSpec, Goal
 
     seas = list(case.sea_states) or [None]
     records = [_blank(case, sea) for sea in seas]
@@ -77,9 +78,9 @@ def run_case(case: Case) -> list[dict]:
                                                        f"{model.label} has none")
     try:
         seaways = [None if sea is None else Seaway(sea[0], sea[1], sea[2], sea[3]) for sea in seas]
-        design = design_vessel(mapping, objective=case.objective, band=case.band, vary=case.vary,
-                               sea=seaways[0] if objective.spectral else None, detune=False,
-                               gm_loss_max=case.gm_loss_max)
+        spec = DesignSpec(goal=Goal(case.objective, case.band), vary=case.vary, gm_loss_max=case.gm_loss_max,
+                          sea=seaways[0] if objective.spectral else None)
+        design = design_vessel(mapping, spec, detune=False)
     except Exception as exc:  # noqa: BLE001 - a case's failure is its record
         return all_records(status="failed", message=_describe(exc))
     result, physical = design.result, design.physical

@@ -1,0 +1,73 @@
+"""The design spec (issue 20: one frozen spec in): checked when made, errors name its fields."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import pytest
+
+from stabilizer.errors import OptionError, SpecError
+from stabilizer.pipelines.spec import DesignSpec, Goal
+
+
+def test_defaults_and_the_goal_carries_its_band():
+    spec = DesignSpec()
+    assert spec.objective == "minimax" and spec.band == (0.8, 1.2) and spec.eta_star is None
+    h = Goal.at(1.05)
+    assert h.objective == "harmonic" and h.band == (1.05, 1.05) and h.eta_star == 1.05
+    assert DesignSpec(goal=h).eta_star == 1.05
+    assert Goal("rms").spectral and not Goal().spectral
+
+
+def test_frozen_and_replace_checks_again():
+    spec = DesignSpec(vary=["Q", "kappa", "Q"], Q_range=[0.9, 1.1])
+    assert spec.vary == ("Q", "kappa") and spec.Q_range == (0.9, 1.1)  # normalised to tuples
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        spec.starts = 8
+    assert spec.replace(starts=8).starts == 8 and spec.starts == 4
+    with pytest.raises(SpecError, match=r"DesignSpec\.starts"):
+        spec.replace(starts=0)
+    assert hash(spec) == hash(DesignSpec(vary=("Q", "kappa"), Q_range=(0.9, 1.1)))  # equal specs share work
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    (dict(vary="Q,kappa"), "DesignSpec.vary"),
+    (dict(vary=()), "DesignSpec.vary"),
+    (dict(Q_range=(1.2, 0.9)), "DesignSpec.Q_range"),
+    (dict(kappa_range=(0.1, math.nan)), "DesignSpec.kappa_range"),
+    (dict(stroke_max_m=-1.0), "DesignSpec.stroke_max_m"),
+    (dict(gm_loss_max=1.5), "DesignSpec.gm_loss_max"),
+    (dict(roll_max_deg=True), "DesignSpec.roll_max_deg"),
+    (dict(starts=2.5), "DesignSpec.starts"),
+    (dict(goal="minimax"), "DesignSpec.goal"),
+])
+def test_bad_specs_name_the_field(kwargs, field):
+    with pytest.raises(SpecError, match=field.replace(".", r"\.")) as info:
+        DesignSpec(**kwargs)
+    assert isinstance(info.value, ValueError) and isinstance(info.value, OptionError)
+
+
+@pytest.mark.parametrize("kwargs, text", [
+    (dict(objective="peak"), "valid are minimax"),
+    (dict(objective="harmonic", band=(0.9, 1.1)), "one frequency"),
+    (dict(band=(1.1, 1.1)), "η1 < η2"),
+    (dict(band=(0.0, 1.1)), "0 < η1"),
+    (dict(band=(0.8,)), "(lower, upper)"),
+])
+def test_bad_goals_name_the_field(kwargs, text):
+    with pytest.raises(SpecError, match=r"Goal\.") as info:
+        Goal(**kwargs)
+    assert text in str(info.value)
+
+
+def test_the_api_refuses_what_the_cli_refuses():
+    """A Python user gets the same answer as the command line for a mass varied without a target."""
+    from stabilizer.models.ship import SHIP_I
+    from stabilizer.pipelines.design import tune_parameters
+
+    p = SHIP_I.params(eps=0.01, mu=0.02, alpha=0.5, kappa0=0.05, kappa=0.1, Q=1.0, inertia_ratio=30.0)
+    with pytest.raises(SpecError, match=r"DesignSpec\.vary \(option --vary\).*roll_max_deg"):
+        tune_parameters(SHIP_I, p, DesignSpec(vary=("Q", "kappa", "mu")))
+    with pytest.raises(SpecError, match=r"eps \(option --eps\)"):
+        tune_parameters(SHIP_I, p.replace(eps=0.0), DesignSpec())
