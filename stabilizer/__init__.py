@@ -55,6 +55,8 @@ _LAZY = {
     "design_vessel": "stabilizer.pipelines.design", "design_robust": "stabilizer.pipelines.design",
     "assess": "stabilizer.pipelines.assess", "build_design": "stabilizer.pipelines.report",
     "run_study": "stabilizer.pipelines.study", "build_paper": "stabilizer.pipelines.paper",
+    "DesignSpec": "stabilizer.pipelines.spec", "Goal": "stabilizer.pipelines.spec", "SpecError": "stabilizer.errors",
+    "tune_vessel": "stabilizer.pipelines.design",
 }
 
 __all__ = ["__version__", *_LAZY]

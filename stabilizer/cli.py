@@ -30,10 +30,10 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{self.prog}: error: {message} (see '{self.prog} --help')")
 
 
-# -- option types: the value parsers of :mod:`stabilizer.pipelines.inputs` ---------------------
+# -- option types: the value parsers of :mod:`stabilizer.options` ---------------------------------
 def _type(name):
     def parse(text):
-        from .pipelines import inputs
+        from . import options as inputs
 
         try:
             return getattr(inputs, f"parse_{name}")(text)

@@ -1,5 +1,5 @@
 """The subcommands of the ``stabilizer`` command line: each reads its options, has them checked
-(:mod:`stabilizer.pipelines.inputs`), calls one pipeline and prints (text from
+(:mod:`stabilizer.options`), calls one pipeline and prints (text from
 :mod:`stabilizer.output.text`, or JSON to stdout)."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from pathlib import Path
 from .cli import parameter_options
 from .errors import OptionError
 from .output.progress import reporter as _say
-from .pipelines import inputs
+from . import options as inputs
 
 
 def _load(args, path, loaded=None):

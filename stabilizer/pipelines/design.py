@@ -114,9 +114,18 @@ def tune_vessel(mapping: VesselMapping, spec: DesignSpec = DesignSpec(), *, exci
     """Tune one vessel row as ``spec`` asks (see :func:`vessel_bounds`). Computed once per
     :func:`~stabilizer.memo.scope` (the design and its sea-state assessment share it).
 
-    ``excitations`` are the spectral objective's (default from ``spec.sea``, :func:`excitations_for`);
-    ``on_start(done, total, 0)`` reports the multi-start; ``explain`` false skips the tunings that say
-    what an infeasible tank would need.
+    Parameters
+    ----------
+    mapping : VesselMapping
+        The row, mapped onto its model.
+    spec : DesignSpec
+        The objective and band, the variables, ranges, limits, sea state and multi-start count.
+    excitations : list, optional
+        The spectral objective's excitations (default from ``spec.sea``, :func:`excitations_for`).
+    on_start : callable, optional
+        ``on_start(done, total, 0)`` reports the multi-start.
+    explain : bool
+        False skips the tunings that say what an infeasible tank would need.
 
     ``spec.gm_loss_max`` (default the row's ``gm_loss_max`` column) limits the free-surface GM loss.
     With the mass among the varied variables (``"mu"``), ``spec.roll_max_deg`` asks for the least

@@ -23,6 +23,7 @@ from ..io import load_vessels
 from ..io.columns import FIELDS
 from ..vessel.mapping import VesselMapping, map_vessel
 from .design import WIDE_BAND, design_robust, design_vessel, reference_params
+from ..errors import SpecError
 from .spec import DesignSpec
 from .tank_design import fill_chart, tank_setup
 
@@ -433,13 +434,16 @@ def build_design(path, spec: DesignSpec = DesignSpec(), *, robust=None, nonlinea
         A ship-model row also gets the paper-model design beside it and the trade-off of roll
         reduction against accepted GM loss.
     """
-    from .inputs import map_row
-
     path = Path(path)
     say = progress or (lambda message: None)
     loaded = load_vessels(path, sheet=sheet, skip_invalid=skip_invalid, external_tables=external_tables)
     vessels = loaded.vessels
-    mappings = [map_row(v, family) for v in vessels]
+    mappings = []
+    for v in vessels:
+        try:
+            mappings.append(map_vessel(v, family))
+        except ValueError as exc:  # the family asked for does not fit a row
+            raise SpecError(f"family (option --model): {exc}") from None
     objective, band, vary = spec.objective, spec.band, spec.vary
     seas = [seaway if seaway is not None else m.row.sea_state for m in mappings]
     rows = []

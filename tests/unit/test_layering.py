@@ -24,7 +24,8 @@ ALLOWED = {
     "io": {"errors", "memo", "models", "waves", "vessel"},
     "pipelines": {"errors", "memo", "models", "waves", "vessel", "analysis", "io"},
     "output": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines"},
-    "cli": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines", "output", "root"},
+    "options": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines"},
+    "cli": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines", "output", "options", "root"},
     "root": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines", "output"},
 }
 

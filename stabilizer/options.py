@@ -1,8 +1,10 @@
-"""What the user chose, checked and turned into pipeline inputs: a model and its parameters
-(from parameter values, a vessel row, or both), a band, a sea state, a criterion.
+"""The command line's options, parsed, checked and turned into pipeline inputs: a model and its
+parameters (from parameter values, a vessel row, or both), a band, a sea state, a criterion, and the
+:class:`~stabilizer.pipelines.spec.DesignSpec` of a design (:func:`design_spec`).
 
-The command line's options arrive here; every problem is an
-:class:`~stabilizer.errors.OptionError` naming the option, the value and what is valid.
+A layer of its own between the pipelines and the command line: the pipelines parse no options (they
+take a spec and raise errors that name its fields); the command line's options arrive here, and every
+problem is an :class:`~stabilizer.errors.OptionError` naming the option, the value and what is valid.
 """
 
 from __future__ import annotations
@@ -12,10 +14,10 @@ import math
 import os
 import re
 
-from ..analysis.tuning.objectives import get_objective
-from ..errors import OptionError
-from ..models import registry
-from ..models.parameters import ParameterError
+from .analysis.tuning.objectives import get_objective
+from .errors import OptionError
+from .models import registry
+from .models.parameters import ParameterError
 
 __all__ = ["parse_finite", "parse_eta_range", "parse_range", "parse_band", "parse_vary", "parse_float_list",
            "parse_objectives", "parse_sea_state", "parse_positive_int", "parse_starts", "parse_fraction", "parse_angle", "model_inputs", "map_row", "check_design", "resolve_model", "tuning_start", "check_band", "check_tuning", "check_criterion",
@@ -122,7 +124,7 @@ def design_spec(args, band, *, sea=None, stroke_max_m=None):
     (``args``, an argparse namespace): the objective with its checked ``band``, ``--vary``, the ranges,
     ``--gm-loss-max``, ``--roll-max`` and ``--starts``; the ``sea`` of a spectral objective and the stroke
     limit in metres (vessel files) as given."""
-    from .spec import DesignSpec, Goal
+    from .pipelines.spec import DesignSpec, Goal
 
     return DesignSpec(goal=Goal(args.objective, band), vary=args.vary, Q_range=getattr(args, "Q_range", None),
                       kappa_range=getattr(args, "kappa_range", None), alpha_range=getattr(args, "alpha_range", None),
@@ -140,7 +142,7 @@ def tuning_start(model, given: dict, design_spec):
     OptionError
         For a missing non-design value, a missing fixed design value, or an invalid value.
     """
-    from .design import parameter_bounds
+    from .pipelines.design import parameter_bounds
 
     vary = design_spec.vary if design_spec.vary is not None else model.default_vary
     bounds = parameter_bounds(model, design_spec)
@@ -176,7 +178,7 @@ def check_band(objective: str, band) -> tuple:
 def check_tuning(stroke_max=None, Q_range=None, kappa_range=None, alpha_range=None) -> None:
     """A stroke limit must be > 0, the lower bounds of Q and κ too, and every bound a valid value of
     its parameter (:mod:`stabilizer.models.parameters`)."""
-    from ..models.parameters import Params
+    from .models.parameters import Params
 
     if stroke_max is not None and not stroke_max > 0:
         raise OptionError(f"option --stroke-max: invalid value {stroke_max:g}: the stroke limit must be > 0")
@@ -194,7 +196,7 @@ def check_tuning(stroke_max=None, Q_range=None, kappa_range=None, alpha_range=No
 
 def map_row(row, family):
     """The mapping of a vessel row onto the model of ``family`` (``--model``)."""
-    from ..vessel.mapping import map_vessel
+    from .vessel.mapping import map_vessel
 
     try:
         return map_vessel(row, family)
@@ -212,7 +214,7 @@ def check_design(spectrum, criterion) -> None:
 
 def check_criterion(criterion) -> None:
     """An RMS roll criterion: a NORDFORSK class or degrees > 0."""
-    from ..waves.statistics import criterion_value
+    from .waves.statistics import criterion_value
 
     try:
         criterion_value(criterion)
@@ -236,8 +238,8 @@ def sea_state(spectrum=None, hs=None, tp=None, t1=None, tz=None, gamma=3.3, scat
     OptionError
         For missing or invalid options; InputError for a bad scatter file.
     """
-    from ..waves import Excitation, ScatterDiagram, Seaway
-    from ..waves.spectra import check_gamma
+    from .waves import Excitation, ScatterDiagram, Seaway
+    from .waves.spectra import check_gamma
 
     if spectrum is None or spectrum == "white":
         return None if spectrum is None else Excitation(white=1.0, label="white noise, S = 1")
@@ -253,7 +255,7 @@ def sea_state(spectrum=None, hs=None, tp=None, t1=None, tz=None, gamma=3.3, scat
     kind = next((k for k, v in periods.items() if v is not None), None)
     if kind is None:
         raise OptionError("one of the options --tp, --t1, --tz is required")
-    from ..waves.spectra import HS_RANGE, TP_RANGE
+    from .waves.spectra import HS_RANGE, TP_RANGE
 
     for option, value, (lo, hi), unit in (("--hs", hs, HS_RANGE, "m"), (f"--{kind}", periods[kind], TP_RANGE, "s")):
         if not (value > 0 and lo <= value <= hi):
@@ -367,7 +369,7 @@ def parse_objectives(text: str):
 
 def parse_sea_state(text: str):
     """``SPECTRUM:HS:TP[:GAMMA]`` → (spectrum, hs, tp, gamma)."""
-    from ..waves.spectra import check_gamma
+    from .waves.spectra import check_gamma
 
     valid = "expected SPECTRUM:HS:TP[:GAMMA] with SPECTRUM pm, ittc or jonswap, HS > 0 m, TP > 0 s, e.g. jonswap:2:8.63"
     parts = text.split(":")
@@ -376,7 +378,7 @@ def parse_sea_state(text: str):
         raise _bad(text, valid)
     hs, tp, *rest = _numbers(":".join(parts[1:]), ":", valid)
     gamma = rest[0] if rest else 3.3
-    from ..waves.spectra import HS_RANGE, TP_RANGE
+    from .waves.spectra import HS_RANGE, TP_RANGE
 
     if not (HS_RANGE[0] < hs <= HS_RANGE[1] and TP_RANGE[0] <= tp <= TP_RANGE[1]):
         raise _bad(text, f"{valid}; a sea state has Hs up to {HS_RANGE[1]:g} m and Tp from {TP_RANGE[0]:g} to "
@@ -506,7 +508,7 @@ def check_study(settings, *, workers, scheduler, loaded, directory, source=None,
     what differs: its table would otherwise mix two studies."""
     settings.check()
     if scheduler is not None:
-        from .study.runner import check_scheduler_address
+        from .pipelines.study.runner import check_scheduler_address
 
         try:
             check_scheduler_address(scheduler)
@@ -520,7 +522,7 @@ def check_study(settings, *, workers, scheduler, loaded, directory, source=None,
             and not any(v.sea_state for v in loaded.vessels):
         raise OptionError("option --objective rms: no sea state: give --sea-state SPECTRUM:HS:TP or Hs and Tp columns "
                           "in the file")
-    from ..io.paths import output_directory
+    from .io.paths import output_directory
 
     output_directory(directory)
     for name in ("results.csv", "results.xlsx", "summary.html", "summary.json", "study.json"):
@@ -528,7 +530,7 @@ def check_study(settings, *, workers, scheduler, loaded, directory, source=None,
         if source is not None and os.path.exists(target) and os.path.samefile(source, target):
             raise OptionError(f"option --out: the study writes {target!r}, which is the input file; give another --out")
     if workers is not None and scheduler is None:
-        from .study.runner import capped_workers
+        from .pipelines.study.runner import capped_workers
 
         return capped_workers(workers, len(cases) if cases is not None else 1 << 30)
     return workers, None
