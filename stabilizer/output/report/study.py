@@ -44,11 +44,11 @@ def summary_tables(frame, pivot: bool = True) -> list[dict]:
 
 
 def _median(values):
-    values = sorted(v for v in values if v is not None)
-    if not values:
-        return None
-    n = len(values)
-    return values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2])
+    """The median of the values that are not None (None when there are none)."""
+    import statistics
+
+    values = [v for v in values if v is not None]
+    return statistics.median(values) if values else None
 
 
 def render_study(result, command: str = "") -> str:
