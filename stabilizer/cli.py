@@ -206,11 +206,11 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status. Output is terminal-safe (``terminal_safe``)."""
     from .io.atomic import command_scope
-    from .output.progress import TerminalSafe, close_all
+    from .output.progress import TerminalSafe, bars_closed
     args, streams = None, (sys.stdout, sys.stderr)
     sys.stdout, sys.stderr = TerminalSafe(sys.stdout), TerminalSafe(sys.stderr, keep="\n\t\r")
     try:
-        with command_scope():  # the files this command reads, which its outputs may not replace
+        with command_scope(), bars_closed():  # the files it reads (no output replaces them); no bar left drawn
             args = build_parser().parse_args(argv)
             from . import cli_commands
             return getattr(cli_commands, f"cmd_{args.command}")(args)
@@ -227,7 +227,6 @@ def main(argv: list[str] | None = None) -> int:
         os.dup2(devnull, sys.stdout.fileno())
         return 1
     finally:
-        close_all()  # no bar left drawn (its cursor hidden) by an error or an interruption
         sys.stdout, sys.stderr = streams
 
 

@@ -156,7 +156,7 @@ def cmd_seaway(args) -> int:
 def cmd_tune(args) -> int:
     from .output import text
     from .output.progress import ProgressBar
-    from .pipelines.design import design_rows, tune_parameters
+    from .pipelines.design import check_parameter_tuning, design_rows, tune_parameters
 
     band = inputs.check_tune(objective=args.objective, band=args.band, spectrum=args.spectrum,
                              given=_sea(args, given=True), scatter=args.scatter, file=args.file, robust=args.robust,
@@ -166,6 +166,7 @@ def cmd_tune(args) -> int:
     if args.file is None:
         given = {par.name: getattr(args, par.dest) for par in parameter_options()}
         model, spec = inputs.resolve_model(args.system, args.model), inputs.design_spec(args, band, sea=_sea(args))
+        check_parameter_tuning(model, spec, given.get("eps"))  # before the start values: what cannot apply
         done = tune_parameters(model, inputs.tuning_start(model, given, spec), spec, stroke_max=args.stroke_max,
                                on_start=on_start)
         _out(args, done.to_dict(), lambda: text.parameter_tuning(done))

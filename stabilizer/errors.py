@@ -84,6 +84,11 @@ class OptionError(ValueError):
 
 class SpecError(OptionError):
     """An invalid design spec (:class:`~stabilizer.pipelines.spec.DesignSpec`) or a setting of one that
-    cannot apply: the message names the spec's field (``DesignSpec.vary``), with the command-line option
-    that sets it where there is one, the value and what would be valid. A ``ValueError`` (and an
-    :class:`OptionError`, so the command line answers it as bad input, exit 2)."""
+    cannot apply: the message names the spec's field (``DesignSpec.starts``), or the command-line option
+    that sets it (``option --vary``) where the setting came from one, the value and what would be valid;
+    ``field`` is the spec's field either way. A ``ValueError`` (and an :class:`OptionError`, so the
+    command line answers it as bad input, exit 2)."""
+
+    def __init__(self, message: str, *, field: str | None = None):
+        super().__init__(message)
+        self.field = field

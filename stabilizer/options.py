@@ -247,7 +247,7 @@ def sea_state(spectrum=None, hs=None, tp=None, t1=None, tz=None, gamma=3.3, scat
     if scatter is not None:
         if hs is not None or any(v is not None for v in periods.values()):
             raise OptionError("option --scatter: the scatter diagram replaces --hs and --tp/--t1/--tz")
-        from ..io.scatter import read_scatter
+        from .io.scatter import read_scatter
 
         return ScatterDiagram.from_table(spectrum, *read_scatter(scatter), gamma=gamma)
     if hs is None:

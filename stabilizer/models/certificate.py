@@ -266,7 +266,7 @@ def refined_peaks(model, params, band, n: int = 2001, xtol: float = 1e-12):
 
 
 # -- the Hamiltonian proof (linear models) ---------------------------------------------------
-def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60):
+def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60, unstable: bool = False):
     """Bracket of max over the band of g(η) = |C(iηI − A)⁻¹B| (see the module docstring).
 
     Parameters
@@ -278,6 +278,10 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60):
         g(η) for a float η: the accurate pointwise value of |G(iη)|.
     candidates : iterable of float
         Frequencies to evaluate first (known or suspected maxima).
+    unstable : bool
+        Leave the bracket open when A has a pole in the right half plane (no steady state). The
+        general linear core asks for it; the two-degree-of-freedom models report their stability
+        beside the bracket (the detuning table's ``stable``), as they always have.
 
     Returns
     -------
@@ -296,7 +300,7 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60):
         return lower, at, lower, [at]
     if undamped:  # a pole on the imaginary axis in the band: |G| is unbounded there, and the
         return lower, at, math.inf, [at]  # test (which needs iηI − A invertible) proves nothing
-    if any(p.real > UNDAMPED * max(1.0, abs(p)) for p in poles):  # unstable: no steady state to bound
+    if unstable and any(p.real > UNDAMPED * max(1.0, abs(p)) for p in poles):  # no steady state to bound
         return lower, at, math.inf, [at]
     if lower == 0.0:
         return 0.0, at, 0.0, []
@@ -367,18 +371,23 @@ def _linear_bracket(model, params, band, candidates, index):
         def g(e):
             return abs(H(float(e))[index])
 
-        lower, at, upper, found = hamiltonian_bracket(A, B, C[index:index + 1], band, g, candidates)
+        lower, at, upper, found = hamiltonian_bracket(A, B, C[index:index + 1], band, g, candidates,
+                                                      unstable=not model.closed_form)
         return eps * lower, at, eps * upper, found
     Q = model.coordinates(params.replace(eps=1.0))
     best = (-math.inf, float(band[0]), -math.inf, [])
     found_all = []
     for row in range(1, model.dof):
         lower, at, upper, found = hamiltonian_bracket(A, B, C[row:row + 1], band,
-                                                      lambda e, row=row: abs(Q(float(e))[row]), candidates)
+                                                      lambda e, row=row: abs(Q(float(e))[row]), candidates,
+                                                      unstable=True)
         found_all += found
+        if math.isnan(lower) or math.isnan(best[0]):  # an undefined value: the bracket is undefined (never closed)
+            best = (math.nan, at, math.nan, found_all)
+            continue
         if lower > best[0]:
             best = (lower, at, best[2], found_all)
-        top = upper if not upper <= best[2] else best[2]  # a NaN bound stays NaN (never closed)
+        top = math.nan if math.isnan(upper) or math.isnan(best[2]) else max(best[2], upper)
         best = (best[0], best[1], top, found_all)
     return eps * best[0], best[1], eps * best[2], found_all
 

@@ -9,10 +9,11 @@ work ends, and a log of hour-long work needs a line every few seconds.
 
 from __future__ import annotations
 
+import contextlib
 import sys
 import time
 
-__all__ = ["ProgressBar", "reporter", "TerminalSafe", "terminal_safe", "close_all"]
+__all__ = ["ProgressBar", "reporter", "TerminalSafe", "terminal_safe", "close_all", "bars_closed"]
 
 LOG_INTERVAL = 5.0
 
@@ -33,6 +34,7 @@ class ProgressBar:
         self.start = time.perf_counter()
         self.last = -1e9
         self.finished = False
+        self.ended = self.start
         self._rich = None  # (Progress, task) once drawn on a terminal
 
     def _rate(self, done: int, reused: int) -> float:
@@ -92,8 +94,8 @@ class ProgressBar:
         if self.quiet:
             return
         now = time.perf_counter()
-        if self.finished and done < total:  # a new cycle of the same bar: time it afresh
-            self.start, self.last, self.finished = now, -1e9, False
+        if self.finished and done < total:  # a new cycle of the same bar: timed from the last one's end
+            self.start, self.last, self.finished = self.ended, -1e9, False
         end = done >= total
         if self.tty:
             if end or now - self.last >= 0.1:
@@ -104,6 +106,8 @@ class ProgressBar:
             self.stream.flush()
             self.last = now
         self.finished = end
+        if end:
+            self.ended = now
 
     def close(self) -> None:
         """End an unfinished bar (after an interruption): rich restores the cursor and ends the line."""
@@ -115,10 +119,20 @@ _LIVE: set = set()
 
 
 def close_all() -> None:
-    """End every bar still drawn (the command line calls it on the way out: an error or an interruption
-    mid-work must not leave the terminal's cursor hidden)."""
+    """End every bar still drawn (an error or an interruption mid-work must not leave the terminal's
+    cursor hidden, nor its message on the bar's line)."""
     for bar in list(_LIVE):
         bar.close()
+
+
+@contextlib.contextmanager
+def bars_closed():
+    """A block after which no bar is left drawn, however it ends (the command line runs each command in
+    one, so an error's message comes after the bars are closed)."""
+    try:
+        yield
+    finally:
+        close_all()
 
 
 def reporter(command: str, quiet: bool = False, always: bool = True):

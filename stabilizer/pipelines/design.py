@@ -175,9 +175,8 @@ def tune_vessel(mapping: VesselMapping, spec: DesignSpec = DesignSpec(), *, exci
     if "mu" in vary and spec.roll_max_deg is not None:
         return least_mass(mapping.model, start, math.radians(spec.roll_max_deg), vary=vary, **kwargs)
     if "mu" in vary and gm_limit is None:
-        raise ValueError("varying the absorber mass needs a roll target (roll_max_deg, --roll-max) or an accepted GM "
-                         "loss (gm_loss_max, --gm-loss-max or a gm_loss_max column): more mass rolls less until the "
-                         "tank takes the vessel's GM")
+        raise ValueError("varying the absorber mass needs a roll target (--roll-max) or an accepted GM loss "
+                         "(--gm-loss-max or a gm_loss_max column): more mass rolls less until the tank takes the vessel's GM")
     result = tune(mapping.model, start, vary=vary, link=link, **kwargs)
     if setup.link is None:
         if result.status == "infeasible":
@@ -353,8 +352,7 @@ def tune_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()) 
         raise ValueError(f"the absorber height of row {mappings[0].vessel.name!r} is outside the hull or the "
                          "alpha bounds of another loading condition; vary alpha or move the absorber")
     if "mu" in vary and gm_loss_max is None and not any(math.isfinite(c.gm_loss) for c in conditions):
-        raise ValueError("varying the absorber mass needs an accepted GM loss (gm_loss_max, --gm-loss-max or "
-                         "gm_loss_max columns)")
+        raise ValueError("varying the absorber mass needs an accepted GM loss (--gm-loss-max or gm_loss_max columns)")
     if gm_loss_max is None or mappings[0].model.gm_loss(start) is None:
         gm_loss_max = None
     return tune(mappings[0].model, start, objective=spec.objective, band=spec.band, vary=vary, bounds=bounds,
@@ -884,6 +882,35 @@ def parameter_bounds(model, spec: DesignSpec) -> Bounds:
     return bounds.replace(**{k: v for k, v in ranges.items() if v is not None and k in bounds.names()})
 
 
+def check_parameter_tuning(model, spec: DesignSpec, eps=None) -> None:
+    """What a tuning from parameter values (no vessel) cannot take, refused before any work: a tank's
+    fill, variables the model has not, an excitation ε ≤ 0 (``eps``, when known), a sea that is not an
+    excitation spectrum in η, and a stroke limit in metres (parameter mode's is in units of l).
+
+    Raises
+    ------
+    SpecError
+        Naming the setting as the command line spells it; its ``field`` is the spec's."""
+    vary = spec.vary if spec.vary is not None else model.default_vary
+    if "fill" in vary:
+        raise SpecError("option --vary: fill is the knob of a tank as built: give a vessel file whose row has a tank "
+                        "(the tank column and its dimensions)", field="DesignSpec.vary")
+    try:
+        check_vary(model, vary)
+    except ValueError as exc:
+        raise SpecError(f"option --vary: {exc}", field="DesignSpec.vary") from None
+    if eps is not None and not eps > 0:
+        raise SpecError(f"option --eps: invalid value {eps:g}: tuning needs an excitation ε > 0 (with ε = 0 every "
+                        "design rolls 0°, and there is nothing to reduce)", field="eps")
+    if spec.sea is not None and not isinstance(spec.sea, Excitation):
+        raise SpecError(f"DesignSpec.sea: a tuning from parameter values takes an excitation spectrum in η "
+                        f"(stabilizer.waves.Excitation), not a {type(spec.sea).__name__}: a vessel's sea state needs "
+                        "its row", field="DesignSpec.sea")
+    if spec.stroke_max_m is not None:
+        raise SpecError("DesignSpec.stroke_max_m: a tuning from parameter values takes its stroke limit in units of l "
+                        "(tune_parameters(..., stroke_max=r)), not metres", field="DesignSpec.stroke_max_m")
+
+
 def tune_parameters(model, params, spec: DesignSpec = DesignSpec(), *, stroke_max: float | None = None,
                     on_start=None) -> ParameterTuning:
     """Tune from parameter values (no vessel), as ``spec`` asks, from the start ``params``.
@@ -896,28 +923,19 @@ def tune_parameters(model, params, spec: DesignSpec = DesignSpec(), *, stroke_ma
     Raises
     ------
     SpecError
-        Naming the spec's field (and its command-line option) for settings that cannot apply.
+        For settings that cannot apply (:func:`check_parameter_tuning`), naming the setting as the
+        command line spells it (``option --vary``); its ``field`` is the spec's.
     """
+    check_parameter_tuning(model, spec, params.eps)
     vary = spec.vary if spec.vary is not None else model.default_vary
-    if "fill" in vary:
-        raise SpecError("DesignSpec.vary (option --vary): fill is the knob of a tank as built: give a vessel file whose "
-                        "row has a tank (the tank column and its dimensions)")
-    try:
-        check_vary(model, vary)
-    except ValueError as exc:
-        raise SpecError(f"DesignSpec.vary (option --vary): {exc}") from None
-    if not params.eps > 0:
-        raise SpecError(f"eps (option --eps): invalid value {params.eps:g}: tuning needs an excitation ε > 0 (with ε = 0 "
-                        "every design rolls 0°, and there is nothing to reduce)")
     band = spec.band
     kwargs = dict(objective=spec.objective, band=band, bounds=parameter_bounds(model, spec), stroke_max=stroke_max,
                   starts=spec.starts, eta_star=spec.eta_star, gm_loss_max=spec.gm_loss_max,
                   excitations=None if spec.sea is None else [spec.sea], on_start=on_start)
     try:
         if "mu" in vary and spec.roll_max_deg is None and spec.gm_loss_max is None:
-            raise SpecError("DesignSpec.vary (option --vary): varying the absorber mass needs roll_max_deg "
-                            "(--roll-max) or gm_loss_max (--gm-loss-max) (more mass rolls less until the tank takes "
-                            "the vessel's GM)")
+            raise SpecError("option --vary: varying the absorber mass needs --roll-max or --gm-loss-max (more mass "
+                            "rolls less until the tank takes the vessel's GM)", field="DesignSpec.vary")
         if "mu" in vary and spec.roll_max_deg is not None:
             result = least_mass(model, params, math.radians(spec.roll_max_deg), vary=vary, **kwargs)
         else:

@@ -336,8 +336,8 @@ def _row_steps(row, mapping, spec: DesignSpec, nonlinear, say) -> RowDesign:
     if model.family != "paper" and objective != "harmonic" and tank is None:
         say(f"paper-model design and GM-loss trade-off for {row.name!r}")
         try:
-            # the comparisons take the objective and the variables; the row's limits are its design's own
-            plain = DesignSpec(goal=spec.goal, vary=spec.vary)
+            # the comparisons take the spec but the row's own limits (its GM loss and roll target)
+            plain = spec.replace(gm_loss_max=None, roll_max_deg=None)
             row.comparison = model_comparison(row, plain)
             row.tradeoff = gm_tradeoff(mapping, plain)
         except Exception as exc:  # noqa: BLE001 - see _row
@@ -443,7 +443,7 @@ def build_design(path, spec: DesignSpec = DesignSpec(), *, robust=None, nonlinea
         try:
             mappings.append(map_vessel(v, family))
         except ValueError as exc:  # the family asked for does not fit a row
-            raise SpecError(f"family (option --model): {exc}") from None
+            raise SpecError(f"option --model: {exc}", field="family") from None
     objective, band, vary = spec.objective, spec.band, spec.vary
     seas = [seaway if seaway is not None else m.row.sea_state for m in mappings]
     rows = []

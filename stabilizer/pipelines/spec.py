@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from dataclasses import dataclass, field
 
 from ..errors import SpecError
@@ -31,7 +32,7 @@ MAX_STARTS = 1000
 
 
 def _number(owner: str, name: str, value, *, positive: bool = True, upper: float = math.inf):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
         raise SpecError(f"{owner}.{name}: invalid value {value!r}: expected a finite number")
     value = float(value)
     if (positive and not value > 0) or value > upper:
@@ -151,9 +152,14 @@ class DesignSpec:
             value = getattr(self, name)
             if value is not None:
                 object.__setattr__(self, name, _number("DesignSpec", name, value, upper=upper))
-        if isinstance(self.starts, bool) or not isinstance(self.starts, int) or not 1 <= self.starts <= MAX_STARTS:
+        if self.gm_loss_max == 1.0:  # all of GM: the ship with the tank free would have none left
+            raise SpecError("DesignSpec.gm_loss_max: invalid value 1.0: expected a fraction of GM between 0 and 1 "
+                            "(exclusive), e.g. 0.15 for 15 %")
+        if isinstance(self.starts, bool) or not isinstance(self.starts, numbers.Integral) or \
+                not 1 <= self.starts <= MAX_STARTS:
             raise SpecError(f"DesignSpec.starts: invalid value {self.starts!r}: expected a whole number from 1 to "
                             f"{MAX_STARTS}")
+        object.__setattr__(self, "starts", int(self.starts))
 
     def replace(self, **changes) -> "DesignSpec":
         """A new spec with ``changes`` (checked again)."""

@@ -41,3 +41,16 @@ def test_an_interrupted_terminal_bar_is_closed():
     bar(1, 10)
     bar.close()
     assert raw.getvalue().endswith("\n\x1b[?25h") or raw.getvalue().endswith("\n")
+
+
+def test_a_reused_bar_times_each_cycle_from_the_last_ones_end():
+    """The same bar serves each row's multi-start: its second cycle starts its clock where the first
+    ended, so the first line of a cycle shows no absurd rate."""
+    log = io.StringIO()
+    bar = ProgressBar("starts", stream=log)
+    bar(4, 4)
+    bar.last = -1e9
+    bar(1, 4)
+    line = log.getvalue().splitlines()[-1]
+    rate = float(line.split("  ")[1].split("/s")[0])
+    assert rate < 1e5 and "1/4" in line

@@ -67,7 +67,47 @@ def test_the_api_refuses_what_the_cli_refuses():
     from stabilizer.pipelines.design import tune_parameters
 
     p = SHIP_I.params(eps=0.01, mu=0.02, alpha=0.5, kappa0=0.05, kappa=0.1, Q=1.0, inertia_ratio=30.0)
-    with pytest.raises(SpecError, match=r"DesignSpec\.vary \(option --vary\).*roll_max_deg"):
+    with pytest.raises(SpecError, match=r"option --vary: varying the absorber mass needs --roll-max") as info:
         tune_parameters(SHIP_I, p, DesignSpec(vary=("Q", "kappa", "mu")))
-    with pytest.raises(SpecError, match=r"eps \(option --eps\)"):
+    assert info.value.field == "DesignSpec.vary"
+    with pytest.raises(SpecError, match=r"option --eps: invalid value 0") as info:
         tune_parameters(SHIP_I, p.replace(eps=0.0), DesignSpec())
+    assert info.value.field == "eps"
+
+
+def test_the_command_line_keeps_its_option_messages(capsys):
+    """The settings that cannot apply are named as the command line spells them, in the order it always
+    checked them (the variables, then ε, then the start values)."""
+    from stabilizer.cli import main
+
+    code = main(["tune", "--system", "I", "--eps", "0.01", "--mu", "0.05", "--alpha", "0.5", "--vary", "fill"])
+    err = capsys.readouterr().err
+    assert code == 2 and "error: option --vary: fill is the knob of a tank as built" in err
+    code = main(["tune", "--system", "I", "--eps", "0", "--mu", "0.05", "--alpha", "0.5", "--kappa0", "0.02"])
+    err = capsys.readouterr().err
+    assert code == 2 and "error: option --eps: invalid value 0: tuning needs an excitation ε > 0" in err
+    code = main(["tune", "--system", "I", "--model", "ship", "--eps", "0.01", "--mu", "0.05", "--alpha", "0.5",
+                 "--kappa0", "0.02", "--inertia-ratio", "30", "--vary", "Q,kappa,mu"])
+    err = capsys.readouterr().err
+    assert code == 2 and "error: option --vary: varying the absorber mass needs --roll-max or --gm-loss-max" in err
+
+
+def test_parameter_mode_refuses_what_it_cannot_take():
+    from stabilizer.models.system_i import SYSTEM_I
+    from stabilizer.pipelines.design import check_parameter_tuning
+    from stabilizer.waves.spectra import Seaway
+
+    with pytest.raises(SpecError, match=r"DesignSpec\.sea.*Seaway") as info:
+        check_parameter_tuning(SYSTEM_I, DesignSpec(goal=Goal("rms"), sea=Seaway("jonswap", 3.0, 9.0)))
+    assert info.value.field == "DesignSpec.sea"
+    with pytest.raises(SpecError, match=r"DesignSpec\.stroke_max_m"):
+        check_parameter_tuning(SYSTEM_I, DesignSpec(stroke_max_m=1.0))
+
+
+def test_numpy_numbers_are_numbers_and_all_of_gm_is_refused():
+    import numpy as np
+
+    spec = DesignSpec(starts=np.int64(8), stroke_max_m=np.float64(1.5))
+    assert spec.starts == 8 and type(spec.starts) is int and spec.stroke_max_m == 1.5
+    with pytest.raises(SpecError, match=r"DesignSpec\.gm_loss_max.*exclusive"):
+        DesignSpec(gm_loss_max=1.0)

@@ -110,10 +110,32 @@ def _dop853():
 
 
 def _cache_dir() -> Path:
+    """``$STABILIZER_CACHE`` (default ``~/.cache/stabilizer``), created if need be; where it cannot be
+    created, a private cache (:func:`_private_cache`)."""
     root = os.environ.get("STABILIZER_CACHE") or os.path.join(os.path.expanduser("~"), ".cache", "stabilizer")
     path = Path(root)
-    path.mkdir(parents=True, exist_ok=True)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return _private_cache()
     return path
+
+
+def _private_cache() -> Path:
+    """This user's own cache in the temporary folder, used only if it is a real directory that this user
+    owns and nobody else may write (a folder someone else made first could hold a planted library);
+    otherwise a fresh folder for this process."""
+    import stat
+
+    path = Path(tempfile.gettempdir()) / f"stabilizer-cache-{os.getuid()}"
+    try:
+        path.mkdir(mode=0o700, exist_ok=True)
+        info = os.lstat(path)
+        if stat.S_ISDIR(info.st_mode) and info.st_uid == os.getuid() and not info.st_mode & 0o077:
+            return path
+    except OSError:
+        pass
+    return Path(tempfile.mkdtemp(prefix="stabilizer-cache-"))
 
 
 #: the compiler's flags (part of the cache key)
@@ -147,8 +169,7 @@ def _compile(function):
         library = cache / name
         if not library.exists():
             if not os.access(cache, os.W_OK):  # a shared cache we may not write: our own beside it
-                cache = Path(tempfile.gettempdir()) / f"stabilizer-cache-{os.getuid()}"
-                cache.mkdir(mode=0o700, exist_ok=True)
+                cache = _private_cache()
                 library = cache / name
         if not library.exists():
             partial = Path(tempfile.mkdtemp(dir=cache)) / name
