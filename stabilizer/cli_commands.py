@@ -189,7 +189,7 @@ def cmd_design(args) -> int:
     band = inputs.check_band(args.objective, args.band)
     stem = output_stem(args.out, os.path.join("reports", os.path.splitext(os.path.basename(args.file))[0]),
                        inputs=(args.file,))
-    inputs.check_design(args.spectrum, args.criterion)
+    inputs.check_design(args.spectrum, args.criterion, args.scatter)
     seaway = _sea(args)
     _load(args, args.file)  # bad input: exit 2 before any work
     from .output import text

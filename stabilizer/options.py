@@ -204,10 +204,13 @@ def map_row(row, family):
         raise OptionError(f"option --model: {exc}") from None
 
 
-def check_design(spectrum, criterion) -> None:
-    """The sea options of a design report: a physical spectrum and a valid criterion."""
+def check_design(spectrum, criterion, scatter=None) -> None:
+    """The sea options of a design report: a physical spectrum, one sea state, and a valid criterion."""
     if spectrum == "white":
         raise OptionError("option --spectrum: the report needs a wave spectrum (pm, ittc or jonswap)")
+    if scatter is not None:
+        raise OptionError(f"option --scatter: the design report assesses one sea state (--spectrum, --hs and --tp); "
+                          f"a scatter diagram's statistics are `stabilizer seaway FILE --scatter {scatter}`")
     if criterion is not None:
         check_criterion(criterion)
 

@@ -195,3 +195,16 @@ def test_rms_tuning_uses_each_rows_own_sea_state(capsys, tmp_path):
     assert code == 2 and "stabilizer tune: error:" in err and "no sea state for row 2" in err
     code, out, err = run(capsys, "tune", SHIP, "--objective", "rms", "--hs", "2", "--tp", "8")
     assert code == 2 and "option --spectrum is required with --hs" in err
+
+
+def test_design_refuses_a_scatter_diagram_with_the_alternative(tmp_path, capsys):
+    """The design report assesses one sea state: a scatter diagram is refused up front (exit 2, nothing
+    written), naming the command that assesses it (it crashed before)."""
+    from stabilizer.cli import main
+
+    root = Path(__file__).parents[2]
+    code = main(["design", str(root / "vessels" / "trawler.csv"), "--spectrum", "jonswap", "--scatter",
+                 str(root / "examples" / "scatter_north_atlantic_sample.csv"), "--out", str(tmp_path / "r"), "--no-pdf"])
+    err = capsys.readouterr().err
+    assert code == 2 and "option --scatter" in err and "stabilizer seaway" in err and "Traceback" not in err
+    assert not list(tmp_path.iterdir())
