@@ -37,3 +37,21 @@ def printed_eq8(p, eta):
 
 # The paper's Section 4 settings (ε, μ, κ0, κ the same for both systems)
 PAPER = dict(eps=0.02, mu=0.01, kappa0=0.05, kappa=0.02)
+
+
+def run_cli(capsys, *argv):
+    """(exit status, stdout, stderr) of the command line run in-process on ``argv`` (any objects, as text)."""
+    from stabilizer.cli import main
+
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def registered(model):
+    """A pytest fixture body: ``model`` registered as a plug-in for the test, then removed."""
+    from stabilizer.models import registry
+
+    registry.register(model, replace=True)
+    yield model
+    registry.unregister(model.name)

@@ -23,10 +23,9 @@ from typing import ClassVar
 import numpy as np
 import pytest
 
-from stabilizer.cli import main
-from stabilizer.models import registry
 from stabilizer.models.linear import LinearModel
 from stabilizer.models.parameters import EPS, MU, Q, KAPPA, Parameter, ParameterSet
+from ..helpers import registered, run_cli
 
 ZETA1 = Parameter("zeta1", "ζ1", "primary damping ratio ζ1 must be a finite number ≥ 0", 0.0, True,
                   help="primary damping ratio ζ1 ≥ 0 (plug-in model sdof-tmd)")
@@ -78,15 +77,10 @@ def closed_form(eta, p=P):
 
 @pytest.fixture(autouse=True)
 def plugin():
-    registry.register(MODEL, replace=True)
-    yield MODEL
-    registry.unregister(MODEL.name)
+    yield from registered(MODEL)
 
 
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
+run = run_cli
 
 
 PARAMS = ["--system", "sdof-tmd", "--eps", "0.01", "--mu", "0.05", "--zeta1", "0.02", "--Q", "0.95", "--kappa", "0.1"]

@@ -28,11 +28,10 @@ from typing import ClassVar
 import numpy as np
 import pytest
 
-from stabilizer.cli import main
-from stabilizer.models import registry
 from stabilizer.models.linear import LinearModel
 from stabilizer.models.parameters import ALPHA, EPS, INERTIA_RATIO, KAPPA, KAPPA0, MU, Q, Parameter, ParameterSet
 from stabilizer.models.ship import SHIP_I, ship_quantities
+from ..helpers import registered, run_cli
 
 MU2 = Parameter("mu2", "μ₂", "second tank's mass ratio μ₂ must be a number from 0 to 1", 0.0, True, 1.0,
                 help="second tank's mass ratio μ₂ (plug-in hull-two-tanks)")
@@ -119,15 +118,10 @@ def closed_form(eta, p=P):
 
 @pytest.fixture(autouse=True)
 def plugin():
-    registry.register(MODEL, replace=True)
-    yield MODEL
-    registry.unregister(MODEL.name)
+    yield from registered(MODEL)
 
 
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
+run = run_cli
 
 
 def options(p=P):
