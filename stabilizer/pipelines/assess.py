@@ -283,9 +283,7 @@ def assess_scatter(mapping: VesselMapping, scatter, *, criterion=None, duration_
     for seaway, ex, prob in zip(scatter.seaways, excitations, scatter.probabilities):
         rec = {"hs": seaway.hs, "tp": seaway.tp, "probability": prob}
         for case, params in designs.items():
-            sigma = math.sqrt(linear_variance(model, params, ex))
-            m2 = linear_variance(model, params, ex, moment=2)
-            st = _stats(sigma, m2, mapping, duration_s, limit, None)
+            st = linear_statistics(mapping, params, ex, limit, duration_s=duration_s)
             rec[case] = st.to_dict()
             summary[case]["mean_sigma_deg"] += prob * st.sigma_roll_deg
             summary[case]["p_pass"] += prob * (1.0 if st.passed else 0.0)

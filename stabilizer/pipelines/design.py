@@ -24,7 +24,7 @@ from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, t
 from ..errors import InputError
 from ..memo import once
 from ..memo import scope as memo_scope
-from .spec import DesignSpec, Goal, SpecError
+from .spec import DesignSpec, SpecError
 from ..vessel.data import BOUND_FIELDS
 from ..vessel.mapping import VesselMapping, vessel_excitation
 from ..waves.excitation import Excitation

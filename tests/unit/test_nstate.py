@@ -24,6 +24,10 @@ CASES = [
     (SHIP_I, dict(eps=0.01, mu=0.02, alpha=0.8, kappa0=0.05, kappa=0.2, Q=0.97, inertia_ratio=30.0)),
 ]
 ETA = np.linspace(0.5, 1.6, 111)
+# Tolerances: the two routes are exact for the same equations and differ by rounding only. LU with pivoting
+# and Cramer's rule each lose a few digits near the resonances (condition numbers up to ~1e3 here), so 1e-12
+# of the largest value (phasors, absolute) and 1e-11 relative (squared magnitudes, the Lyapunov H2) hold on any
+# CPU with margin; the GM loss is one division each way (1e-14).
 
 
 @pytest.mark.parametrize("model, values", CASES, ids=lambda c: getattr(c, "name", ""))

@@ -8,7 +8,6 @@ JSON-ready: the rows of the study's tidy table, in :data:`COLUMNS` order.
 
 from __future__ import annotations
 
-import math
 import time
 
 from .cases import Case
