@@ -262,6 +262,12 @@ class Model(ABC):
         (:class:`~stabilizer.models.certificate.Certificate`); ``check`` false: the quick form used
         inside the tuner's refinement loop (no second route)."""
 
+    def roll_below(self, params, band, level) -> bool:
+        """Whether the roll R over the band is proven below ``level`` by a test cheaper than
+        :meth:`certify` (a linear model's one Hamiltonian test). False: not proven, never "above"
+        (the default: certify instead)."""
+        return False
+
     # -- tuning ------------------------------------------------------------------------
     @abstractmethod
     def nlp_response(self, nlp, params, eta) -> NLPResponse:

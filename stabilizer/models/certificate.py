@@ -51,7 +51,7 @@ from numpy.polynomial import polynomial as P
 from ..memo import once
 
 __all__ = ["Certificate", "certify", "certify_linear", "certify_refined", "exact_linear_peaks", "refined_peaks",
-           "hamiltonian_bracket", "positive_on", "positive_on_box", "TOLERANCE", "DELTA"]
+           "hamiltonian_bracket", "below_level", "roll_below", "positive_on", "positive_on_box", "TOLERANCE", "DELTA"]
 
 #: the relative width at which a bracket counts as closed
 TOLERANCE = 1e-9
@@ -355,6 +355,40 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60, uns
                 lower, at = polish(lower, at)
             return lower, at, gamma, found
     return lower, at, math.inf, found
+
+
+def below_level(A, B, C, band, g, level) -> bool:
+    """Whether g(η) = |C(iηI − A)⁻¹B| < ``level`` on the whole band is proven by one Hamiltonian test.
+
+    True when A has no undamped pole in the band, g(η1) < level, and H_level (balanced as in
+    :func:`hamiltonian_bracket`) has no eigenvalue flagged as on the imaginary axis at an η in the
+    closed band: g never equals the level there (Boyd & Balakrishnan 1990), so by continuity it
+    stays below it. False means "not proven" (a crossing, a near-axis eigenvalue or an undamped pole),
+    never "above": the caller then brackets the maximum itself.
+    """
+    eta1, eta2 = float(band[0]), float(band[1])
+    if not (level > 0.0 and math.isfinite(level)):
+        return False
+    poles = np.linalg.eigvals(A)
+    if any(abs(p.real) <= UNDAMPED * max(1.0, abs(p)) and eta1 <= abs(p.imag) <= eta2 for p in poles):
+        return False
+    start = g(eta1)
+    if not start < level:  # NaN too
+        return False
+    lam = np.linalg.eigvals(np.block([[A, B @ B.T / level], [-(C.T @ C) / level, -A.T]]))
+    axis = np.abs(lam.real) <= AXIS * np.maximum(1.0, np.abs(lam))
+    return not np.any(axis & (lam.imag >= eta1) & (lam.imag <= eta2))
+
+
+def roll_below(model, params, band, level) -> bool:
+    """Whether the roll R of a linear model stays below ``level`` over the band, proven by
+    :func:`below_level` (one eigenvalue problem instead of a certificate); False: not proven."""
+    eps = float(params.eps)
+    if not eps > 0.0:
+        return False
+    A, B, C, _ = model.state_space(params)
+    H = model.transfer(params.replace(eps=1.0))
+    return below_level(A, B, C[0:1], band, lambda e: abs(H(float(e))[0]), level / eps)
 
 
 def _linear_bracket(model, params, band, candidates, index):

@@ -376,6 +376,13 @@ class LinearModel(Model):
 
         return certify_linear(self, params, band, check=check)
 
+    def roll_below(self, params, band, level) -> bool:
+        """The roll proven below ``level`` over the band by one Hamiltonian test
+        (:func:`~stabilizer.models.certificate.roll_below`)."""
+        from .certificate import roll_below
+
+        return roll_below(self, params, band, level)
+
     def linear_polynomials(self, params):
         """(N, Mden, F2): |roll numerator|², |determinant|² and |stroke numerator|² as
         coefficient arrays in u = η² (low → high): (R/ε)² = N/Mden, (r/ε)² = F2/Mden (two degrees of

@@ -800,6 +800,8 @@ def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=
     inside = model.certify(params, band, check=False).peak_R if inside is None else inside
     for a, b in ((WIDE_BAND[0], band[0]), (band[1], WIDE_BAND[1])):
         if a < b:
+            if model.roll_below(params, (a, b), inside * (1.0 + 1e-6)):  # proven below: no certificate needed
+                continue
             cert = model.certify(params, (a, b), check=False)
             if cert.peak_R > inside * (1.0 + 1e-6):
                 period = "" if roll_period is None else f" (wave period {roll_period / cert.peak_eta:.3g} s)"

@@ -38,7 +38,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import quad
 
 __all__ = ["HS_RANGE", "TP_RANGE", "Seaway", "SPECTRA", "pierson_moskowitz", "ittc", "jonswap", "excitation_spectrum", "tabulated_moment",
            "ScatterDiagram", "MomentTable", "GAMMA_RANGE", "check_gamma"]
@@ -83,6 +82,8 @@ def _jonswap_shape(omega, tp, gamma):
 
 
 def _integral(fun, lo=0.0, hi=np.inf, points=()):
+    from scipy.integrate import quad  # here: a vessel file is read without scipy's integrators (a cold start)
+
     value, _ = quad(fun, lo, hi, limit=400, points=points or None, epsabs=0.0, epsrel=1e-11) if hi != np.inf \
         else quad(fun, lo, hi, limit=400, epsabs=0.0, epsrel=1e-11)
     return value

@@ -59,3 +59,26 @@ def test_single_frequency_band():
     cert = certify(SYSTEM_I, p, (1.05, 1.05))
     assert cert.peak_eta == 1.05
     assert cert.peak_R == pytest.approx(SYSTEM_I.harmonic_balance(p, [1.05]).R[0, 0], rel=1e-15)
+
+
+@settings(max_examples=60, deadline=None)
+@given(case=linear_case(), system=st.sampled_from([SYSTEM_I, TMD]), factor=st.floats(0.5, 2.0))
+def test_one_hamiltonian_test_agrees_with_the_certificate(case, system, factor):
+    """roll_below (one eigenvalue problem, used by the outside-band warning) against the full
+    certificate (a second route): proven below a level only when the certified peak is below it,
+    and always proven for a level 1 % above a closed bracket's upper bound."""
+    p, band = case
+    cert = certify(system, p, band)
+    level = factor * cert.peak_R
+    if system.roll_below(p, band, level):
+        assert cert.peak_R < level
+    if cert.certified:
+        assert system.roll_below(p, band, 1.01 * cert.upper_R)
+    assert not system.roll_below(p, band, 0.99 * cert.peak_R)
+
+
+def test_an_undamped_pole_is_never_proven_below():
+    """Without any damping the roll is unbounded at the coupled modes: never "below" any level."""
+    p = Params(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.0, kappa=0.0, Q=1.0)
+    assert not SYSTEM_I.roll_below(p, (0.5, 1.5), 1e12)
+    assert not SYSTEM_II.roll_below(p, (0.5, 1.5), 1e12)  # no cheap test for a nonlinear model: not proven

@@ -45,7 +45,17 @@ def _blank(case: Case, sea) -> dict:
 
 
 def run_case(case: Case) -> list[dict]:
-    """The result records of one case (never raises for a bad case: the record says why)."""
+    """The result records of one case (never raises for a bad case: the record says why).
+
+    The case's work shares one :func:`~stabilizer.memo.scope`: the tuner's certificate of its
+    optimum is the physical design's, computed once."""
+    from ...memo import scope
+
+    with scope():
+        return _run_case(case)
+
+
+def _run_case(case: Case) -> list[dict]:
     from ...analysis.tuning import get_objective
     from ...vessel.mapping import map_vessel, vessel_excitation
     from ...waves.spectra import Seaway
