@@ -21,6 +21,7 @@ from ..memo import scope as memo_scope
 from ..analysis.response import FrequencyResponse, frequency_response
 from ..io import load_vessels
 from ..io.columns import FIELDS
+from ..vessel.schema import COLUMNS
 from ..vessel.mapping import VesselMapping, map_vessel
 from .design import WIDE_BAND, design_robust, design_vessel, reference_params
 from ..errors import SpecError
@@ -170,16 +171,12 @@ class DesignReport:
         }
 
 
-#: the unit in which the report shows each vessel field (SI values are converted)
-VESSEL_UNITS = {"displacement": "t", "KG": "m", "KM": "m", "roll_inertia": "t·m²", "roll_period": "s",
-                "wave_moment": "kN·m", "wave_height": "m", "absorber_mass": "t", "absorber_KG": "m",
-                "roll_damping_ratio": "-", "absorber_damping_ratio": "-", "absorber_period": "s",
-                "depth": "m", "stroke_max": "m", "gm_loss_max": "-"}
+#: the unit in which the report shows each numeric vessel column (SI values are converted; from the schema)
+VESSEL_UNITS = {c.name: c.unit.shown for c in COLUMNS.values() if c.unit is not None}
 #: the units of the JSON's vessel values (SI, as the package computes)
-VESSEL_SI_UNITS = {**VESSEL_UNITS, "displacement": "kg", "roll_inertia": "kg·m²", "wave_moment": "N·m",
-                   "absorber_mass": "kg"}
-#: SI → report unit factors
-VESSEL_FACTORS = {"displacement": 1e-3, "roll_inertia": 1e-3, "wave_moment": 1e-3, "absorber_mass": 1e-3}
+VESSEL_SI_UNITS = {c.name: c.unit.si for c in COLUMNS.values() if c.unit is not None}
+#: SI → report unit factors (where they are not 1)
+VESSEL_FACTORS = {c.name: c.unit.factor for c in COLUMNS.values() if c.unit is not None and c.unit.factor != 1.0}
 
 
 def _curve_dict(resp: FrequencyResponse) -> dict:

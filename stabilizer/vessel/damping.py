@@ -35,12 +35,16 @@ import math
 from dataclasses import dataclass
 
 from ..errors import InputError, Problem
+from .schema import group
 
 __all__ = ["Losses", "orifice_loss", "orifice_for_loss", "duct_friction", "loss_factor", "LOSS_FIELDS",
            "FRICTION_FACTOR", "PLAUSIBLE_LOSS", "PLAUSIBLE_BETA"]
 
-#: the row's loss columns
-LOSS_FIELDS = ("tank_loss_coefficient", "tank_orifice_ratio", "roll_damping_quadratic")
+#: the row's loss columns (declared in :mod:`.schema`)
+LOSS_FIELDS = group("loss")
+#: each loss column's attribute of :class:`Losses`
+_LOSS_ATTRIBUTES = {"tank_loss_coefficient": "loss_coefficient", "tank_orifice_ratio": "orifice_ratio",
+                    "roll_damping_quadratic": "roll_damping_quadratic"}
 #: the duct's turbulent Darcy friction factor (Moody chart, welded steel, Re ≈ 10⁶)
 FRICTION_FACTOR = 0.015
 #: a loss coefficient beyond this is a closed valve, not a tank
@@ -105,8 +109,7 @@ class Losses:
 
     def __post_init__(self) -> None:
         problems = []
-        for name, column in (("loss_coefficient", "tank_loss_coefficient"), ("orifice_ratio", "tank_orifice_ratio"),
-                             ("roll_damping_quadratic", "roll_damping_quadratic")):
+        for column, name in _LOSS_ATTRIBUTES.items():
             value = getattr(self, name)
             if value is None:
                 continue
@@ -155,6 +158,11 @@ class Losses:
             return orifice_loss(self.orifice_ratio) + duct_friction(tank)
         return None
 
+    @classmethod
+    def from_columns(cls, values: dict) -> "Losses":
+        """The losses of a row's loss columns (absent ones None)."""
+        return cls(**{name: values.get(column) for column, name in _LOSS_ATTRIBUTES.items()})
+
     def to_dict(self) -> dict:
-        return {"tank_loss_coefficient": self.loss_coefficient, "tank_orifice_ratio": self.orifice_ratio,
-                "roll_damping_quadratic": self.roll_damping_quadratic}
+        """The loss columns and their values."""
+        return {column: getattr(self, name) for column, name in _LOSS_ATTRIBUTES.items()}

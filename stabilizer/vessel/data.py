@@ -22,8 +22,9 @@ from dataclasses import dataclass, field
 
 from ..errors import InputError, Problem
 from ..waves.spectra import SPECTRA, MomentTable, Seaway, check_gamma
-from .damping import LOSS_FIELDS, Losses
+from .damping import Losses
 from .ikeda import IKEDA_FIELDS, MainDimensions, ikeda_damping
+from .schema import BOUND_FIELDS, COLUMNS, PLAUSIBLE_DAMPING, PLAUSIBLE_LIMITS, PLAUSIBLE_MINIMA, POSITIVE, group
 from .tanks import TANK_FIELDS, make_tank
 
 __all__ = ["Vessel", "TuningBounds", "VesselRow", "G", "BOUND_FIELDS", "GM_SOURCES", "PLAUSIBLE_LIMITS",
@@ -34,26 +35,8 @@ G = 9.80665
 
 GM_SOURCES = ("hydrostatic", "period")
 
-#: damping ratios at or above these are data errors (a percentage without [%], usually): ζ0 ≥ 1 is a
-#: vessel that does not roll; an absorber at twice critical damping is locked
-PLAUSIBLE_DAMPING = {"roll_damping_ratio": 1.0, "absorber_damping_ratio": 2.0}
-
-#: upper limits beyond which a value is a unit mistake, not a vessel (SI units)
-PLAUSIBLE_LIMITS = {
-    "displacement": (1e10, "kg (10 million t)"),
-    "KG": (500.0, "m"), "KM": (500.0, "m"), "absorber_KG": (500.0, "m"), "depth": (500.0, "m"),
-    "wave_height": (40.0, "m wave height"), "Hs": (25.0, "m significant wave height"),
-    "roll_period": (600.0, "s roll period"), "absorber_period": (600.0, "s absorber period"),
-    "Tp": (40.0, "s peak period"), "stroke_max": (500.0, "m"), "beam": (200.0, "m beam"),
-    "tank_room_bottom_KG": (500.0, "m"), "tank_room_top_KG": (500.0, "m"), "tank_room_length": (500.0, "m"),
-}
-
-#: tuning-bound columns: field -> (design variable, 0 for the lower and 1 for the upper bound)
-BOUND_FIELDS = {"Q_min": ("Q", 0), "Q_max": ("Q", 1), "kappa_min": ("kappa", 0), "kappa_max": ("kappa", 1),
-                "alpha_min": ("alpha", 0), "alpha_max": ("alpha", 1)}
-
 #: the sea-state columns of a row
-SEA_FIELDS = ("spectrum", "Hs", "Tp", "gamma")
+SEA_FIELDS = group("sea")
 
 
 def _numeric_fields(cls) -> list[tuple[str, bool]]:
@@ -91,13 +74,6 @@ def _collector(obj):
 
 #: the least absorber mass ratio μ = m/M: below it an absorber has no effect (a unit mistake)
 MIN_MASS_RATIO = 1e-6
-
-#: lower limits below which a positive value is a unit mistake, not a vessel (SI units)
-PLAUSIBLE_MINIMA = {
-    "displacement": (1000.0, "kg (1 t)"), "roll_inertia": (1000.0, "kg·m²"), "roll_period": (0.5, "s roll period"),
-    "absorber_period": (0.1, "s absorber period"), "Tp": (1.0, "s peak period"), "beam": (0.5, "m beam"),
-}
-
 
 def _plausible(obj, bad) -> None:
     for name, (limit, what) in PLAUSIBLE_LIMITS.items():
@@ -177,21 +153,11 @@ class Vessel:
         if problems:
             raise InputError(problems)
 
-        positive = {
-            "displacement": "the displacement must be > 0",
-            "roll_inertia": "the roll inertia must be > 0",
-            "roll_period": "the roll period must be > 0",
-            "absorber_mass": "the absorber mass must be > 0",
-            "wave_height": "the wave height must be > 0",
-            "absorber_period": "the absorber period must be > 0",
-            "depth": "the depth must be > 0",
-            "beam": "the beam must be > 0",
-        }
-        for name, message in positive.items():
+        for name in POSITIVE:  # the schema's positive columns
             value = getattr(self, name)
             if value is not None and not value > 0.0:
-                bad(name, message)
-        for name in ("roll_damping_ratio", "absorber_damping_ratio"):
+                bad(name, f"the {name.replace('_', ' ')} must be > 0")
+        for name in PLAUSIBLE_DAMPING:
             value = getattr(self, name)
             if value is not None and value < 0.0:
                 bad(name, "a damping ratio must be ≥ 0 (fraction of critical, e.g. 0.05 or 5 %)")
@@ -621,8 +587,7 @@ class VesselRow:
         """
         names = {f.name for f in dataclasses.fields(Vessel)}
         bound_names = {f.name for f in dataclasses.fields(TuningBounds)}
-        known = names | bound_names | set(SEA_FIELDS) | {"moment_table", "moment_curve"} | set(TANK_COLUMNS) | \
-            set(LOSS_FIELDS) | set(IKEDA_FIELDS)
+        known = set(COLUMNS) | {"moment_curve"}  # the declared columns (and the table a moment_table names)
         unknown = sorted(set(values) - known)
         if unknown:
             raise TypeError(f"unknown vessel fields: {', '.join(unknown)}")
@@ -692,7 +657,7 @@ class VesselRow:
                                         column="tank", value=tank.type))
         losses = Losses()
         try:
-            losses = Losses(*(values.get(name) for name in LOSS_FIELDS))
+            losses = Losses.from_columns(values)
         except InputError as exc:
             problems.extend(exc.problems)
         if hull_damping is not None:

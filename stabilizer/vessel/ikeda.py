@@ -32,6 +32,7 @@ import math
 from dataclasses import dataclass
 
 from ..errors import InputError, Problem
+from .schema import group
 
 __all__ = ["MainDimensions", "ikeda_components", "ikeda_damping", "IkedaDamping", "IKEDA_FIELDS", "LIMITS",
            "FIT_AMPLITUDES"]
@@ -42,8 +43,7 @@ G = 9.81
 RHO = 1025.0
 NU = 1.14e-6
 #: the row's columns of the method
-IKEDA_FIELDS = ("length_pp", "draft", "block_coefficient", "midship_coefficient", "bilge_keel_length",
-                "bilge_keel_breadth")
+IKEDA_FIELDS = group("ikeda")
 #: the method's validity: quantity -> (lower, upper, its column(s))
 LIMITS = {"B/d": (2.5, 4.5, "beam, draft"), "C_B": (0.5, 0.85, "block_coefficient"),
           "C_M": (0.9, 0.99, "midship_coefficient"), "OG/d": (-1.5, 0.2, "draft, KG"),

@@ -49,6 +49,7 @@ from dataclasses import dataclass, fields
 from typing import ClassVar
 
 from ..errors import InputError, Problem
+from .schema import group
 
 __all__ = ["Tank", "UTubeTank", "FreeSurfaceTank", "TankAbsorber", "TANK_TYPES", "TANK_FIELDS", "make_tank",
            "SEAWATER", "SHALLOW_DEPTH_RATIO", "MODES"]
@@ -408,10 +409,8 @@ class FreeSurfaceTank(Tank):
 #: the tank types, by the ``tank`` column's value
 TANK_TYPES = {cls.type: cls for cls in (UTubeTank, FreeSurfaceTank)}
 
-#: every tank column (besides ``tank``); their units and meanings are the vessel file's column table
-#: (:data:`stabilizer.io.columns.FIELDS`), declared there once
-TANK_FIELDS = ("tank_spacing", "tank_reservoir_width", "tank_duct_height", "tank_length", "tank_duct_KG", "tank_breadth",
-               "tank_bottom_KG", "tank_height", "tank_fill", "tank_density")
+#: every tank column (besides ``tank``), with its unit and meaning declared once in :mod:`.schema`
+TANK_FIELDS = group("tank")
 
 
 def make_tank(kind: str, values: dict) -> tuple[Tank | None, list[Problem]]:
