@@ -8,6 +8,7 @@ import numpy as np
 
 from ..models.base import Model
 from ..models.registry import get_model
+from ..records import finite_or_none
 
 __all__ = ["FrequencyResponse", "frequency_response"]
 
@@ -65,9 +66,9 @@ class FrequencyResponse:
                     {
                         "eta": eta,
                         "branch": k,
-                        "R": _finite_or_none(R),
-                        "r": _finite_or_none(self.r[i, k]),
-                        "w0": _finite_or_none(self.w0[i, k]),
+                        "R": finite_or_none(R),
+                        "r": finite_or_none(self.r[i, k]),
+                        "w0": finite_or_none(self.w0[i, k]),
                         "stable": bool(self.stable[i, k]),
                     }
                 )
@@ -117,11 +118,6 @@ class FrequencyResponse:
 
 def _plural(n: int, one: str, many: str | None = None) -> str:
     return f"{n} {one if n == 1 else (many or one + 's')}"
-
-
-def _finite_or_none(value):
-    value = float(value)
-    return value if np.isfinite(value) else None
 
 
 def frequency_response(model: Model | str, params, eta) -> FrequencyResponse:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from ..records import json_ready
 from .atomic import atomic_write
 
 __all__ = ["write_table", "json_ready", "spreadsheet_text", "FORMULA_LEADS"]
@@ -18,19 +19,6 @@ def spreadsheet_text(value):
     if isinstance(value, str) and value.startswith(FORMULA_LEADS):
         return "'" + value
     return value
-
-
-def json_ready(obj):
-    """``obj`` for strict JSON: non-finite floats become null, tuples lists, numpy scalars Python ones."""
-    if isinstance(obj, dict):
-        return {k: json_ready(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [json_ready(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    if hasattr(obj, "item") and not isinstance(obj, (str, bytes)):  # numpy scalars
-        return json_ready(obj.item())
-    return obj
 
 
 def write_table(frame, path, sheet: str = "results") -> str:

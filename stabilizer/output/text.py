@@ -436,7 +436,7 @@ def seaway(run, angle=None) -> str:
 
 def json_text(obj) -> str:
     """Strict JSON of a result (non-finite numbers become null), indented."""
-    from ..io.results import json_ready
+    from ..records import json_ready
 
     return json.dumps(json_ready(obj), indent=2, ensure_ascii=False, allow_nan=False)
 

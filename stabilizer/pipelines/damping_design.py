@@ -31,6 +31,7 @@ from ..models.quadratic import (HARMONIC, NO_STOP, SHIP_I_QUADRATIC, QuadraticSh
                                fixed_points)
 from ..vessel.damping import duct_friction, loss_factor, orifice_for_loss
 from ..vessel.mapping import VesselMapping
+from ..records import fields_dict
 
 __all__ = ["DampingDesign", "damping_wanted", "design_damping", "damping_tuning", "hull_equivalent", "linear_vary", "WAVE_HEIGHTS", "CHECK_TOLERANCE"]
 
@@ -132,7 +133,8 @@ class DampingDesign:
         return SHIP_I_QUADRATIC
 
     def to_dict(self) -> dict:
-        out = {k: getattr(self, k) for k in self.__dataclass_fields__ if k != "params"}
+        out = fields_dict(self)
+        del out["params"]
         out["warnings"] = list(self.warnings)
         out["parameters"] = None if self.params is None else self.params.as_dict()
         return out

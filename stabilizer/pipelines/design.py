@@ -29,6 +29,7 @@ from ..vessel.data import BOUND_FIELDS
 from ..vessel.mapping import VesselMapping, vessel_excitation
 from ..waves.excitation import Excitation
 from ..waves.spectra import ScatterDiagram, Seaway
+from ..records import fields_dict
 
 __all__ = ["design_vessel", "design_robust", "VesselDesign", "RobustDesign", "tune_vessel", "tune_robust",
            "physical_design", "detuning", "PhysicalDesign", "vessel_bounds", "reference_params", "robust_conditions",
@@ -461,8 +462,7 @@ class PhysicalDesign:
     tank: dict | None = None
 
     def to_dict(self) -> dict:
-        return {k: list(v) if k == "unproven" else getattr(self, k) for k, v in
-                ((k, getattr(self, k)) for k in self.__dataclass_fields__)}
+        return {**fields_dict(self), "unproven": list(self.unproven)}
 
 
 def proven_peak(model, params, band):

@@ -18,6 +18,7 @@ import numpy as np
 
 from .. import __version__
 from ..memo import scope as memo_scope
+from ..records import finite_or_none
 from ..analysis.response import FrequencyResponse, frequency_response
 from ..io import load_vessels
 from ..io.columns import FIELDS
@@ -185,7 +186,7 @@ def _curve_dict(resp: FrequencyResponse) -> dict:
 
 
 def _nan_to_none(a):
-    return [[None if not np.isfinite(x) else float(x) for x in row] for row in np.asarray(a)]
+    return [[finite_or_none(x) for x in row] for row in np.asarray(a)]
 
 
 def _sha256(path: Path) -> str:

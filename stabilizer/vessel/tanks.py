@@ -50,6 +50,7 @@ from typing import ClassVar
 
 from ..errors import InputError, Problem
 from .schema import group
+from ..records import fields_dict
 
 __all__ = ["Tank", "UTubeTank", "FreeSurfaceTank", "TankAbsorber", "TANK_TYPES", "TANK_FIELDS", "make_tank",
            "SEAWATER", "SHALLOW_DEPTH_RATIO", "MODES"]
@@ -167,7 +168,7 @@ class Tank:
         raise NotImplementedError
 
     def to_dict(self) -> dict:
-        return {"type": self.type, **{f.name: getattr(self, f.name) for f in fields(self)}}
+        return {"type": self.type, **fields_dict(self)}
 
 
 #: a tank dimension beyond this is a unit mistake, not a tank [m]

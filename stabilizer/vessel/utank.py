@@ -39,6 +39,7 @@ import math
 from dataclasses import dataclass
 
 from .data import G
+from ..records import fields_dict
 
 __all__ = ["UTube", "lloyd_frequency", "size_u_tube", "PROPORTIONS", "SEAWATER"]
 
@@ -75,7 +76,7 @@ class UTube:
         return stroke * self.level_per_stroke
 
     def to_dict(self) -> dict:
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return fields_dict(self)
 
 
 def size_u_tube(period: float, mass: float, beam: float, *, density: float = SEAWATER,

@@ -13,20 +13,21 @@ import pytest
 HEAVY = ["pandas", "matplotlib", "pint", "scipy", "casadi"]
 ROOT = Path(__file__).resolve().parents[2] / "stabilizer"
 
-#: each layer and the layers it may import (besides itself); ``errors`` and ``memo`` are the standard-library base
+#: each layer and the layers it may import (besides itself); ``errors``, ``memo`` and ``records`` are the standard-library base
 ALLOWED = {
     "errors": set(),
     "memo": set(),
-    "models": {"errors", "memo"},
-    "waves": {"errors", "memo"},
-    "vessel": {"errors", "memo", "models", "waves"},
-    "analysis": {"errors", "memo", "models", "waves"},
-    "io": {"errors", "memo", "models", "waves", "vessel"},
-    "pipelines": {"errors", "memo", "models", "waves", "vessel", "analysis", "io"},
-    "output": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines"},
-    "options": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines"},
-    "cli": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines", "output", "options", "root"},
-    "root": {"errors", "memo", "models", "waves", "vessel", "analysis", "io", "pipelines", "output"},
+    "records": set(),
+    "models": {"errors", "memo", "records"},
+    "waves": {"errors", "memo", "records"},
+    "vessel": {"errors", "memo", "records", "models", "waves"},
+    "analysis": {"errors", "memo", "records", "models", "waves"},
+    "io": {"errors", "memo", "records", "models", "waves", "vessel"},
+    "pipelines": {"errors", "memo", "records", "models", "waves", "vessel", "analysis", "io"},
+    "output": {"errors", "memo", "records", "models", "waves", "vessel", "analysis", "io", "pipelines"},
+    "options": {"errors", "memo", "records", "models", "waves", "vessel", "analysis", "io", "pipelines"},
+    "cli": {"errors", "memo", "records", "models", "waves", "vessel", "analysis", "io", "pipelines", "output", "options", "root"},
+    "root": {"errors", "memo", "records", "models", "waves", "vessel", "analysis", "io", "pipelines", "output"},
 }
 
 

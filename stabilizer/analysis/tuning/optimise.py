@@ -20,6 +20,7 @@ from scipy.optimize import OptimizeResult
 
 from ...models.base import Model
 from ...models.registry import get_model
+from ...records import json_ready
 from .nlp import Condition, get_nlp
 from .objectives import get_objective
 
@@ -121,17 +122,17 @@ class TuningResult(OptimizeResult):
         """The JSON contract of ``stabilizer tune``."""
         keys = ("system", "model", "objective", *self.design, "value", "peak_R", "peak_eta", "certified_peak_R",
                 "status", "iterations", "message")
-        out = {k: _jsonable(self[k]) for k in keys}
+        out = {k: json_ready(self[k]) for k in keys}
         out.update(certified_peak_eta=self.certified_peak_eta, certified_value=self.certified_value,
-                   certificate=_jsonable_dict(self.certificate),
-                   stroke_r=_jsonable(self.stroke_r), gm_loss=_jsonable(self.get("gm_loss")), vary=list(self.vary), band=list(self.band),
+                   certificate=json_ready(self.certificate),
+                   stroke_r=json_ready(self.stroke_r), gm_loss=json_ready(self.get("gm_loss")), vary=list(self.vary), band=list(self.band),
                    ipopt_status=self.ipopt_status, refinements=self.refinements, starts=len(self.starts))
         if "mass_search" in self:
-            out["mass_search"] = _jsonable_dict(self["mass_search"])
+            out["mass_search"] = json_ready(self["mass_search"])
         # tanks: what a level limit needs, the level in a sea state, one geometry's shared damping and fills
         for key in ("least_height", "sea_level", "fill_search", "damping_ratio", "fills", "search"):
             if key in self:
-                out[key] = _jsonable_dict(self[key])
+                out[key] = json_ready(self[key])
         return out
 
     def to_frame(self):
@@ -158,20 +159,6 @@ class TuningResult(OptimizeResult):
         from ...output.plotting import plot_tuning
 
         return plot_tuning(self, ax=ax, **kwargs)
-
-
-def _jsonable(value):
-    if isinstance(value, (float, np.floating)):
-        return float(value) if math.isfinite(value) else None
-    return value
-
-
-def _jsonable_dict(value):
-    if isinstance(value, dict):
-        return {k: _jsonable_dict(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_jsonable_dict(v) for v in value]
-    return _jsonable(value)
 
 
 class _Problem:

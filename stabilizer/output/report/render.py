@@ -18,10 +18,9 @@ import math
 from pathlib import Path
 from types import SimpleNamespace
 
-import numpy as np
 
 from ...analysis.tuning import OBJECTIVES
-from ...io.results import json_ready
+from ...records import json_ready
 
 __all__ = ["render_html", "write_report", "fmt", "render_pdf", "write_all", "render_paper", "write_paper",
            "safe_url_fetcher"]
@@ -203,18 +202,6 @@ def render_pdf(html: str, target) -> None:
     document.write_pdf(str(target))
 
 
-def _json_default(obj):
-    if isinstance(obj, (np.floating, np.integer)):
-        return obj.item()
-    if isinstance(obj, np.ndarray):
-        return obj.tolist()
-    if isinstance(obj, (set, tuple)):
-        return list(obj)
-    if isinstance(obj, Path):
-        return str(obj)
-    return str(obj)
-
-
 def write_all(stem, outputs: dict) -> list[str]:
     """Write ``stem + suffix`` for every ``suffix: write(path)`` in ``outputs``, all or nothing
     (:func:`stabilizer.io.atomic.atomic_write_set`: temporaries first; on any error the old set
@@ -237,7 +224,7 @@ def text_writer(text: str):
 
 
 def _json_writer(data):
-    return text_writer(json.dumps(json_ready(data), indent=1, ensure_ascii=False, default=_json_default,
+    return text_writer(json.dumps(json_ready(data), indent=1, ensure_ascii=False, default=str,
                                   allow_nan=False))
 
 
