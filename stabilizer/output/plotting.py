@@ -397,8 +397,8 @@ def plot_gm_tradeoff(row):
     if pairs:
         x, y = zip(*pairs)
         ax.plot(x, y, "o-", color="C0", lw=1.5, ms=4, label="best design for the accepted GM loss")
-    if row.physical and row.physical.get("gm_loss") is not None:
-        ax.plot([100 * row.physical["gm_loss"]], [row.physical["reduction_bare"]], "*", ms=11, color="C3",
+    if row.physical and row.physical.gm_loss is not None:
+        ax.plot([100 * row.physical.gm_loss], [row.physical.reduction_bare], "*", ms=11, color="C3",
                 label="this design")
     ax.set_xlim(0, 100 * max(t["gm_loss"]) * 1.05)
     ax.set_xlabel("accepted free-surface GM loss ΔGM/GM = μj/Q² [%]")
@@ -431,8 +431,8 @@ def plot_fill_chart(row):
         ax2 = ax.twinx()
         ax2.plot(gm, [p["reduction_bare"] for p in points], "--", color="C2", lw=1.2, label="roll reduction")
         ax2.set_ylabel("peak roll reduction vs bare [%]", color="C2")
-    if row.physical and row.physical.get("tank"):
-        t = row.physical["tank"]
+    if row.physical and row.physical.tank:
+        t = row.physical.tank
         ax.plot([t["GM_solid"]], [t["fill"]], "*", ms=11, color="C3", label="this design")
     ax.set_xlabel("solid GM of the loading condition [m]")
     ax.set_ylabel("tank fill [m]")

@@ -389,7 +389,7 @@ def design_summary(report, files) -> str:
     lines = []
     for r in report.rows:
         if r.physical:
-            d = r.physical
+            d = r.physical.to_dict()
             t = d.get("tank")
             what = (f"{'U-tube' if t['type'] == 'u_tube' else 'free-surface tank'} filled to {t['fill']:.4g} m, period "
                     f"{t['period']:.4g} s, damping ratio {t['damping_ratio']:.3g}" if t else

@@ -11,7 +11,7 @@ from __future__ import annotations
 import datetime as _dt
 import hashlib
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -44,14 +44,15 @@ MAP_KAPPA = (0.5, 2.0)
 MAP_POINTS = 41
 
 
-@dataclass
+@dataclass(frozen=True)
 class RowDesign:
-    """One vessel row: its mapping, tuning and every check of the design."""
+    """One vessel row: its mapping, tuning and every check of the design (immutable: built once its
+    pieces are computed; :func:`dataclasses.replace` derives a row with more)."""
 
     mapping: VesselMapping
     result: object | None = None  # TuningResult
     error: str | None = None
-    physical: dict | None = None
+    physical: object | None = None  # PhysicalDesign (a tank's with its fill chart)
     detuning: list = field(default_factory=list)
     curves: dict = field(default_factory=dict)  # name -> FrequencyResponse
     qk_map: dict | None = None
@@ -59,7 +60,6 @@ class RowDesign:
     nonlinear_note: str = ""
     seastate: object | None = None  # Assessment in the irregular sea state, when one is given
     plot_eta: np.ndarray | None = None
-    physical_obj: object | None = None  # the PhysicalDesign behind ``physical``
     notes: list = field(default_factory=list)  # design warnings (each names its model)
     comparison: dict | None = None  # the ship-model design beside the paper-model one (model_comparison)
     fill_chart: list | None = None  # a tank's fill against GM (tank_design.fill_chart)
@@ -89,9 +89,9 @@ class RowDesign:
         return None
 
 
-@dataclass
+@dataclass(frozen=True)
 class DesignReport:
-    """A finished design report: inputs, provenance and every computed result."""
+    """A finished design report: inputs, provenance and every computed result (immutable)."""
 
     source: Path
     sha256: str
@@ -101,12 +101,12 @@ class DesignReport:
     objective: str
     band: tuple
     vary: tuple
-    rows: list
+    rows: tuple
     robust: object | None = None  # TuningResult
-    robust_rows: list = field(default_factory=list)  # per-row physical designs of the robust absorber
+    robust_rows: tuple = ()  # per-row physical designs of the robust absorber
     robust_error: str | None = None
     seaway: object | None = None  # the irregular sea state of the report, if any
-    invalid: list = field(default_factory=list)  # rows left out by skip_invalid: Rejected.to_dict()
+    invalid: tuple = ()  # rows left out by skip_invalid: Rejected.to_dict()
     sheet: str | None = None
 
     @property
@@ -127,8 +127,8 @@ class DesignReport:
         """The ``stabilizer design --json`` summary: files, failures, invalid rows, per-row roll."""
         return {"files": files, "failures": self.failures, "invalid": self.invalid,
                 "vessels": [{"name": r.name, "status": r.result.status if r.result else "failed",
-                             "roll_deg": r.physical["roll_deg"] if r.physical else None,
-                             "reduction_bare": r.physical["reduction_bare"] if r.physical else None}
+                             "roll_deg": r.physical.roll_deg if r.physical else None,
+                             "reduction_bare": r.physical.reduction_bare if r.physical else None}
                             for r in self.rows]}
 
     def to_dict(self) -> dict:
@@ -146,7 +146,7 @@ class DesignReport:
                 "mapping": r.mapping.to_dict(),
                 "tuning": r.result.to_dict() if r.result is not None else None,
                 "failure": r.failure,
-                "physical": r.physical,
+                "physical": r.physical.to_dict() if r.physical is not None else None,
                 "detuning": r.detuning,
                 "curves": {name: _curve_dict(resp) for name, resp in r.curves.items()},
                 "qk_map": r.qk_map,
@@ -227,7 +227,7 @@ def _wide_eta(band):
     return np.unique(np.concatenate([np.linspace(*WIDE_BAND, 541), inside]))
 
 
-def model_comparison(row, spec: DesignSpec) -> dict | None:
+def model_comparison(mapping: VesselMapping, result, physical, spec: DesignSpec) -> dict | None:
     """The ship-model design beside the paper-model design of the same row (``None`` for a row
     whose model is the paper's, or a system without a paper model), and the paper-model tank
     installed on the ship: its T_a, b and height evaluated by the ship model.
@@ -236,7 +236,7 @@ def model_comparison(row, spec: DesignSpec) -> dict | None:
     [deg], stroke [m] and GM loss (ΔGM/GM), and ``"roll_ratio"``: how much more the paper-model
     tank rolls the ship than the ship-optimal one.
     """
-    mapping, model = row.mapping, row.mapping.model
+    model = mapping.model
     if model.family == "paper":
         return None
     try:
@@ -255,13 +255,13 @@ def model_comparison(row, spec: DesignSpec) -> dict | None:
 
     from .design import physical_design
 
-    ship = entry(row.result.params, row.physical_obj, mapping)
-    ship["status"] = row.result.status
+    ship = entry(result.params, physical, mapping)
+    ship["status"] = result.status
     theirs = entry(paper.result.params, paper.physical, paper_map)
     theirs["status"] = paper.result.status
     p = paper.result.params
-    installed_params = row.result.params.replace(Q=p.Q, kappa=p.kappa, alpha=p.alpha, mu=mapping.mu)
-    installed = entry(installed_params, physical_design(mapping, installed_params, row.result.band), mapping)
+    installed_params = result.params.replace(Q=p.Q, kappa=p.kappa, alpha=p.alpha, mu=mapping.mu)
+    installed = entry(installed_params, physical_design(mapping, installed_params, result.band), mapping)
     installed["status"] = "evaluated" if installed["stable"] is not False else \
         "unstable on the ship: the static coupling exceeds the roll stiffness (ΔGM/GM ≥ 1)"
     return {"ship": ship, "paper": theirs, "paper_on_ship": installed,
@@ -292,13 +292,13 @@ def gm_tradeoff(mapping: VesselMapping, spec: DesignSpec, losses=TRADEOFF_LOSSES
 
 def _row(mapping: VesselMapping, spec: DesignSpec, nonlinear, say) -> RowDesign:
     """One row's design and checks; any failure in them is this row's failure (shown in the report,
-    exit 1), never the other rows'."""
-    row = RowDesign(mapping=mapping)
+    exit 1), never the other rows'. The row is built once, from the pieces computed."""
+    parts = {"mapping": mapping, "notes": [], "curves": {}}
     try:
-        return _row_steps(row, mapping, spec, nonlinear, say)
+        _row_steps(parts, mapping, spec, nonlinear, say)
     except Exception as exc:  # noqa: BLE001 - one row's failure must not take the others down
-        row.error = (row.error + "; " if row.error else "") + f"failed: {_describe(exc)}"
-        return row
+        parts["error"] = (parts["error"] + "; " if parts.get("error") else "") + f"failed: {_describe(exc)}"
+    return RowDesign(**parts)
 
 
 def _describe(exc: BaseException) -> str:
@@ -307,72 +307,70 @@ def _describe(exc: BaseException) -> str:
     return text if isinstance(exc, ValueError) else f"{type(exc).__name__}: {text}"
 
 
-def _row_steps(row, mapping, spec: DesignSpec, nonlinear, say) -> RowDesign:
+def _row_steps(parts: dict, mapping, spec: DesignSpec, nonlinear, say) -> None:
+    """Compute the row's pieces into ``parts`` (the fields of its :class:`RowDesign`), step by step."""
     model = mapping.model
     objective, band = spec.objective, spec.band
-    say(f"tuning {row.name!r} ({model.family} model)")
+    name = mapping.vessel.name
+    say(f"tuning {name!r} ({model.family} model)")
     try:
         design = design_vessel(mapping, spec)
     except Exception as exc:  # noqa: BLE001 - see _row
-        row.error = f"tuning failed: {_describe(exc)}"
-        return row
-    row.result = design.result
-    params = row.result.params
-    row.physical = design.physical.to_dict()
-    row.physical_obj = design.physical
-    row.notes = list(design.notes)
-    row.detuning = design.detuning
-    row.damping = design.damping.to_dict() if design.damping is not None else None
+        parts["error"] = f"tuning failed: {_describe(exc)}"
+        return
+    result = parts["result"] = design.result
+    params = result.params
+    physical = parts["physical"] = design.physical
+    notes = parts["notes"] = list(design.notes)
+    parts["detuning"] = design.detuning
+    parts["damping"] = design.damping.to_dict() if design.damping is not None else None
     tank = mapping.row.tank
     if tank is not None and band[0] < band[1]:
-        say(f"fill chart for {row.name!r}")
+        say(f"fill chart for {name!r}")
         try:
-            row.fill_chart = fill_chart(mapping, params, band)
-            row.physical["tank"] = {**row.physical["tank"], "fill_chart": row.fill_chart}
+            chart = parts["fill_chart"] = fill_chart(mapping, params, band)
+            parts["physical"] = replace(physical, tank={**physical.tank, "fill_chart": chart})
         except Exception as exc:  # noqa: BLE001 - see _row
-            row.notes.append(f"the fill chart failed: {_describe(exc)}")
+            notes.append(f"the fill chart failed: {_describe(exc)}")
     if model.family != "paper" and objective != "harmonic" and tank is None:
-        say(f"paper-model design and GM-loss trade-off for {row.name!r}")
+        say(f"paper-model design and GM-loss trade-off for {name!r}")
         try:
             # the comparisons take the spec but the row's own limits (its GM loss and roll target)
             plain = spec.replace(gm_loss_max=None, roll_max_deg=None)
-            row.comparison = model_comparison(row, plain)
-            row.tradeoff = gm_tradeoff(mapping, plain)
+            parts["comparison"] = model_comparison(mapping, result, physical, plain)
+            parts["tradeoff"] = gm_tradeoff(mapping, plain)
         except Exception as exc:  # noqa: BLE001 - see _row
-            row.notes.append(f"the comparison with the paper model failed: {_describe(exc)}")
+            notes.append(f"the comparison with the paper model failed: {_describe(exc)}")
     near = _plot_band(band) if band[0] < band[1] else _plot_band((0.8 * band[0], 1.2 * band[0]))
-    row.plot_eta = _wide_eta(band)
-    eta = row.plot_eta
-    row.curves["bare"] = frequency_response(model, model.bare(params), eta)
-    row.curves["tuned"] = frequency_response(model, params, eta)
+    eta = parts["plot_eta"] = _wide_eta(band)
+    curves = parts["curves"]
+    curves["bare"] = frequency_response(model, model.bare(params), eta)
+    curves["tuned"] = frequency_response(model, params, eta)
     for f in DETUNE_CURVES:
-        row.curves[f"Q {100 * (f - 1):+.0f} %"] = frequency_response(model, params.replace(Q=params.Q * f), eta)
+        curves[f"Q {100 * (f - 1):+.0f} %"] = frequency_response(model, params.replace(Q=params.Q * f), eta)
     ref = reference_params(mapping, kappa=params.kappa)
-    row.curves["reference"] = frequency_response(model, ref, eta)
+    curves["reference"] = frequency_response(model, ref, eta)
     if design.damping is not None:  # the tank as built, its quadratic damping at the row's wave height
-        row.curves["as built (quadratic damping)"] = frequency_response(design.damping.model, design.damping.params, eta)
+        curves["as built (quadratic damping)"] = frequency_response(design.damping.model, design.damping.params, eta)
     if band[0] < band[1]:
-        say(f"(Q, κ) map for {row.name!r}")
+        say(f"(Q, κ) map for {name!r}")
         setup = None if tank is None else tank_setup(mapping, None)
-        row.qk_map = _qk_map(model, params, band, None if setup is None else setup.link,
-                             None if setup is None else setup.Q_bounds)
+        parts["qk_map"] = _qk_map(model, params, band, None if setup is None else setup.link,
+                                  None if setup is None else setup.Q_bounds)
     if nonlinear:
-        say(f"exact response of the full equations for {row.name!r}")
+        say(f"exact response of the full equations for {name!r}")
         from ..analysis.nonlinear.periodic import periodic_orbits
 
         try:
-            row.nonlinear = periodic_orbits(model, params, near[::6])
-            diff = _nonlinear_difference(row)
-            row.nonlinear_note = diff
+            parts["nonlinear"] = periodic_orbits(model, params, near[::6])
+            parts["nonlinear_note"] = _nonlinear_difference(parts["nonlinear"], curves["tuned"])
         except Exception as exc:  # noqa: BLE001 - see _row
-            row.nonlinear_note = f"the full equations could not be continued: {_describe(exc)}"
-    return row
+            parts["nonlinear_note"] = f"the full equations could not be continued: {_describe(exc)}"
 
 
-def _nonlinear_difference(row) -> str:
-    """A sentence comparing the harmonic balance with the exact response at the design."""
-    nl = row.nonlinear
-    tuned = row.curves["tuned"]
+def _nonlinear_difference(nl, tuned) -> str:
+    """A sentence comparing the harmonic balance (``tuned``, a FrequencyResponse) with the exact response
+    ``nl`` (a PeriodicResult) at the design."""
     stable = nl.stable
     if not stable.any():
         return "no stable periodic response of the full equations over the plotted band"
@@ -385,16 +383,16 @@ def _nonlinear_difference(row) -> str:
             f"harmonic balance there {math.degrees(hb_at):.3f}° ({diff:+.2f} %)")
 
 
-def _assess_row(row, sea, criterion, band, say) -> None:
-    """The row's roll statistics in its sea state (its regular-wave tuning shared with the design)."""
+def _assess_row(row, sea, criterion, band, say) -> RowDesign:
+    """The row with its roll statistics in its sea state (its regular-wave tuning shared with the design)."""
     from .assess import assess
 
     say(f"irregular sea state for {row.name!r}")
     try:
-        row.seastate = assess(row.mapping, sea, criterion=criterion, band=band if band[0] < band[1] else (0.8, 1.2),
-                              equivalent=True)
+        return replace(row, seastate=assess(row.mapping, sea, criterion=criterion,
+                                            band=band if band[0] < band[1] else (0.8, 1.2), equivalent=True))
     except Exception as exc:  # noqa: BLE001 - see _row
-        row.error = (row.error + "; " if row.error else "") + f"irregular seas: {_describe(exc)}"
+        return replace(row, error=(row.error + "; " if row.error else "") + f"irregular seas: {_describe(exc)}")
 
 
 def build_design(path, spec: DesignSpec = DesignSpec(), *, robust=None, nonlinear=True, command="", progress=None,
@@ -449,27 +447,26 @@ def build_design(path, spec: DesignSpec = DesignSpec(), *, robust=None, nonlinea
         with memo_scope():  # the row's work, each piece once: its design, figures and sea-state statistics
             row = _row(m, spec, nonlinear, say)
             if sea is not None:
-                _assess_row(row, sea, criterion, band, say)
+                row = _assess_row(row, sea, criterion, band, say)
         rows.append(row)
-    report = DesignReport(
-        source=path, sha256=_sha256(path), command=command,
-        created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
-        objective=objective, band=tuple(band), vary=vary if vary is not None else ("Q", "kappa"), rows=rows,
-        seaway=seaway,
-        invalid=loaded.rejected_dicts(), sheet=loaded.sheet,
-    )
     models = {m.model for m in mappings}
     if robust is None:  # by default only where one absorber can serve the rows: one system, one tank or none
         tanks = [m.row.tank for m in mappings]
         one_tank = all(t is None for t in tanks) or (all(t is not None and t == tanks[0] for t in tanks)
                                                       and objective == "minimax")
         robust = len(mappings) > 1 and len(models) == 1 and one_tank
+    robust_design = robust_error = None
     if robust:
         say("robust design over all rows")
         try:
-            r = design_robust(mappings, spec)
-            report.robust = r.result
-            report.robust_rows = r.rows
+            robust_design = design_robust(mappings, spec)
         except Exception as exc:  # noqa: BLE001 - the rows' designs stand without the robust one
-            report.robust_error = _describe(exc)
-    return report
+            robust_error = _describe(exc)
+    return DesignReport(
+        source=path, sha256=_sha256(path), command=command,
+        created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), version=__version__,
+        objective=objective, band=tuple(band), vary=vary if vary is not None else ("Q", "kappa"), rows=tuple(rows),
+        robust=None if robust_design is None else robust_design.result,
+        robust_rows=() if robust_design is None else tuple(robust_design.rows), robust_error=robust_error,
+        seaway=seaway, invalid=tuple(loaded.rejected_dicts()), sheet=loaded.sheet,
+    )

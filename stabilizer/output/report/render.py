@@ -104,8 +104,7 @@ def _row_view(row):
             "tank_svg": _tank_svg(row, notes)}
     view = SimpleNamespace(
         name=row.name, mapping=row.mapping, result=row.result, ok=row.ok, failure=row.failure,
-        physical=SimpleNamespace(**{**row.physical, "reference": SimpleNamespace(**row.physical["reference"])})
-        if row.physical else None,
+        physical=row.physical,
         detuning=[SimpleNamespace(**d) for d in row.detuning], nonlinear_note=row.nonlinear_note,
         seastate=row.seastate,
         linear=row.mapping.model.linear, vessel_rows=vessel_rows,
@@ -119,7 +118,7 @@ def _row_view(row):
 
 def _tank_svg(row, notes) -> str:
     """The tank's cross-section in its hull section, or "" (no tank, or a note why it is not drawn)."""
-    tank = (row.physical or {}).get("tank")
+    tank = row.physical.tank if row.physical is not None else None
     if not tank:
         return ""
     from ..tank_drawing import tank_section_svg
