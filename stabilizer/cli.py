@@ -10,7 +10,7 @@ import os
 import re
 import sys
 
-from .errors import InputError, OptionError  # stdlib-only, cheap
+from .errors import InputError, OptionError, spelling  # stdlib-only, cheap
 
 EXIT_BAD_INPUT, SYSTEMS_HELP, VESSEL_FILE = 2, "I, II or tmd", "vessel file (CSV, XLSX, ODS, JSON, YAML)"
 
@@ -209,25 +209,26 @@ def main(argv: list[str] | None = None) -> int:
     from .output.progress import TerminalSafe, bars_closed
     args, streams = None, (sys.stdout, sys.stderr)
     sys.stdout, sys.stderr = TerminalSafe(sys.stdout), TerminalSafe(sys.stderr, keep="\n\t\r")
-    try:
-        with command_scope(), bars_closed():  # the files it reads (no output replaces them); no bar left drawn
-            args = build_parser().parse_args(argv)
-            from . import cli_commands
-            return getattr(cli_commands, f"cmd_{args.command}")(args)
-    except UsageError as exc:
-        print(exc, file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except (InputError, OptionError) as exc:
-        prefix = f"stabilizer {args.command}: error: " if args is not None else "stabilizer: error: "
-        for problem in exc.problems if isinstance(exc, InputError) else [exc]:
-            print(prefix + str(problem), file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except BrokenPipeError:  # the reader went away (e.g. piped into head): stop quietly
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        return 1
-    finally:
-        sys.stdout, sys.stderr = streams
+    with spelling("stabilizer.options:spell"):  # errors name this command line's options
+        try:
+            with command_scope(), bars_closed():  # the files it reads (no output replaces them); no bar left drawn
+                args = build_parser().parse_args(argv)
+                from . import cli_commands
+                return getattr(cli_commands, f"cmd_{args.command}")(args)
+        except UsageError as exc:
+            print(exc, file=sys.stderr)
+            return EXIT_BAD_INPUT
+        except (InputError, OptionError) as exc:
+            prefix = f"stabilizer {args.command}: error: " if args is not None else "stabilizer: error: "
+            for problem in exc.problems if isinstance(exc, InputError) else [exc]:
+                print(prefix + str(problem), file=sys.stderr)
+            return EXIT_BAD_INPUT
+        except BrokenPipeError:  # the reader went away (e.g. piped into head): stop quietly
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return 1
+        finally:
+            sys.stdout, sys.stderr = streams
 
 
 if __name__ == "__main__":  # pragma: no cover

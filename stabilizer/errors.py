@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import dataclasses
 from dataclasses import dataclass
 
-__all__ = ["Problem", "InputError", "OptionError", "SpecError"]
+__all__ = ["Problem", "InputError", "OptionError", "SpecError", "setting", "spelling"]
 
 
 @dataclass(frozen=True)
@@ -82,13 +84,75 @@ class OptionError(ValueError):
     command line spells it), the value and what would be valid."""
 
 
-class SpecError(OptionError):
-    """An invalid design spec (:class:`~stabilizer.pipelines.spec.DesignSpec`) or a setting of one that
-    cannot apply: the message names the spec's field (``DesignSpec.starts``), or the command-line option
-    that sets it (``option --vary``) where the setting came from one, the value and what would be valid;
-    ``field`` is the spec's field either way. A ``ValueError`` (and an :class:`OptionError`, so the
-    command line answers it as bad input, exit 2)."""
+#: how a :class:`SpecError` spells settings in this context: None (the API's ``owner.field``) or the
+#: "module:function" of a spelling, ``function(owner) -> (spell, head)`` (the command line's options)
+_SPELLING: contextvars.ContextVar = contextvars.ContextVar("stabilizer_spelling", default=None)
 
-    def __init__(self, message: str, *, field: str | None = None):
-        super().__init__(message)
-        self.field = field
+
+@contextlib.contextmanager
+def spelling(where: str):
+    """Inside the block, every :class:`SpecError` spells its settings by the function ``where``
+    ("module:function", imported on first use; the command line: its options). Per context, not
+    per process: a library user's errors keep the API's names."""
+    token = _SPELLING.set(where)
+    try:
+        yield
+    finally:
+        _SPELLING.reset(token)
+
+
+def setting(name: str) -> str:
+    """Another setting named inside a :class:`SpecError`'s reason (spelt by the rendering: the API's
+    ``DesignSpec.name`` or the command line's option)."""
+    return f"\u27e6{name}\u27e7"
+
+
+class SpecError(OptionError):
+    """A setting of a pipeline that is not valid or cannot apply (a field of
+    :class:`~stabilizer.pipelines.spec.DesignSpec`, of a study's settings, or an argument), in the
+    pipeline's own terms: the setting ``owner.field``, the value and what would be valid.
+
+    ``reason`` names any other setting through :func:`setting` (a marker the rendering replaces). The message (``str``) spells every setting as the
+    Python API does (``DesignSpec.vary: … needs DesignSpec.roll_max_deg …``); the command line spells
+    them as its options (:func:`stabilizer.options.error_text`: ``option --vary: … needs --roll-max …``)
+    through :meth:`render`. A ``ValueError`` (and an :class:`OptionError`, so the command line answers
+    it as bad input, exit 2).
+    """
+
+    def __init__(self, reason: str, *, field: str | None = None, owner: str = "DesignSpec"):
+        self.reason, self.field, self.owner = reason, field, owner
+        super().__init__(self.render(self._api))
+
+    def __reduce__(self):  # across processes (a study's workers) with its field and owner
+        return _spec_error, (self.reason, self.field, self.owner)
+
+    def _api(self, name: str) -> str:
+        return f"{self.owner}.{name}"
+
+    def __str__(self) -> str:
+        where = _SPELLING.get()
+        if where is None:
+            return self.render(self._api)
+        import importlib
+
+        module, function = where.split(":")
+        return self.render(*getattr(importlib.import_module(module), function)(self.owner))
+
+    def within(self, where: str) -> "SpecError":
+        """The same error found at ``where`` (a file's vessel row, say): ``where: field: reason``."""
+        head = "" if self.field is None else setting(self.field) + ": "
+        return SpecError(f"{where}: {head}{self.reason}", owner=self.owner)
+
+    def render(self, spell, head=None) -> str:
+        """The message with each setting spelt ``spell(name)`` (the field at its head ``head(field)``,
+        default the same)."""
+        import re
+
+        text = re.sub("\u27e6(\\w+)\u27e7", lambda m: spell(m.group(1)), self.reason)
+        if self.field is None:
+            return text
+        return f"{(head or spell)(self.field)}: {text}"
+
+
+def _spec_error(reason, field, owner) -> SpecError:
+    return SpecError(reason, field=field, owner=owner)

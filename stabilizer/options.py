@@ -567,3 +567,25 @@ def _same_study(directory, settings, source, loaded) -> None:
     if differ:
         raise OptionError(f"option --out: {directory} holds a study with other options ({'; '.join(differ)}); "
                           "rerun with the same options to resume it, or give another --out")
+
+
+#: the option that sets each pipeline setting (a spec's field, a study's setting, an argument)
+OPTIONS = {"vary": "--vary", "eps": "--eps", "family": "--model", "gm_loss_max": "--gm-loss-max",
+           "roll_max_deg": "--roll-max", "starts": "--starts", "stroke_max_m": "--stroke-max", "goal": "--objective",
+           "objective": "--objective", "band": "--band", "sea": "--spectrum", "Q_range": "--Q-range",
+           "kappa_range": "--kappa-range", "alpha_range": "--alpha-range", "criterion": "--criterion",
+           "mass_ratios": "--mass-ratios", "objectives": "--objectives", "sea_states": "--sea-state",
+           "directory": "--out", "scatter": "--scatter", "linearity": "--linearity", "robust": "--robust"}
+
+
+def spell(owner: str):
+    """(spell, head): how the command line names a pipeline's settings in a
+    :class:`~stabilizer.errors.SpecError` (its options: ``option --vary: … --roll-max …``; a setting
+    without an option keeps the API's ``owner.field``). Set for every command by the command line's
+    :func:`~stabilizer.errors.spelling`."""
+
+    def api(name):
+        return f"{owner}.{name}"
+
+    return (lambda name: OPTIONS.get(name) or api(name),
+            lambda name: f"option {OPTIONS[name]}" if name in OPTIONS else api(name))

@@ -302,22 +302,22 @@ def assess_scatter_rows(mappings, scatter, *, criterion=None, duration_s=3 * 360
 
     Raises
     ------
-    OptionError
+    SpecError
         When no row has a linear model, or a row's tuning cannot be set up.
     """
-    from ..errors import OptionError
+    from ..errors import SpecError
 
     linear = [m for m in mappings if m.model.linear]
     if not linear:
         labels = " and ".join(dict.fromkeys(m.model.label for m in mappings))
-        raise OptionError(f"option --scatter: {source} has only {labels} vessels; a scatter diagram needs linear "
-                          "statistics (System I or TMD); assess them one sea state at a time with --hs and --tp")
+        raise SpecError(f"{source} has only {labels} vessels; a scatter diagram needs linear statistics (System I or "
+                        "TMD); assess them one sea state at a time", field="scatter", owner="assess_scatter_rows")
     results = []
     for m in linear:
         try:
             results.append(assess_scatter(m, scatter, criterion=criterion, duration_s=duration_s, progress=progress))
         except ValueError as exc:
-            raise OptionError(f"option --scatter: vessel {m.vessel.name!r}: {exc}") from None
+            raise SpecError(f"vessel {m.vessel.name!r}: {exc}", field="scatter", owner="assess_scatter_rows") from None
     return results, [m for m in mappings if not m.model.linear]
 
 
@@ -326,10 +326,10 @@ def linearity_rows(mappings, seaway, heights, *, realisations=32, seed=0, progre
 
     Raises
     ------
-    OptionError
+    SpecError
         For a row whose model has no linear statistics.
     """
-    from ..errors import OptionError
+    from ..errors import SpecError
 
     out = {}
     for m in mappings:
@@ -337,7 +337,7 @@ def linearity_rows(mappings, seaway, heights, *, realisations=32, seed=0, progre
             out[m.vessel.name] = linearity(m, seaway.spectrum, seaway.tp, heights, gamma=seaway.gamma,
                                            realisations=realisations, seed=seed, progress=progress)
         except ValueError as exc:
-            raise OptionError(f"option --linearity: vessel {m.vessel.name!r}: {exc}") from None
+            raise SpecError(f"vessel {m.vessel.name!r}: {exc}", field="linearity", owner="linearity_rows") from None
     return out
 
 
@@ -400,8 +400,10 @@ def assess_rows(mappings, sea=None, *, seas=None, criterion=None, duration_h=3.0
                 run.assessments.append(assess(m, s, angle=angle, monte_carlo=monte_carlo, seed=seed,
                                               equivalent=equivalent, **common))
             except ValueError as exc:  # the row cannot be assessed as asked: bad input
-                from ..errors import OptionError
+                from ..errors import OptionError, SpecError
 
+                if isinstance(exc, SpecError):
+                    raise exc.within(f"{source}: vessel {m.vessel.name!r}") from None
                 raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
             except Exception as exc:  # noqa: BLE001 - one row's failure is that row's alone
                 run.failed.append((m.vessel.name, RowFailure(m.vessel.name, f"{type(exc).__name__}: {exc}")))

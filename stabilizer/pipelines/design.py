@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 
 
 from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, tune
-from ..errors import InputError
+from ..errors import InputError, setting
 from ..memo import once
 from ..memo import scope as memo_scope
 from .spec import DesignSpec, SpecError
@@ -176,8 +176,9 @@ def tune_vessel(mapping: VesselMapping, spec: DesignSpec = DesignSpec(), *, exci
     if "mu" in vary and spec.roll_max_deg is not None:
         return least_mass(mapping.model, start, math.radians(spec.roll_max_deg), vary=vary, **kwargs)
     if "mu" in vary and gm_limit is None:
-        raise ValueError("varying the absorber mass needs a roll target (--roll-max) or an accepted GM loss "
-                         "(--gm-loss-max or a gm_loss_max column): more mass rolls less until the tank takes the vessel's GM")
+        raise SpecError(f"varying the absorber mass needs a roll target ({setting('roll_max_deg')}) or an accepted GM "
+                        f"loss ({setting('gm_loss_max')} or a gm_loss_max column): more mass rolls less until the tank "
+                        "takes the vessel's GM")
     result = tune(mapping.model, start, vary=vary, link=link, **kwargs)
     if setup.link is None:
         if result.status == "infeasible":
@@ -353,7 +354,8 @@ def tune_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()) 
         raise ValueError(f"the absorber height of row {mappings[0].vessel.name!r} is outside the hull or the "
                          "alpha bounds of another loading condition; vary alpha or move the absorber")
     if "mu" in vary and gm_loss_max is None and not any(math.isfinite(c.gm_loss) for c in conditions):
-        raise ValueError("varying the absorber mass needs an accepted GM loss (--gm-loss-max or gm_loss_max columns)")
+        raise SpecError(f"varying the absorber mass needs an accepted GM loss ({setting('gm_loss_max')} or gm_loss_max "
+                        "columns)")
     if gm_loss_max is None or mappings[0].model.gm_loss(start) is None:
         gm_loss_max = None
     return tune(mappings[0].model, start, objective=spec.objective, band=spec.band, vary=vary, bounds=bounds,
@@ -892,25 +894,25 @@ def check_parameter_tuning(model, spec: DesignSpec, eps=None) -> None:
     Raises
     ------
     SpecError
-        Naming the setting as the command line spells it; its ``field`` is the spec's."""
+        Naming the spec's field (the command line spells it as its option)."""
     vary = spec.vary if spec.vary is not None else model.default_vary
     if "fill" in vary:
-        raise SpecError("option --vary: fill is the knob of a tank as built: give a vessel file whose row has a tank "
-                        "(the tank column and its dimensions)", field="DesignSpec.vary")
+        raise SpecError("fill is the knob of a tank as built: give a vessel file whose row has a tank "
+                        "(the tank column and its dimensions)", field="vary")
     try:
         check_vary(model, vary)
     except ValueError as exc:
-        raise SpecError(f"option --vary: {exc}", field="DesignSpec.vary") from None
+        raise SpecError(str(exc), field="vary") from None
     if eps is not None and not eps > 0:
-        raise SpecError(f"option --eps: invalid value {eps:g}: tuning needs an excitation ε > 0 (with ε = 0 every "
-                        "design rolls 0°, and there is nothing to reduce)", field="eps")
+        raise SpecError(f"invalid value {eps:g}: tuning needs an excitation ε > 0 (with ε = 0 every design rolls 0°, "
+                        "and there is nothing to reduce)", field="eps", owner="params")
     if spec.sea is not None and not isinstance(spec.sea, Excitation):
-        raise SpecError(f"DesignSpec.sea: a tuning from parameter values takes an excitation spectrum in η "
+        raise SpecError(f"a tuning from parameter values takes an excitation spectrum in η "
                         f"(stabilizer.waves.Excitation), not a {type(spec.sea).__name__}: a vessel's sea state needs "
-                        "its row", field="DesignSpec.sea")
+                        "its row", field="sea")
     if spec.stroke_max_m is not None:
-        raise SpecError("DesignSpec.stroke_max_m: a tuning from parameter values takes its stroke limit in units of l "
-                        "(tune_parameters(..., stroke_max=r)), not metres", field="DesignSpec.stroke_max_m")
+        raise SpecError("a tuning from parameter values takes its stroke limit in units of l "
+                        "(tune_parameters(..., stroke_max=r)), not metres", field="stroke_max_m")
 
 
 def tune_parameters(model, params, spec: DesignSpec = DesignSpec(), *, stroke_max: float | None = None,
@@ -925,8 +927,7 @@ def tune_parameters(model, params, spec: DesignSpec = DesignSpec(), *, stroke_ma
     Raises
     ------
     SpecError
-        For settings that cannot apply (:func:`check_parameter_tuning`), naming the setting as the
-        command line spells it (``option --vary``); its ``field`` is the spec's.
+        For settings that cannot apply (:func:`check_parameter_tuning`), naming the spec's field.
     """
     check_parameter_tuning(model, spec, params.eps)
     vary = spec.vary if spec.vary is not None else model.default_vary
@@ -936,8 +937,8 @@ def tune_parameters(model, params, spec: DesignSpec = DesignSpec(), *, stroke_ma
                   excitations=None if spec.sea is None else [spec.sea], on_start=on_start)
     try:
         if "mu" in vary and spec.roll_max_deg is None and spec.gm_loss_max is None:
-            raise SpecError("option --vary: varying the absorber mass needs --roll-max or --gm-loss-max (more mass "
-                            "rolls less until the tank takes the vessel's GM)", field="DesignSpec.vary")
+            raise SpecError(f"varying the absorber mass needs {setting('roll_max_deg')} or {setting('gm_loss_max')} "
+                            "(more mass rolls less until the tank takes the vessel's GM)", field="vary")
         if "mu" in vary and spec.roll_max_deg is not None:
             result = least_mass(model, params, math.radians(spec.roll_max_deg), vary=vary, **kwargs)
         else:
@@ -1010,6 +1011,8 @@ def design_rows(mappings, spec: DesignSpec = DesignSpec(), *, robust=False, sour
         try:
             with memo_scope():  # the row's work, each piece once
                 designs.append(design_vessel(m, spec, on_start=on_start))
+        except SpecError as exc:  # a setting the row cannot be tuned with
+            raise exc.within(f"{source}: vessel {m.vessel.name!r}") from None
         except ValueError as exc:  # the row's data cannot be tuned as asked: bad input
             raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
         except Exception as exc:  # noqa: BLE001 - a failure in one row's computing is that row's alone
@@ -1022,7 +1025,7 @@ def design_rows(mappings, spec: DesignSpec = DesignSpec(), *, robust=False, sour
         try:
             shared = design_robust(mappings, spec)
         except ValueError as exc:
-            raise OptionError(f"{source}: --robust: {exc}") from None
+            raise SpecError(f"{source}: {setting('robust')}: {exc}", owner="design_rows") from None
     own = [m.row.sea_state for m in mappings if m.vessel.name not in {f.name for f in failed}] \
         if spec.goal.spectral and spec.sea is None else None
     return DesignSet(spec.objective, spec.band, designs, shared, own, failed)

@@ -439,7 +439,7 @@ def build_design(path, spec: DesignSpec = DesignSpec(), *, robust=None, nonlinea
         try:
             mappings.append(map_vessel(v, family))
         except ValueError as exc:  # the family asked for does not fit a row
-            raise SpecError(f"option --model: {exc}", field="family") from None
+            raise SpecError(str(exc), field="family", owner="build_design") from None
     objective, band, vary = spec.objective, spec.band, spec.vary
     seas = [seaway if seaway is not None else m.row.sea_state for m in mappings]
     rows = []

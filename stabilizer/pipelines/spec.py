@@ -33,11 +33,11 @@ MAX_STARTS = 1000
 
 def _number(owner: str, name: str, value, *, positive: bool = True, upper: float = math.inf):
     if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
-        raise SpecError(f"{owner}.{name}: invalid value {value!r}: expected a finite number")
+        raise SpecError(f"invalid value {value!r}: expected a finite number", field=name, owner=owner)
     value = float(value)
     if (positive and not value > 0) or value > upper:
         valid = f"> 0{'' if upper == math.inf else f' and ≤ {upper:g}'}"
-        raise SpecError(f"{owner}.{name}: invalid value {value!r}: expected a number {valid}")
+        raise SpecError(f"invalid value {value!r}: expected a number {valid}", field=name, owner=owner)
     return value
 
 
@@ -45,10 +45,10 @@ def _range(owner: str, name: str, value):
     if value is None:
         return None
     if isinstance(value, str) or not hasattr(value, "__len__") or len(value) != 2:
-        raise SpecError(f"{owner}.{name}: invalid value {value!r}: expected (lower, upper)")
+        raise SpecError(f"invalid value {value!r}: expected (lower, upper)", field=name, owner=owner)
     lo, hi = (_number(owner, name, v, positive=False) for v in value)
     if not lo <= hi:
-        raise SpecError(f"{owner}.{name}: invalid value {value!r}: expected lower ≤ upper")
+        raise SpecError(f"invalid value {value!r}: expected lower ≤ upper", field=name, owner=owner)
     return lo, hi
 
 
@@ -72,15 +72,17 @@ class Goal:
         from ..analysis.tuning.objectives import OBJECTIVES
 
         if not isinstance(self.objective, str) or self.objective not in OBJECTIVES:
-            raise SpecError(f"Goal.objective: invalid value {self.objective!r}: valid are {', '.join(OBJECTIVES)}")
+            raise SpecError(f"invalid value {self.objective!r}: valid are {', '.join(OBJECTIVES)}", field="objective",
+                            owner="Goal")
         band = _range("Goal", "band", self.band)
         if band is None or not band[0] > 0:
-            raise SpecError(f"Goal.band: invalid value {self.band!r}: expected (η1, η2) with 0 < η1")
+            raise SpecError(f"invalid value {self.band!r}: expected (η1, η2) with 0 < η1", field="band", owner="Goal")
         if self.objective == "harmonic" and band[0] != band[1]:
-            raise SpecError(f"Goal.band: invalid value {self.band!r}: the harmonic objective takes one frequency, "
-                            f"Goal.at(η*) or band (η*, η*)")
+            raise SpecError(f"invalid value {self.band!r}: the harmonic objective takes one frequency, "
+                            f"Goal.at(η*) or band (η*, η*)", field="band", owner="Goal")
         if self.objective != "harmonic" and not band[0] < band[1]:
-            raise SpecError(f"Goal.band: invalid value {self.band!r}: the {self.objective} objective needs η1 < η2")
+            raise SpecError(f"invalid value {self.band!r}: the {self.objective} objective needs η1 < η2", field="band",
+                            owner="Goal")
         object.__setattr__(self, "band", band)
 
     @classmethod
@@ -138,13 +140,13 @@ class DesignSpec:
 
     def __post_init__(self):
         if not isinstance(self.goal, Goal):
-            raise SpecError(f"DesignSpec.goal: invalid value {self.goal!r}: expected a Goal, e.g. Goal('minimax', "
-                            "(0.8, 1.2))")
+            raise SpecError(f"invalid value {self.goal!r}: expected a Goal, e.g. Goal('minimax', (0.8, 1.2))",
+                            field="goal")
         vary = self.vary
         if vary is not None:
             if isinstance(vary, str) or not all(isinstance(v, str) for v in vary) or not vary:
-                raise SpecError(f"DesignSpec.vary: invalid value {vary!r}: expected a tuple of variable names, e.g. "
-                                "('Q', 'kappa')")
+                raise SpecError(f"invalid value {vary!r}: expected a tuple of variable names, e.g. ('Q', 'kappa')",
+                                field="vary")
             object.__setattr__(self, "vary", tuple(dict.fromkeys(vary)))
         for name in ("Q_range", "kappa_range", "alpha_range"):
             object.__setattr__(self, name, _range("DesignSpec", name, getattr(self, name)))
@@ -153,12 +155,12 @@ class DesignSpec:
             if value is not None:
                 object.__setattr__(self, name, _number("DesignSpec", name, value, upper=upper))
         if self.gm_loss_max == 1.0:  # all of GM: the ship with the tank free would have none left
-            raise SpecError("DesignSpec.gm_loss_max: invalid value 1.0: expected a fraction of GM between 0 and 1 "
-                            "(exclusive), e.g. 0.15 for 15 %")
+            raise SpecError("invalid value 1.0: expected a fraction of GM between 0 and 1 (exclusive), e.g. 0.15 for "
+                            "15 %", field="gm_loss_max")
         if isinstance(self.starts, bool) or not isinstance(self.starts, numbers.Integral) or \
                 not 1 <= self.starts <= MAX_STARTS:
-            raise SpecError(f"DesignSpec.starts: invalid value {self.starts!r}: expected a whole number from 1 to "
-                            f"{MAX_STARTS}")
+            raise SpecError(f"invalid value {self.starts!r}: expected a whole number from 1 to {MAX_STARTS}",
+                            field="starts")
         object.__setattr__(self, "starts", int(self.starts))
 
     def replace(self, **changes) -> "DesignSpec":

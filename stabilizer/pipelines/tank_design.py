@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from ..errors import SpecError, setting
 from ..vessel.mapping import VesselMapping, map_vessel
 from ..vessel.tanks import SHALLOW_DEPTH_RATIO
 
@@ -78,8 +79,8 @@ def tank_setup(mapping: VesselMapping, vary) -> TankSetup:
                              "and its dimensions)")
         return TankSetup(vary, vary)
     if mapping.model.family != "ship":
-        raise ValueError(f"a tank is designed with the ship model, not the {mapping.model.family} model (drop --model "
-                         "paper: the paper's pendulum analogy has no tank)")
+        raise SpecError(f"a tank is designed with the ship model, not the {mapping.model.family} model (drop "
+                        f"{setting('family')} paper: the paper's pendulum analogy has no tank)", owner="map_vessel")
     if vary is None:
         vary = ("kappa",) if mapping.row.tank_fill is not None else ("fill", "kappa")
     wrong = [v for v in vary if v in ("alpha", "mu")]
@@ -225,8 +226,8 @@ def tank_bounds(mapping: VesselMapping, setup: TankSetup, base, Q_range, alpha_r
     """
     b = mapping.bounds
     if alpha_range is not None or b.alpha_min is not None or b.alpha_max is not None:
-        raise ValueError("a tank's height follows its geometry and fill: --alpha-range and the alpha_min/alpha_max "
-                         "columns do not apply to a tank row")
+        raise SpecError(f"a tank's height follows its geometry and fill: {setting('alpha_range')} and the "
+                        "alpha_min/alpha_max columns do not apply to a tank row")
     lo, hi = setup.Q_bounds
     asked = [x for x in (Q_range[0] if Q_range else None, b.Q_min) if x is not None]
     lo = max([lo, *asked])

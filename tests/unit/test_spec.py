@@ -62,15 +62,17 @@ def test_bad_goals_name_the_field(kwargs, text):
 
 
 def test_the_api_refuses_what_the_cli_refuses():
-    """A Python user gets the same answer as the command line for a mass varied without a target."""
+    """A Python user gets the same answer as the command line for a mass varied without a target, in the
+    API's own terms (the spec's fields; the command line names its options)."""
     from stabilizer.models.ship import SHIP_I
     from stabilizer.pipelines.design import tune_parameters
 
     p = SHIP_I.params(eps=0.01, mu=0.02, alpha=0.5, kappa0=0.05, kappa=0.1, Q=1.0, inertia_ratio=30.0)
-    with pytest.raises(SpecError, match=r"option --vary: varying the absorber mass needs --roll-max") as info:
+    with pytest.raises(SpecError, match=r"^DesignSpec\.vary: varying the absorber mass needs DesignSpec\.roll_max_deg "
+                                         r"or DesignSpec\.gm_loss_max") as info:
         tune_parameters(SHIP_I, p, DesignSpec(vary=("Q", "kappa", "mu")))
-    assert info.value.field == "DesignSpec.vary"
-    with pytest.raises(SpecError, match=r"option --eps: invalid value 0") as info:
+    assert info.value.field == "vary" and "option" not in str(info.value) and "--" not in str(info.value)
+    with pytest.raises(SpecError, match=r"^params\.eps: invalid value 0") as info:
         tune_parameters(SHIP_I, p.replace(eps=0.0), DesignSpec())
     assert info.value.field == "eps"
 
@@ -99,7 +101,7 @@ def test_parameter_mode_refuses_what_it_cannot_take():
 
     with pytest.raises(SpecError, match=r"DesignSpec\.sea.*Seaway") as info:
         check_parameter_tuning(SYSTEM_I, DesignSpec(goal=Goal("rms"), sea=Seaway("jonswap", 3.0, 9.0)))
-    assert info.value.field == "DesignSpec.sea"
+    assert info.value.field == "sea"
     with pytest.raises(SpecError, match=r"DesignSpec\.stroke_max_m"):
         check_parameter_tuning(SYSTEM_I, DesignSpec(stroke_max_m=1.0))
 
@@ -111,3 +113,30 @@ def test_numpy_numbers_are_numbers_and_all_of_gm_is_refused():
     assert spec.starts == 8 and type(spec.starts) is int and spec.stroke_max_m == 1.5
     with pytest.raises(SpecError, match=r"DesignSpec\.gm_loss_max.*exclusive"):
         DesignSpec(gm_loss_max=1.0)
+
+
+def test_one_error_two_spellings():
+    """A pipeline's error names its settings in its own terms; inside a command the same error spells the
+    command line's options (stabilizer.options.spell, set by the command line), so no pipeline phrases an
+    option; the error crosses to a worker process and back whole."""
+    import pickle
+
+    from stabilizer.errors import spelling
+    from stabilizer.pipelines.study import StudySettings
+
+    with pytest.raises(SpecError) as info:
+        StudySettings(vary=("Q", "kappa", "mu")).check()
+    exc = info.value
+    assert str(exc).startswith("StudySettings.vary: a study that varies the mass needs StudySettings.gm_loss_max")
+    with spelling("stabilizer.options:spell"):
+        assert str(exc).startswith("option --vary: a study that varies the mass needs --gm-loss-max")
+        with pytest.raises(SpecError) as info:
+            StudySettings(mass_ratios=(0.01, 1.5)).check()
+        assert str(info.value) == ("option --mass-ratios: invalid value 0.01,1.5: each μ must be from 1e-6 "
+                                   "(below that an absorber has no effect) to below 1")
+        unknown = SpecError("no such setting on the command line", field="not_an_option", owner="Somewhere")
+        assert str(unknown) == "Somewhere.not_an_option: no such setting on the command line"
+        within = exc.within("ships.csv: vessel 'a'")
+        assert str(within).startswith("ships.csv: vessel 'a': --vary: a study that varies the mass needs --gm-loss")
+    back = pickle.loads(pickle.dumps(exc))
+    assert (back.reason, back.field, back.owner, str(back)) == (exc.reason, exc.field, exc.owner, str(exc))

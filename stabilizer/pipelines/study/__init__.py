@@ -155,19 +155,19 @@ def run_study(path, directory, settings: StudySettings | None = None, *, sheet=N
 
 
 def _lock(directory: Path):
-    """An exclusive lock on the study directory (``DIR/.lock``) for the whole run, or OptionError when
+    """An exclusive lock on the study directory (``DIR/.lock``) for the whole run, or SpecError when
     another study holds it (two studies on one directory would interleave their tables)."""
     import fcntl
 
-    from ...errors import OptionError
+    from ...errors import SpecError, setting
 
     handle = open(directory / ".lock", "a+")  # noqa: SIM115 - held open for the run
     try:
         fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
         handle.close()
-        raise OptionError(f"option --out: another study is running in {directory} (it holds {directory / '.lock'}); "
-                          "wait for it to finish, or give another --out") from None
+        raise SpecError(f"another study is running in {directory} (it holds {directory / '.lock'}); wait for it to "
+                        f"finish, or give another {setting('directory')}", field="directory", owner="run_study") from None
     return handle
 
 

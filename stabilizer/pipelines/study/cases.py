@@ -53,25 +53,28 @@ class StudySettings:
     gm_loss_max: float | None = None
 
     def check(self) -> "StudySettings":
-        """These settings, or :class:`~stabilizer.errors.OptionError` for settings a study cannot use."""
-        from ...errors import OptionError
+        """These settings, or :class:`~stabilizer.errors.SpecError` naming the setting a study cannot use."""
+        from ...errors import SpecError, setting
         from ...waves.statistics import criterion_value
+
+        def bad(name, reason):
+            return SpecError(reason, field=name, owner="StudySettings")
 
         try:
             criterion_value(self.criterion)
         except ValueError as exc:
-            raise OptionError(f"option --criterion: {exc}") from None
+            raise bad("criterion", str(exc)) from None
         if self.band[0] == self.band[1]:
-            raise OptionError(f"option --band: invalid value '{self.band[0]:g}': a study needs a band A:B with A < B")
+            raise bad("band", f"invalid value '{self.band[0]:g}': a study needs a band A:B with A < B")
         if self.gm_loss_max is not None and not 0.0 < self.gm_loss_max < 1.0:
-            raise OptionError(f"option --gm-loss-max: invalid value {self.gm_loss_max:g}: the accepted GM loss is a "
-                              "fraction of GM between 0 and 1 (e.g. 0.15)")
+            raise bad("gm_loss_max", f"invalid value {self.gm_loss_max:g}: the accepted GM loss is a fraction of GM "
+                                     "between 0 and 1 (e.g. 0.15)")
         if "mu" in self.vary and self.gm_loss_max is None:
-            raise OptionError("option --vary: a study that varies the mass needs --gm-loss-max (more mass always "
-                              "rolls less)")
+            raise bad("vary", f"a study that varies the mass needs {setting('gm_loss_max')} (more mass always rolls "
+                              "less)")
         if self.mass_ratios and not all(1e-6 <= m < 1.0 for m in self.mass_ratios):
-            raise OptionError(f"option --mass-ratios: invalid value {','.join(f'{m:g}' for m in self.mass_ratios)}: "
-                              "each μ must be from 1e-6 (below that an absorber has no effect) to below 1")
+            raise bad("mass_ratios", f"invalid value {','.join(f'{m:g}' for m in self.mass_ratios)}: each μ must be "
+                                     "from 1e-6 (below that an absorber has no effect) to below 1")
         return self
 
     def to_dict(self) -> dict:
