@@ -7,7 +7,7 @@ import math
 from ..records import json_ready
 from .atomic import atomic_write
 
-__all__ = ["write_table", "json_ready", "spreadsheet_text", "FORMULA_LEADS"]
+__all__ = ["write_table", "write_records", "json_ready", "spreadsheet_text", "FORMULA_LEADS"]
 
 #: the first characters that make a spreadsheet program read a cell as a formula (OWASP, CSV injection)
 FORMULA_LEADS = ("=", "+", "-", "@", "\t", "\r")
@@ -38,6 +38,64 @@ def write_table(frame, path, sheet: str = "results") -> str:
                 safe[column] = safe[column].map(spreadsheet_text)
         atomic_write(path, lambda tmp: safe.to_csv(tmp, index=False, lineterminator="\n"))
     return path
+
+
+def write_records(records, columns, path, *, integers=(), sheet: str = "results") -> str:
+    """Write ``records`` (an iterable of dicts, read once) as a table with ``columns`` to ``path`` (.csv or
+    .xlsx) atomically, row by row: neither the records nor the table are held in memory (a study of
+    10⁵ cases). The same table as :func:`write_table` of their DataFrame: in CSV, whole numbers in the
+    ``integers`` columns, other numbers at full precision (round-trip exact), empty for None and NaN,
+    and text that starts like a formula neutralised; in XLSX every text cell a string, never a formula."""
+    path = str(path)
+    columns = list(columns)
+    integers = set(integers)
+    if path.lower().endswith(".xlsx"):
+        atomic_write(path, lambda tmp: _stream_xlsx(records, columns, tmp, sheet))
+    else:
+        atomic_write(path, lambda tmp: _stream_csv(records, columns, integers, tmp))
+    return path
+
+
+def _csv_cell(value, integer: bool) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    if isinstance(value, bool):
+        return str(value)
+    if isinstance(value, (int, float)):
+        return str(int(value)) if integer else repr(float(value))
+    return spreadsheet_text(str(value))
+
+
+def _stream_csv(records, columns, integers, path) -> None:
+    import csv
+
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(columns)
+        for rec in records:
+            writer.writerow([_csv_cell(rec.get(c), c in integers) for c in columns])
+
+
+def _stream_xlsx(records, columns, path, sheet: str) -> None:
+    """A write-only workbook (rows streamed to the file), every text cell a string."""
+    import openpyxl
+    from openpyxl.cell import WriteOnlyCell
+
+    book = openpyxl.Workbook(write_only=True)
+    ws = book.create_sheet(sheet[:31])
+
+    def cell(value):
+        value = _cell(value)
+        if isinstance(value, str):
+            out = WriteOnlyCell(ws, value=value)
+            out.data_type = "s"
+            return out
+        return value
+
+    ws.append([cell(str(c)) for c in columns])
+    for rec in records:
+        ws.append([cell(rec.get(c)) for c in columns])
+    book.save(path)
 
 
 def _write_xlsx(frame, path, sheet: str) -> None:

@@ -147,3 +147,60 @@ def test_tasks_hold_at_least_a_tenth_of_a_second(fleet, tmp_path):
     per_case = stats.case_seconds / stats.computed
     assert all(n * per_case >= 0.5 * FLOOR_TASK_SECONDS for n in stats.batch_sizes[:-1]), stats.batch_sizes
     assert stats.tasks < len(cases) / 2
+
+
+def test_the_records_stay_on_disk_and_the_table_is_streamed(fleet, tmp_path):
+    """A study holds no case's records: they are read from the checkpoints as they are used (indexing,
+    iteration, the tables), and the streamed tables equal the DataFrame route's (pandas' CSV byte for
+    byte, the XLSX cell for cell). A checkpoint changed after the run is an error, not a silent hole."""
+    import openpyxl
+
+    from stabilizer.io.results import write_records, write_table
+    from stabilizer.pipelines.study import StudyRecords
+    from stabilizer.pipelines.study.compute import COLUMNS
+
+    settings = StudySettings(mass_ratios=(0.01, 0.03), sea_states=(("jonswap", 2.0, 8.0, 3.3),))
+    result = run_study(fleet, tmp_path / "s", settings, workers=1)
+    records = result.records
+    assert isinstance(records, StudyRecords) and set(vars(records)) == {"directory", "keys", "invalid", "_ends"}
+    assert len(records) == 24 and records[0]["case"] == 0 and records[-1]["case"] == 23
+    assert [r["case"] for r in records[5:8]] == [5, 6, 7] and list(records)[9] == records[9]
+    assert result.counts == {"optimal": 24} and result.failures == []
+    frame = result.to_frame()
+    for suffix in ("csv", "xlsx"):
+        write_table(frame, tmp_path / f"frame.{suffix}")
+        write_records(records, COLUMNS, tmp_path / f"stream.{suffix}", integers=("case", "row", "iterations"))
+    assert (tmp_path / "frame.csv").read_bytes() == (tmp_path / "stream.csv").read_bytes()
+
+    def cells(path):
+        return [[(c.value, c.data_type) for c in row] for row in openpyxl.load_workbook(path).active.iter_rows()]
+
+    assert cells(tmp_path / "frame.xlsx") == cells(tmp_path / "stream.xlsx")
+    checkpoint_path(tmp_path / "s", records.keys[4]).unlink()
+    with pytest.raises(RuntimeError, match="changed or removed after the study ran"):
+        list(records)
+
+
+def test_streamed_tables_keep_every_edge_value(tmp_path):
+    """write_records against write_table on the awkward values: NaN, ±inf, None, booleans, whole numbers,
+    text that starts like a formula (neutralised in CSV, a string cell in XLSX) and text with commas."""
+    import math as m
+
+    import openpyxl
+    import pandas as pd
+
+    from stabilizer.io.results import write_records, write_table
+
+    rows = [{"n": 1, "x": 0.1, "t": "=SUM(A1)", "b": True}, {"n": None, "x": m.nan, "t": "a, \"b\"", "b": False},
+            {"n": 3, "x": m.inf, "t": None, "b": None}, {"n": 4, "x": -1e-300, "t": "+1", "b": True}]
+    frame = pd.DataFrame(rows)
+    frame["n"] = frame["n"].astype("Int64")
+    frame["b"] = frame["b"].astype("boolean")
+    for suffix in ("csv", "xlsx"):
+        write_table(frame, tmp_path / f"frame.{suffix}")
+        write_records(rows, ["n", "x", "t", "b"], tmp_path / f"stream.{suffix}", integers=("n",))
+    assert (tmp_path / "frame.csv").read_bytes() == (tmp_path / "stream.csv").read_bytes()
+    book = openpyxl.load_workbook(tmp_path / "stream.xlsx").active
+    assert book["C2"].value == "=SUM(A1)" and book["C2"].data_type == "s"  # a string, never a formula
+    assert [[c.value for c in r] for r in openpyxl.load_workbook(tmp_path / "frame.xlsx").active.iter_rows()] == \
+        [[c.value for c in r] for r in book.iter_rows()]

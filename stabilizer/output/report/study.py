@@ -11,7 +11,12 @@ import datetime as _dt
 
 from .render import TEMPLATES, _environment, _json_writer, text_writer, write_all
 
-__all__ = ["summary_tables", "render_study", "write_study_summary", "write_study"]
+__all__ = ["summary_tables", "render_study", "write_study_summary", "write_study", "SUMMARY_COLUMNS"]
+
+#: the vessels listed per objective in the summary page (a fleet of thousands is in its JSON and the table)
+MAX_TABLE_ROWS = 500
+#: the table columns the summary reads (a narrow frame: a large study's summary holds no full table)
+SUMMARY_COLUMNS = ("row", "vessel", "mass_ratio", "objective", "status", "reduction_pct")
 
 
 def summary_tables(frame, pivot: bool = True) -> list[dict]:
@@ -58,11 +63,12 @@ def render_study(result, command: str = "") -> str:
     matplotlib.use("Agg")
     from ..plotting import figure_to_svg
 
-    frame = result.to_frame()
-    axes = result.plot()
+    frame = result.to_frame(SUMMARY_COLUMNS)
+    axes = result.plot(frame=frame)
     svg = figure_to_svg(axes[0].figure)
     template = _environment().get_template("study.html.j2")
     return template.render(result=result, tables=summary_tables(frame, _pivot(result)), svg=svg, command=command,
+                           max_rows=MAX_TABLE_ROWS,
                            created=_dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
                            version=_version(), css=(TEMPLATES / "style.css").read_text(encoding="utf-8"))
 
@@ -80,18 +86,20 @@ def _version() -> str:
 def write_study_summary(result, stem, command: str = "") -> list[str]:
     """Write ``stem.html`` and ``stem.json`` (the summary tables and the run), atomically together."""
     html = render_study(result, command)
-    data = {**result.to_dict(), "tables": summary_tables(result.to_frame(), _pivot(result))}
+    data = {**result.to_dict(), "tables": summary_tables(result.to_frame(SUMMARY_COLUMNS), _pivot(result))}
     return write_all(stem, {".html": text_writer(html), ".json": _json_writer(data)})
 
 
 def write_study(result, directory, command: str = "") -> list[str]:
     """The study's tidy table (``results.csv``, ``results.xlsx``) and its summary report in
-    ``directory``; returns the paths."""
+    ``directory``; returns the paths. The tables are written row by row from the records (read from
+    the checkpoints), so a study of any size is written without holding its table."""
     import os
 
-    from ...io.results import write_table
+    from ...io.results import write_records
+    from ...pipelines.study.compute import COLUMNS
 
-    frame = result.to_frame()
-    files = [write_table(frame, os.path.join(directory, "results.csv")),
-             write_table(frame, os.path.join(directory, "results.xlsx"))]
+    whole = ("case", "row", "iterations")
+    files = [write_records(result.records, COLUMNS, os.path.join(directory, "results.csv"), integers=whole),
+             write_records(result.records, COLUMNS, os.path.join(directory, "results.xlsx"), integers=whole)]
     return files + write_study_summary(result, os.path.join(directory, "summary"), command=command)

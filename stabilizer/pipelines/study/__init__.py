@@ -13,8 +13,11 @@ records the settings and the input's hash.
 
 from __future__ import annotations
 
+import bisect
 import hashlib
+import itertools
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -22,15 +25,58 @@ from .cases import OBJECTIVES, Case, StudySettings, plan_cases
 from .compute import COLUMNS, run_case
 from .runner import StudyInterrupted, make_executor, run_cases
 
-__all__ = ["run_study", "plan_study", "StudyResult", "StudySettings", "Case", "StudyInterrupted", "COLUMNS",
+__all__ = ["run_study", "plan_study", "StudyResult", "StudyRecords", "StudySettings", "Case", "StudyInterrupted", "COLUMNS",
            "OBJECTIVES", "run_case", "make_executor"]
+
+
+class StudyRecords(Sequence):
+    """The study's table rows in order (the cases', then the invalid input rows'), read from the
+    checkpoints as they are used: a sequence that holds no case's records, so a study's memory stays
+    flat in its size. Indexing and iteration read the checkpoints again; a checkpoint changed or
+    removed since the run raises :class:`RuntimeError` (rerun the study to recompute it)."""
+
+    def __init__(self, directory, keys, sizes, invalid=()):
+        self.directory, self.keys, self.invalid = Path(directory), tuple(keys), tuple(invalid)
+        self._ends = list(itertools.accumulate(sizes))  # the cumulative record count after each case
+
+    def _case(self, key) -> list[dict]:
+        from .runner import load_checkpoint
+
+        records = load_checkpoint(self.directory, key)
+        if records is None:
+            raise RuntimeError(f"the checkpoint of case {key} in {self.directory / 'cases'} was changed or removed "
+                               "after the study ran; rerun the study to compute it again")
+        return records
+
+    def __len__(self) -> int:
+        return (self._ends[-1] if self._ends else 0) + len(self.invalid)
+
+    def __iter__(self):
+        for key in self.keys:
+            yield from self._case(key)
+        yield from self.invalid
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return [self[i] for i in range(*index.indices(len(self)))]
+        n = len(self)
+        i = index + n if index < 0 else index
+        if not 0 <= i < n:
+            raise IndexError("study record index out of range")
+        cases = self._ends[-1] if self._ends else 0
+        if i >= cases:
+            return self.invalid[i - cases]
+        k = bisect.bisect_right(self._ends, i)
+        return self._case(self.keys[k])[i - (self._ends[k - 1] if k else 0)]
 
 
 @dataclass
 class StudyResult:
-    """A finished study: the table's records in order, how the run went, and its inputs."""
+    """A finished study: the table's records in order (:class:`StudyRecords`, read from the
+    checkpoints; any sequence of records where a study is assembled otherwise), how the run went, and
+    its inputs. ``counts`` and ``failures`` come from the run's digests, so neither reads the records."""
 
-    records: list
+    records: Sequence
     settings: StudySettings
     source: str
     sha256: str
@@ -38,37 +84,51 @@ class StudyResult:
     directory: str
     run: dict = field(default_factory=dict)
     invalid: list = field(default_factory=list)
+    #: per case in order, :func:`.runner.digest` of its records (None: taken from ``records``)
+    digests: tuple | None = None
+
+    def _statuses_and_failures(self):
+        from .runner import digest
+
+        if self.digests is None:
+            _, statuses, failed = digest(list(self.records))
+            return statuses, failed
+        statuses = [s for _, each, _ in self.digests for s in each]
+        statuses += [rec["status"] for rec in getattr(self.records, "invalid", ())]
+        return statuses, [line for _, _, lines in self.digests for line in lines]
 
     @property
     def counts(self) -> dict:
         out = {}
-        for rec in self.records:
-            out[rec["status"]] = out.get(rec["status"], 0) + 1
+        for status in self._statuses_and_failures()[0]:
+            out[status] = out.get(status, 0) + 1
         return out
 
     @property
     def failures(self) -> list[str]:
         """One line per case that did not end optimal (skipped and invalid rows excluded)."""
-        return [f"{r['vessel']} (row {r['row']}, μ = {r['mass_ratio']:.4g}, {r['objective']}): {r['status']}"
-                + (f": {r['message']}" if r["message"] else "")
-                for r in self.records if r["status"] not in ("optimal", "skipped", "invalid")]
+        return list(self._statuses_and_failures()[1])
 
-    def to_frame(self):
-        """The tidy results table as a pandas DataFrame (columns in :data:`COLUMNS` order)."""
+    def to_frame(self, columns=COLUMNS):
+        """The tidy results table as a pandas DataFrame (``columns``, default all, in :data:`COLUMNS` order)."""
         import pandas as pd
 
-        frame = pd.DataFrame(self.records, columns=list(COLUMNS))
+        columns = [c for c in COLUMNS if c in set(columns)]
+        frame = pd.DataFrame([{c: rec.get(c) for c in columns} for rec in self.records], columns=columns)
         for name in ("case", "row", "iterations"):  # whole numbers, with gaps for skipped/invalid rows
-            frame[name] = frame[name].astype("Int64")
+            if name in frame:
+                frame[name] = frame[name].astype("Int64")
         for name in ("pass_bare", "pass_tuned"):
-            frame[name] = frame[name].astype("boolean")
+            if name in frame:
+                frame[name] = frame[name].astype("boolean")
         return frame
 
-    def plot(self, ax=None, **kwargs):
-        """Roll reduction against mass ratio per vessel; see :func:`stabilizer.plotting.plot_study`."""
+    def plot(self, ax=None, frame=None, **kwargs):
+        """Roll reduction against mass ratio per vessel; see :func:`stabilizer.plotting.plot_study`
+        (``frame``: this study's :meth:`to_frame`, if already made)."""
         from ...output.plotting import plot_study
 
-        return plot_study(self.to_frame(), ax=ax, **kwargs)
+        return plot_study(self.to_frame() if frame is None else frame, ax=ax, **kwargs)
 
     def to_dict(self) -> dict:
         return {"source": self.source, "sha256": self.sha256, "sheet": self.sheet, "directory": self.directory,
@@ -184,9 +244,9 @@ def _run_locked(path, directory: Path, settings, loaded, cases, workers, schedul
         executor, n, name = None, 1, "this process"
     else:  # started only if some case is left to compute
         executor, n, name = (lambda: make_executor(workers, scheduler)), 1, "no executor (all cases resumed)"
-    results, stats = run_cases(cases, directory, executor=executor, workers=n, executor_name=name,
+    digests, stats = run_cases(cases, directory, executor=executor, workers=n, executor_name=name,
                                progress=progress)
-    records = [rec for case in cases for rec in results[case.key]]
-    records += _invalid_records(loaded)
+    ordered = tuple(digests[case.key] for case in cases)
+    records = StudyRecords(directory, [case.key for case in cases], [d[0] for d in ordered], _invalid_records(loaded))
     return StudyResult(records=records, settings=settings, source=str(path), sha256=sha, sheet=loaded.sheet,
-                       directory=str(directory), run=stats.to_dict(), invalid=loaded.rejected_dicts())
+                       directory=str(directory), run=stats.to_dict(), invalid=loaded.rejected_dicts(), digests=ordered)

@@ -26,7 +26,7 @@ from pathlib import Path
 from .cases import Case
 from .compute import run_batch
 
-__all__ = ["run_cases", "make_executor", "load_checkpoint", "StudyInterrupted", "MIN_TASK_SECONDS"]
+__all__ = ["run_cases", "make_executor", "load_checkpoint", "digest", "StudyInterrupted", "MIN_TASK_SECONDS"]
 
 #: batch cases into tasks of at least this many seconds (the issue's 0.1 s, with margin)
 MIN_TASK_SECONDS = 0.15
@@ -198,19 +198,21 @@ def checkpoint_path(directory: Path, key: str) -> Path:
     return Path(directory) / "cases" / f"{key}.json"
 
 
-def load_checkpoint(directory: Path, case: Case) -> list[dict] | None:
-    """The records of a finished case, or None if it has no (readable, matching) checkpoint."""
+def load_checkpoint(directory: Path, case: Case | str) -> list[dict] | None:
+    """The records of a finished case (or of the case key), or None if it has no (readable, matching)
+    checkpoint."""
     from ...errors import InputError
     from ...io.tables import read_regular_file
 
-    path = checkpoint_path(directory, case.key)
+    key = case if isinstance(case, str) else case.key
+    path = checkpoint_path(directory, key)
     if not os.path.lexists(path):
         return None
     try:  # a regular file only (a FIFO would block), of a sane size, that parses to our record shape
         doc = json.loads(read_regular_file(path, limit=16 * 2**20, data=False).decode("utf-8"))
     except (InputError, OSError, ValueError, RecursionError):
         return None
-    if not isinstance(doc, dict) or doc.get("key") != case.key or not isinstance(doc.get("records"), list):
+    if not isinstance(doc, dict) or doc.get("key") != key or not isinstance(doc.get("records"), list):
         return None
     records = doc["records"]
     if not records or not all(_record_ok(r) for r in records):
@@ -242,9 +244,20 @@ def _write_checkpoint(directory: Path, key: str, records: list[dict], seconds: f
     return text
 
 
+def digest(records: list[dict]) -> tuple:
+    """What a study keeps of a finished case in memory (its records stay on disk): (the number of
+    records, their statuses, the lines of those that did not end optimal)."""
+    failed = [f"{r['vessel']} (row {r['row']}, μ = {r['mass_ratio']:.4g}, {r['objective']}): {r['status']}"
+              + (f": {r['message']}" if r["message"] else "")
+              for r in records if r["status"] not in ("optimal", "skipped", "invalid")]
+    return len(records), tuple(r["status"] for r in records), tuple(failed)
+
+
 def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, executor_name: str = "",
               progress=None) -> tuple[dict, RunStats]:
-    """Compute every case not yet checkpointed in ``directory``; returns ({key: records}, stats).
+    """Compute every case not yet checkpointed in ``directory``; returns ({key: digest}, stats), the
+    :func:`digest` of each case (its records are in its checkpoint, not in memory: a study's memory
+    stays flat in its size).
 
     ``executor`` None runs in this process (no pool); a callable returning (executor,
     workers, name) is called only if there is work left. ``progress(done, total, reused)``
@@ -256,12 +269,12 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
     for stale in (directory / "cases").glob(".*.part-*"):  # a write cut short by kill -9: never renamed
         stale.unlink(missing_ok=True)
     stats = RunStats(total=len(cases), workers=workers, executor=executor_name or "this process")
-    results: dict[str, list[dict]] = {}
+    results: dict[str, tuple] = {}
     todo = deque()
     for case in cases:
         found = load_checkpoint(directory, case)
         if found is not None:
-            results[case.key] = found
+            results[case.key] = digest(found)
         else:
             todo.append(case)
     stats.reused = len(results)
@@ -288,10 +301,10 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
 
     def finish(batch_out):
         for key, records, seconds in batch_out:
-            # keep what the checkpoint holds (JSON round trip: exact for floats), so a resumed
-            # study's table equals an uninterrupted one's
-            records = json.loads(_write_checkpoint(directory, key, records, seconds))["records"]
-            results[key] = records
+            # the table is read from the checkpoints (a JSON round trip, exact for floats), so a
+            # resumed study's table equals an uninterrupted one's
+            _write_checkpoint(directory, key, records, seconds)
+            results[key] = digest(records)
             stats.computed += 1
             stats.case_seconds += seconds
         say(len(results), len(cases), stats.reused)
