@@ -341,21 +341,21 @@ def linearity_rows(mappings, seaway, heights, *, realisations=32, seed=0, progre
     return out
 
 
-@dataclass
+@dataclass(frozen=True)
 class SeawayRun:
     """An assessment of a vessel file's rows (the result of :func:`assess_rows`): per row in one
     sea state or its own (``assessments``), over a scatter diagram (``scatter``) or as a
     linearity table (``linearity``)."""
 
     sea: object = None
-    seas: list = field(default_factory=list)
+    seas: tuple = ()
     duration_h: float = 3.0
-    assessments: list = field(default_factory=list)
+    assessments: tuple = ()
     scatter: list | None = None
     scatter_file: str | None = None
-    skipped: list = field(default_factory=list)
+    skipped: tuple = ()
     linearity: dict | None = None
-    failed: list = field(default_factory=list)  # (name, RowFailure) of rows whose computing failed
+    failed: tuple = ()  # (name, RowFailure) of rows whose computing failed
 
     def to_dict(self) -> dict:
         """The ``stabilizer seaway --json`` contract of the run's kind (with ``failed``: the rows whose
@@ -385,27 +385,29 @@ def assess_rows(mappings, sea=None, *, seas=None, criterion=None, duration_h=3.0
     from ..waves.spectra import ScatterDiagram
 
     common = dict(criterion=criterion, duration_s=duration_h * 3600.0, progress=progress)
-    run = SeawayRun(sea=sea, seas=list(seas or [sea] * len(mappings)), duration_h=duration_h)
+    seas = list(seas or [sea] * len(mappings))
     if isinstance(sea, ScatterDiagram):
-        run.scatter, run.skipped = assess_scatter_rows(mappings, sea, source=source, **common)
-        run.scatter_file = scatter_file
-    elif linearity:
-        run.linearity = linearity_rows(mappings, sea, linearity, realisations=max(monte_carlo, 32), seed=seed,
-                                       progress=progress)
-    else:
-        from .design import RowFailure
+        scatter, skipped = assess_scatter_rows(mappings, sea, source=source, **common)
+        return SeawayRun(sea=sea, seas=tuple(seas), duration_h=duration_h, scatter=scatter, scatter_file=scatter_file,
+                         skipped=tuple(skipped))
+    if linearity:
+        table = linearity_rows(mappings, sea, linearity, realisations=max(monte_carlo, 32), seed=seed, progress=progress)
+        return SeawayRun(sea=sea, seas=tuple(seas), duration_h=duration_h, linearity=table)
+    from .design import RowFailure
 
-        for m, s in zip(mappings, run.seas):
-            try:
-                run.assessments.append(assess(m, s, angle=angle, monte_carlo=monte_carlo, seed=seed,
-                                              equivalent=equivalent, **common))
-            except ValueError as exc:  # the row cannot be assessed as asked: bad input
-                from ..errors import OptionError, SpecError
+    assessments, failed = [], []
+    for m, s in zip(mappings, seas):
+        try:
+            assessments.append(assess(m, s, angle=angle, monte_carlo=monte_carlo, seed=seed, equivalent=equivalent,
+                                      **common))
+        except ValueError as exc:  # the row cannot be assessed as asked: bad input
+            from ..errors import OptionError, SpecError
 
-                if isinstance(exc, SpecError):
-                    raise exc.within(f"{source}: vessel {m.vessel.name!r}") from None
-                raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
-            except Exception as exc:  # noqa: BLE001 - one row's failure is that row's alone
-                run.failed.append((m.vessel.name, RowFailure(m.vessel.name, f"{type(exc).__name__}: {exc}")))
-        run.seas = [s for m, s in zip(mappings, run.seas) if m.vessel.name not in {n for n, _ in run.failed}]
-    return run
+            if isinstance(exc, SpecError):
+                raise exc.within(f"{source}: vessel {m.vessel.name!r}") from None
+            raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
+        except Exception as exc:  # noqa: BLE001 - one row's failure is that row's alone
+            failed.append((m.vessel.name, RowFailure(m.vessel.name, f"{type(exc).__name__}: {exc}")))
+    names = {n for n, _ in failed}
+    return SeawayRun(sea=sea, seas=tuple(s for m, s in zip(mappings, seas) if m.vessel.name not in names),
+                     duration_h=duration_h, assessments=tuple(assessments), failed=tuple(failed))
