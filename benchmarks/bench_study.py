@@ -41,6 +41,19 @@ def study(fleet: Path, out: Path, workers: int) -> tuple[float, dict]:
     return wall, json.loads(proc.stdout)
 
 
+def _communicate(proc):
+    """(stdout, stderr) of a process, read together (neither pipe can fill and block), leaving the
+    process to be reaped by the caller (os.wait4 gives its peak memory)."""
+    import threading
+
+    err = []
+    reader = threading.Thread(target=lambda: err.append(proc.stderr.read()))
+    reader.start()
+    out = proc.stdout.read()
+    reader.join()
+    return out, err[0]
+
+
 def scaling(small: int = 500) -> dict:
     """The study on a dask LocalCluster at ``small`` and 4 × ``small`` rows: time per case and memory."""
     import resource
@@ -59,8 +72,7 @@ def scaling(small: int = 500) -> dict:
             proc = subprocess.Popen([sys.executable, "-c", RUN, "study", str(fleet), "--out", str(tmp / f"s{n}"),
                                      "--scheduler", cluster.scheduler_address, "--json", "--quiet"],
                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            out_text = proc.stdout.read()
-            err_text = proc.stderr.read()
+            out_text, err_text = _communicate(proc)
             _, status, usage = os.wait4(proc.pid, 0)
             wall = time.perf_counter() - before
             if status != 0:

@@ -5,9 +5,10 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import dataclasses
+import re
 from dataclasses import dataclass
 
-__all__ = ["Problem", "InputError", "OptionError", "SpecError", "setting", "spelling"]
+__all__ = ["Problem", "InputError", "OptionError", "SpecError", "setting", "spelling", "spelt", "current_spelling"]
 
 
 @dataclass(frozen=True)
@@ -57,14 +58,16 @@ class Problem:
             parts.append(f"column {self.column!r}")
         if self.cell is not None:
             parts.append(f"cell {self.cell}")
-        if self.option is not None:
-            parts.append(f"option {self.option}")
+        if self.option is not None:  # an option, or a setting (errors.setting) spelt as this context reads it
+            marker = _MARKER.fullmatch(self.option)
+            parts.append(_spellers("DesignSpec")[1](marker.group(1)) if marker else f"option {self.option}")
         return ", ".join(parts)
 
     def __str__(self) -> str:
         where = self.where()
         value = "" if self.value is None else f"value {self.value!r}: "
-        return f"{where}: {value}{self.message}" if where else f"{value}{self.message}"
+        message = spelt(self.message)
+        return f"{where}: {value}{message}" if where else f"{value}{message}"
 
     def at(self, **where) -> "Problem":
         """A copy with location fields set (``file=``, ``row=``, ``column=`` ...)."""
@@ -84,16 +87,21 @@ class OptionError(ValueError):
     command line spells it), the value and what would be valid."""
 
 
-#: how a :class:`SpecError` spells settings in this context: None (the API's ``owner.field``) or the
-#: "module:function" of a spelling, ``function(owner) -> (spell, head)`` (the command line's options)
+#: how settings are spelt in this context (inside a :class:`SpecError`, a :class:`Problem`'s option, a
+#: pipeline's warning): None, the API's (``owner.field``), or the "module:function" of the command line's
+#: spelling, ``function(owner) -> (spell, head)`` with ``spell(name, value, api)`` and ``head(name)``
 _SPELLING: contextvars.ContextVar = contextvars.ContextVar("stabilizer_spelling", default=None)
+
+#: a setting named in a message: ⟦name⟧, ⟦name|value⟧ or ⟦name|value|the API's words⟧
+_MARKER = re.compile("\u27e6(\\w+)(?:\\|([^|\u27e7]*))?(?:\\|([^\u27e7]*))?\u27e7")
 
 
 @contextlib.contextmanager
-def spelling(where: str):
-    """Inside the block, every :class:`SpecError` spells its settings by the function ``where``
-    ("module:function", imported on first use; the command line: its options). Per context, not
-    per process: a library user's errors keep the API's names."""
+def spelling(where: str | None):
+    """Inside the block, settings are spelt by the function ``where`` ("module:function", imported on
+    first use: the command line passes ``"stabilizer.options:spell"``, its options). Per context, not per
+    process: a library user's errors keep the API's names. ``current_spelling()`` gives it to pass on to
+    worker processes."""
     token = _SPELLING.set(where)
     try:
         yield
@@ -101,10 +109,45 @@ def spelling(where: str):
         _SPELLING.reset(token)
 
 
-def setting(name: str) -> str:
-    """Another setting named inside a :class:`SpecError`'s reason (spelt by the rendering: the API's
-    ``DesignSpec.name`` or the command line's option)."""
-    return f"\u27e6{name}\u27e7"
+def current_spelling() -> str | None:
+    """The spelling of this context (None: the API's), to set in a worker process."""
+    return _SPELLING.get()
+
+
+def setting(name: str, value: str | None = None, api: str | None = None) -> str:
+    """A setting named inside a message, spelt where the message is read (:func:`spelt`): the command
+    line's option (with ``value``, ``--model paper``), or the API's words (``api``, default
+    ``owner.name``, with ``=value``)."""
+    if value is None and api is None:
+        return f"\u27e6{name}\u27e7"
+    return f"\u27e6{name}|{value or ''}|{api or ''}\u27e7" if api is not None else f"\u27e6{name}|{value}\u27e7"
+
+
+def _api_spelling(owner: str):
+    def spell(name, value=None, api=None):
+        if api:
+            return api
+        return f"{owner}.{name}" + (f"={value!r}" if value else "")
+
+    return spell, lambda name: f"{owner}.{name}"
+
+
+def _spellers(owner: str):
+    where = _SPELLING.get()
+    if where is None:
+        return _api_spelling(owner)
+    import importlib
+
+    module, function = where.split(":")
+    return getattr(importlib.import_module(module), function)(owner)
+
+
+def spelt(text: str, owner: str = "DesignSpec") -> str:
+    """``text`` with every setting marker (:func:`setting`) spelt as this context reads them."""
+    if "\u27e6" not in text:
+        return text
+    spell, _ = _spellers(owner)
+    return _MARKER.sub(lambda m: spell(m.group(1), m.group(2) or None, m.group(3) or None), text)
 
 
 class SpecError(OptionError):
@@ -112,47 +155,36 @@ class SpecError(OptionError):
     :class:`~stabilizer.pipelines.spec.DesignSpec`, of a study's settings, or an argument), in the
     pipeline's own terms: the setting ``owner.field``, the value and what would be valid.
 
-    ``reason`` names any other setting through :func:`setting` (a marker the rendering replaces). The message (``str``) spells every setting as the
-    Python API does (``DesignSpec.vary: … needs DesignSpec.roll_max_deg …``); the command line spells
-    them as its options (:func:`stabilizer.options.error_text`: ``option --vary: … needs --roll-max …``)
-    through :meth:`render`. A ``ValueError`` (and an :class:`OptionError`, so the command line answers
-    it as bad input, exit 2).
+    ``reason`` names any other setting through :func:`setting` (a marker). The message (``str``) spells
+    the settings as the context reads them (:func:`spelling`): as the Python API does (``DesignSpec.vary:
+    … needs DesignSpec.roll_max_deg …``), or inside a command as its options (``option --vary: … needs
+    --roll-max …``, :func:`stabilizer.options.spell`). ``where`` places it (a file's vessel row). A
+    ``ValueError`` (and an :class:`OptionError`, so the command line answers it as bad input, exit 2).
     """
 
-    def __init__(self, reason: str, *, field: str | None = None, owner: str = "DesignSpec"):
-        self.reason, self.field, self.owner = reason, field, owner
-        super().__init__(self.render(self._api))
+    def __init__(self, reason: str, *, field: str | None = None, owner: str = "DesignSpec", where: str = ""):
+        self.reason, self.field, self.owner, self.where = reason, field, owner, where
+        super().__init__(self.render(*_api_spelling(owner)))
 
-    def __reduce__(self):  # across processes (a study's workers) with its field and owner
-        return _spec_error, (self.reason, self.field, self.owner)
-
-    def _api(self, name: str) -> str:
-        return f"{self.owner}.{name}"
+    def __reduce__(self):  # across processes (a study's workers) with its field, owner and place
+        return _spec_error, (self.reason, self.field, self.owner, self.where)
 
     def __str__(self) -> str:
-        where = _SPELLING.get()
-        if where is None:
-            return self.render(self._api)
-        import importlib
-
-        module, function = where.split(":")
-        return self.render(*getattr(importlib.import_module(module), function)(self.owner))
+        return self.render(*_spellers(self.owner))
 
     def within(self, where: str) -> "SpecError":
         """The same error found at ``where`` (a file's vessel row, say): ``where: field: reason``."""
-        head = "" if self.field is None else setting(self.field) + ": "
-        return SpecError(f"{where}: {head}{self.reason}", owner=self.owner)
+        return SpecError(self.reason, field=self.field, owner=self.owner,
+                         where=f"{where}: {self.where}" if self.where else where)
 
-    def render(self, spell, head=None) -> str:
-        """The message with each setting spelt ``spell(name)`` (the field at its head ``head(field)``,
-        default the same)."""
-        import re
-
-        text = re.sub("\u27e6(\\w+)\u27e7", lambda m: spell(m.group(1)), self.reason)
-        if self.field is None:
-            return text
-        return f"{(head or spell)(self.field)}: {text}"
+    def render(self, spell, head) -> str:
+        """The message with each setting spelt ``spell(name, value, api)`` and the field at its head
+        ``head(field)``."""
+        text = _MARKER.sub(lambda m: spell(m.group(1), m.group(2) or None, m.group(3) or None), self.reason)
+        if self.field is not None:
+            text = f"{head(self.field)}: {text}"
+        return f"{self.where}: {text}" if self.where else text
 
 
-def _spec_error(reason, field, owner) -> SpecError:
-    return SpecError(reason, field=field, owner=owner)
+def _spec_error(reason, field, owner, where) -> SpecError:
+    return SpecError(reason, field=field, owner=owner, where=where)

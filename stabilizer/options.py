@@ -574,18 +574,22 @@ OPTIONS = {"vary": "--vary", "eps": "--eps", "family": "--model", "gm_loss_max":
            "roll_max_deg": "--roll-max", "starts": "--starts", "stroke_max_m": "--stroke-max", "goal": "--objective",
            "objective": "--objective", "band": "--band", "sea": "--spectrum", "Q_range": "--Q-range",
            "kappa_range": "--kappa-range", "alpha_range": "--alpha-range", "criterion": "--criterion",
-           "mass_ratios": "--mass-ratios", "objectives": "--objectives", "sea_states": "--sea-state",
+           "mass_ratios": "--mass-ratios", "objectives": "--objective", "sea_states": "--sea-state", "sea_state": "--hs and --tp",
            "directory": "--out", "scatter": "--scatter", "linearity": "--linearity", "robust": "--robust"}
 
 
 def spell(owner: str):
-    """(spell, head): how the command line names a pipeline's settings in a
-    :class:`~stabilizer.errors.SpecError` (its options: ``option --vary: … --roll-max …``; a setting
-    without an option keeps the API's ``owner.field``). Set for every command by the command line's
-    :func:`~stabilizer.errors.spelling`."""
+    """(spell, head): how the command line names a pipeline's settings (:func:`stabilizer.errors.setting`
+    markers, in a :class:`~stabilizer.errors.SpecError`, a problem or a warning): its options, with the
+    value where one is given (``--model paper``); a setting without an option keeps the API's words.
+    Set for every command by the command line (``errors.spelling("stabilizer.options:spell")``)."""
 
-    def api(name):
-        return f"{owner}.{name}"
+    def api(name, value=None, words=None):
+        return words or (f"{owner}.{name}" + (f"={value!r}" if value else ""))
 
-    return (lambda name: OPTIONS.get(name) or api(name),
-            lambda name: f"option {OPTIONS[name]}" if name in OPTIONS else api(name))
+    def option(name, value=None, words=None):
+        if name not in OPTIONS:
+            return api(name, value, words)
+        return OPTIONS[name] + (f" {value}" if value else "")
+
+    return option, lambda name: f"option {OPTIONS[name]}" if name in OPTIONS else api(name)

@@ -30,8 +30,8 @@ def plain(obj, *, finite: bool = False):
         return {k: plain(v, finite=finite) for k, v in obj.items()}
     if isinstance(obj, (list, tuple, set, frozenset)):
         return [plain(v, finite=finite) for v in obj]
-    if isinstance(obj, float):
-        return None if finite and not math.isfinite(obj) else obj
+    if isinstance(obj, float):  # numpy's float64 too, as a Python float
+        return None if finite and not math.isfinite(obj) else float(obj)
     if obj is None or isinstance(obj, (str, bool, int)):
         return obj
     if isinstance(obj, os.PathLike):

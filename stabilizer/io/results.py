@@ -61,8 +61,10 @@ def _csv_cell(value, integer: bool) -> str:
         return ""
     if isinstance(value, bool):
         return str(value)
-    if isinstance(value, (int, float)):
-        return str(int(value)) if integer else repr(float(value))
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return str(int(value)) if integer else repr(value)
     return spreadsheet_text(str(value))
 
 

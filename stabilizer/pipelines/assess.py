@@ -305,13 +305,14 @@ def assess_scatter_rows(mappings, scatter, *, criterion=None, duration_s=3 * 360
     SpecError
         When no row has a linear model, or a row's tuning cannot be set up.
     """
-    from ..errors import SpecError
+    from ..errors import SpecError, setting
 
     linear = [m for m in mappings if m.model.linear]
     if not linear:
         labels = " and ".join(dict.fromkeys(m.model.label for m in mappings))
         raise SpecError(f"{source} has only {labels} vessels; a scatter diagram needs linear statistics (System I or "
-                        "TMD); assess them one sea state at a time", field="scatter", owner="assess_scatter_rows")
+                        f"TMD); assess them one sea state at a time with {setting('sea_state', api='a Seaway')}",
+                        field="scatter", owner="assess_scatter_rows")
     results = []
     for m in linear:
         try:

@@ -26,12 +26,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..analysis.tuning.quadratic import LOSS_BOUNDS, QuadraticTuning, band_peak, start_loss, tune_quadratic
-from ..errors import InputError, Problem
+from ..errors import InputError, Problem, setting
 from ..models.quadratic import (HARMONIC, NO_STOP, SHIP_I_QUADRATIC, QuadraticShipParams, amplitudes, damps_quadratically,
                                fixed_points)
 from ..vessel.damping import duct_friction, loss_factor, orifice_for_loss
 from ..vessel.mapping import VesselMapping
 from ..records import fields_dict
+
+#: the API's words for the ship model (the command line's --model ship)
+_SHIP_FAMILY = "family='ship'"
 
 __all__ = ["DampingDesign", "damping_wanted", "design_damping", "damping_tuning", "hull_equivalent", "linear_vary", "WAVE_HEIGHTS", "CHECK_TOLERANCE"]
 
@@ -68,17 +71,18 @@ def _check_row(mapping: VesselMapping, vary) -> None:
             column = next((c for c, v in row.losses.to_dict().items() if v is not None), None)
             value = row.losses.to_dict().get(column) if column else None
             why = ""
-        problems.append(Problem(f"{why}quadratic damping is modelled for System I on the ship model (--model ship), not "
-                                f"for {what}" + ("; give roll_damping_ratio instead of the main dimensions" if why else ""),
-                                column=column, value=value, option=None if column else "--vary"))
+        problems.append(Problem(f"{why}quadratic damping is modelled for System I on the ship model "
+                                f"({setting('family', 'ship', _SHIP_FAMILY)}), not for {what}"
+                                + ("; give roll_damping_ratio instead of the main dimensions" if why else ""),
+                                column=column, value=value, option=None if column else setting("vary")))
     if vary is not None and "loss" in vary:
         if row.tank is None or row.tank.type != "u_tube":
-            problems.append(Problem("--vary loss tunes a U-tube duct's loss coefficient: the row needs tank = u_tube",
-                                    option="--vary", value=",".join(vary)))
+            problems.append(Problem(f"{setting('vary', 'loss')} tunes a U-tube duct's loss coefficient: the row needs "
+                                    "tank = u_tube", option=setting("vary"), value=",".join(vary)))
         elif row.losses.tank_given:
             column = "tank_loss_coefficient" if row.losses.loss_coefficient is not None else "tank_orifice_ratio"
-            problems.append(Problem("--vary loss tunes the loss coefficient, which this row gives: clear the column "
-                                    "or drop loss from --vary", column=column,
+            problems.append(Problem(f"{setting('vary', 'loss')} tunes the loss coefficient, which this row gives: clear "
+                                    f"the column or drop loss from {setting('vary')}", column=column,
                                     value=getattr(row.losses, column[5:])))
     if problems:
         raise InputError(problems)

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 
 
 from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, tune
-from ..errors import InputError, setting
+from ..errors import InputError, setting, spelt
 from ..memo import once
 from ..memo import scope as memo_scope
 from .spec import DesignSpec, SpecError
@@ -30,6 +30,9 @@ from ..vessel.mapping import VesselMapping, vessel_excitation
 from ..waves.excitation import Excitation
 from ..waves.spectra import ScatterDiagram, Seaway
 from ..records import fields_dict
+
+#: the API's words for settings the messages name (the command line's --model ship, --objective rms)
+_SHIP_FAMILY, _GOAL_RMS = "family='ship'", "Goal('rms')"
 
 __all__ = ["design_vessel", "design_robust", "VesselDesign", "RobustDesign", "tune_vessel", "tune_robust",
            "physical_design", "detuning", "PhysicalDesign", "vessel_bounds", "reference_params", "robust_conditions",
@@ -220,8 +223,9 @@ def check_vary(model, vary) -> None:
     """Every varied name is a design variable of the model, or a ValueError naming the valid ones."""
     unknown = [v for v in vary if v not in model.design]
     if unknown:
-        mass = " (the mass is a design variable of the ship model, --model ship)" if "mu" in unknown else ""
-        raise ValueError(f"cannot vary {unknown[0]!r} with {model.label}: valid are {', '.join(model.design)}{mass}")
+        mass = f" (the mass is a design variable of the ship model, {setting('family', 'ship', _SHIP_FAMILY)})" \
+            if "mu" in unknown else ""
+        raise SpecError(f"cannot vary {unknown[0]!r} with {model.label}: valid are {', '.join(model.design)}{mass}")
 
 
 def _stroke_estimate(mapping: VesselMapping, limit_m: float) -> str:
@@ -809,7 +813,8 @@ def tuning_warnings(model, params, band, *, GM=None, roll_period=None, unproven=
                 period = "" if roll_period is None else f" (wave period {roll_period / cert.peak_eta:.3g} s)"
                 out.append(f"{label}: outside the tuning band the roll reaches {math.degrees(cert.peak_R):.3g}° at "
                            f"η = {cert.peak_eta:.3f}{period}, above the in-band peak {math.degrees(inside):.3g}°: "
-                           "widen the band, or tune for the rms roll over a wave spectrum (--objective rms)")
+                           "widen the band, or tune for the rms roll over a wave spectrum "
+                           f"({spelt(setting('objective', 'rms', _GOAL_RMS))})")
     return out
 
 
@@ -901,8 +906,8 @@ def check_parameter_tuning(model, spec: DesignSpec, eps=None) -> None:
                         "(the tank column and its dimensions)", field="vary")
     try:
         check_vary(model, vary)
-    except ValueError as exc:
-        raise SpecError(str(exc), field="vary") from None
+    except SpecError as exc:  # named as the spec's variables
+        raise SpecError(exc.reason, field="vary") from None
     if eps is not None and not eps > 0:
         raise SpecError(f"invalid value {eps:g}: tuning needs an excitation ε > 0 (with ε = 0 every design rolls 0°, "
                         "and there is nothing to reduce)", field="eps", owner="params")

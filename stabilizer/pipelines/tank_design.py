@@ -15,9 +15,12 @@ import math
 
 import numpy as np
 
-from ..errors import SpecError, setting
+from ..errors import SpecError, setting, spelt
 from ..vessel.mapping import VesselMapping, map_vessel
 from ..vessel.tanks import SHALLOW_DEPTH_RATIO
+
+#: the API's words for settings these messages name (the command line's --model paper, --objective minimax)
+_PAPER_FAMILY, _GOAL_MINIMAX = "family='paper'", "Goal('minimax')"
 
 __all__ = ["tank_setup", "tank_figures", "tank_warnings", "fill_chart", "best_fill", "least_height", "tune_robust_tank",
            "tank_fill_of", "tank_bounds", "explain_infeasible", "check_sea_level", "add_levels", "FILL_MARGIN",
@@ -80,7 +83,7 @@ def tank_setup(mapping: VesselMapping, vary) -> TankSetup:
         return TankSetup(vary, vary)
     if mapping.model.family != "ship":
         raise SpecError(f"a tank is designed with the ship model, not the {mapping.model.family} model (drop "
-                        f"{setting('family')} paper: the paper's pendulum analogy has no tank)", owner="map_vessel")
+                        f"{setting('family', 'paper', _PAPER_FAMILY)}: the paper's pendulum analogy has no tank)")
     if vary is None:
         vary = ("kappa",) if mapping.row.tank_fill is not None else ("fill", "kappa")
     wrong = [v for v in vary if v in ("alpha", "mu")]
@@ -319,8 +322,8 @@ def rms_fill_search(mapping: VesselMapping, result, excitations, tune_at):
                "fill_search": {"fills": len(cache), "reason": "the rms tuning with the fill free ran the level over in "
                                                               "the sea"}}
     if best.status == "infeasible":
-        changes["message"] = (f"no fill, with κ tuned for the rms roll, keeps the tank's level within it in that sea "
-                              f"(more damping may: --kappa-range; or a taller tank); {best.message}")
+        changes["message"] = spelt(f"no fill, with κ tuned for the rms roll, keeps the tank's level within it in that sea "
+                                   f"(more damping may: {setting('kappa_range')}; or a taller tank); {best.message}")
     return best.derive(**changes)
 
 
@@ -354,7 +357,8 @@ def check_sea_level(mapping: VesselMapping, result, excitations):
                          message=(f"the tank tuned for the sea state (fill {a.fill:.3f} m) has a significant level change "
                              f"2σ = {worst:.3g} m, beyond the {a.level_max:.3g} m it allows at that fill: it overflows or "
                              "runs dry in that sea and the linear answer does not hold; tune for regular waves at a design "
-                             "wave height (--objective minimax, the level limits are constraints there)"))
+                             f"wave height ({spelt(setting('objective', 'minimax', _GOAL_MINIMAX))}, the level "
+                             "limits are constraints there)"))
 
 
 def _chart_row(row, GM: float):

@@ -594,7 +594,7 @@ class VesselRow:
         problems: list[Problem] = []
         vessel = bounds = None
         vessel_values = {"absorber_mass": None, "absorber_KG": None,
-                         **{k: v for k, v in values.items() if k in names and k != "equivalent_absorber"}}
+                         **{k: v for k, v in values.items() if k in names}}
         tank, tank_fill, tank_problems = _tank(values, vessel_values)
         problems.extend(tank_problems)
         dims = {k: values.get(k) for k in IKEDA_FIELDS if values.get(k) is not None}

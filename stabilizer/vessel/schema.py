@@ -57,8 +57,9 @@ class Column:
     required : bool
         Every row must give it.
     group : str
-        The part of the row it belongs to: ``vessel`` (the hull and its absorber), ``tank``, ``loss``,
-        ``ikeda``, ``bound``, ``sea`` or ``text``.
+        The part of the row it belongs to: ``vessel`` (the hull and its absorber), ``tank type`` (the
+        ``tank`` column), ``tank``, ``loss``, ``ikeda``, ``bound``, ``limit`` (the tuning limits), ``sea``
+        or ``text``.
     positive : bool
         A value must be > 0 (SI).
     low, high : (limit, what) or None

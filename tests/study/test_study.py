@@ -177,7 +177,9 @@ def test_the_records_stay_on_disk_and_the_table_is_streamed(fleet, tmp_path):
 
     assert cells(tmp_path / "frame.xlsx") == cells(tmp_path / "stream.xlsx")
     checkpoint_path(tmp_path / "s", records.keys[4]).unlink()
-    with pytest.raises(RuntimeError, match="changed or removed after the study ran"):
+    from stabilizer.errors import InputError
+
+    with pytest.raises(InputError, match="removed or changed after the study ran"):
         list(records)
 
 
@@ -204,3 +206,18 @@ def test_streamed_tables_keep_every_edge_value(tmp_path):
     assert book["C2"].value == "=SUM(A1)" and book["C2"].data_type == "s"  # a string, never a formula
     assert [[c.value for c in r] for r in openpyxl.load_workbook(tmp_path / "frame.xlsx").active.iter_rows()] == \
         [[c.value for c in r] for r in book.iter_rows()]
+
+
+def test_a_checkpoint_written_always_reads_back(tmp_path):
+    """A case's message may carry a control character (an exception's text): the checkpoint holds it as an
+    escape, so it reads back and the table is written (it is never taken for a damaged checkpoint)."""
+    from stabilizer.pipelines.study.compute import COLUMNS
+    from stabilizer.pipelines.study.runner import _write_checkpoint, load_checkpoint
+
+    (tmp_path / "cases").mkdir()
+    record = dict.fromkeys(COLUMNS)
+    record.update(case=0, row=2, vessel="a", mass_ratio=0.01, objective="minimax", status="failed",
+                  message="ValueError: bad \x1b[31m colour \x85 and\ta tab")
+    _write_checkpoint(tmp_path, "k", [record], 0.1)
+    (back,) = load_checkpoint(tmp_path, "k")
+    assert back["message"] == "ValueError: bad \\x1b[31m colour \\x85 and\ta tab"

@@ -81,4 +81,4 @@ def test_an_undamped_pole_is_never_proven_below():
     """Without any damping the roll is unbounded at the coupled modes: never "below" any level."""
     p = Params(eps=0.02, mu=0.01, alpha=1.0, kappa0=0.0, kappa=0.0, Q=1.0)
     assert not SYSTEM_I.roll_below(p, (0.5, 1.5), 1e12)
-    assert not SYSTEM_II.roll_below(p, (0.5, 1.5), 1e12)  # no cheap test for a nonlinear model: not proven
+    assert not TMD.roll_below(p, (0.5, 1.5), 1e12)

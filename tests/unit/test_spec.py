@@ -137,6 +137,40 @@ def test_one_error_two_spellings():
         unknown = SpecError("no such setting on the command line", field="not_an_option", owner="Somewhere")
         assert str(unknown) == "Somewhere.not_an_option: no such setting on the command line"
         within = exc.within("ships.csv: vessel 'a'")
-        assert str(within).startswith("ships.csv: vessel 'a': --vary: a study that varies the mass needs --gm-loss")
-    back = pickle.loads(pickle.dumps(exc))
-    assert (back.reason, back.field, back.owner, str(back)) == (exc.reason, exc.field, exc.owner, str(exc))
+        assert str(within).startswith("ships.csv: vessel 'a': option --vary: a study that varies the mass needs "
+                                      "--gm-loss-max") and within.field == "vary"
+    for e in (exc, exc.within("ships.csv: vessel 'a'")):
+        back = pickle.loads(pickle.dumps(e))
+        assert (back.reason, back.field, back.owner, back.where, str(back)) == (e.reason, e.field, e.owner, e.where,
+                                                                                   str(e))
+
+
+def test_every_option_a_setting_is_spelt_as_exists():
+    """options.OPTIONS names only options the command line has (a misspelt one would send the user to an
+    option that does not exist)."""
+    from stabilizer.cli import build_parser
+    from stabilizer.options import OPTIONS
+
+    parser = build_parser()
+    known = {s for action in parser._actions for s in action.option_strings}
+    for sub in parser._subparsers._group_actions[0].choices.values():
+        known |= {s for action in sub._actions for s in action.option_strings}
+    for name, text in OPTIONS.items():
+        for option in (w for w in text.split() if w.startswith("--")):
+            assert option in known, (name, option)
+
+
+def test_a_study_worker_names_the_settings_as_the_command_does(tmp_path):
+    """A message made in a worker process is spelt as in the process that submitted the work (the
+    command line's options there; the API's words for a library user), whatever the executor."""
+    from stabilizer.io import read_vessels
+    from stabilizer.pipelines.study import StudySettings
+    from stabilizer.pipelines.study.cases import plan_cases
+    from stabilizer.pipelines.study.compute import run_batch
+
+    rows = read_vessels("examples/trawler_utube_two_loadings.csv")
+    (case,) = plan_cases(rows[:1], [2], StudySettings(model="paper"), "test")
+    (_, (api,), _), = run_batch([case])
+    (_, (cli,), _), = run_batch([case], "stabilizer.options:spell")
+    assert api["status"] == cli["status"] == "failed"
+    assert "drop family='paper'" in api["message"] and "drop --model paper" in cli["message"]

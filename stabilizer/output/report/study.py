@@ -56,14 +56,15 @@ def _median(values):
     return statistics.median(values) if values else None
 
 
-def render_study(result, command: str = "") -> str:
-    """The study summary as one self-contained HTML page (inline SVG)."""
+def render_study(result, command: str = "", frame=None) -> str:
+    """The study summary as one self-contained HTML page (inline SVG); ``frame``: the study's
+    ``to_frame(SUMMARY_COLUMNS)``, if already made."""
     import matplotlib
 
     matplotlib.use("Agg")
     from ..plotting import figure_to_svg
 
-    frame = result.to_frame(SUMMARY_COLUMNS)
+    frame = result.to_frame(SUMMARY_COLUMNS) if frame is None else frame
     axes = result.plot(frame=frame)
     svg = figure_to_svg(axes[0].figure)
     template = _environment().get_template("study.html.j2")
@@ -85,8 +86,9 @@ def _version() -> str:
 
 def write_study_summary(result, stem, command: str = "") -> list[str]:
     """Write ``stem.html`` and ``stem.json`` (the summary tables and the run), atomically together."""
-    html = render_study(result, command)
-    data = {**result.to_dict(), "tables": summary_tables(result.to_frame(SUMMARY_COLUMNS), _pivot(result))}
+    frame = result.to_frame(SUMMARY_COLUMNS)  # the records read once for the page and its JSON
+    html = render_study(result, command, frame)
+    data = {**result.to_dict(), "tables": summary_tables(frame, _pivot(result))}
     return write_all(stem, {".html": text_writer(html), ".json": _json_writer(data)})
 
 

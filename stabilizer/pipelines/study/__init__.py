@@ -32,33 +32,48 @@ __all__ = ["run_study", "plan_study", "StudyResult", "StudyRecords", "StudySetti
 class StudyRecords(Sequence):
     """The study's table rows in order (the cases', then the invalid input rows'), read from the
     checkpoints as they are used: a sequence that holds no case's records, so a study's memory stays
-    flat in its size. Indexing and iteration read the checkpoints again; a checkpoint changed or
-    removed since the run raises :class:`RuntimeError` (rerun the study to recompute it)."""
+    flat in its size. Indexing and iteration read the checkpoints again; a checkpoint removed, damaged
+    or holding another number of records since the run raises
+    :class:`~stabilizer.errors.InputError` naming it (rerun the study to compute it again)."""
 
     def __init__(self, directory, keys, sizes, invalid=()):
         self.directory, self.keys, self.invalid = Path(directory), tuple(keys), tuple(invalid)
         self._ends = list(itertools.accumulate(sizes))  # the cumulative record count after each case
 
-    def _case(self, key) -> list[dict]:
-        from .runner import load_checkpoint
+    def _case(self, k: int) -> list[dict]:
+        from ...errors import InputError, Problem
+        from .runner import checkpoint_path, load_checkpoint
 
-        records = load_checkpoint(self.directory, key)
-        if records is None:
-            raise RuntimeError(f"the checkpoint of case {key} in {self.directory / 'cases'} was changed or removed "
-                               "after the study ran; rerun the study to compute it again")
+        records = load_checkpoint(self.directory, self.keys[k])
+        size = self._ends[k] - (self._ends[k - 1] if k else 0)
+        if records is None or len(records) != size:
+            raise InputError([Problem("this case's checkpoint was removed or changed after the study ran; rerun the "
+                                      "study to compute it again", file=str(checkpoint_path(self.directory,
+                                                                                              self.keys[k])))])
         return records
 
     def __len__(self) -> int:
         return (self._ends[-1] if self._ends else 0) + len(self.invalid)
 
     def __iter__(self):
-        for key in self.keys:
-            yield from self._case(key)
+        for k in range(len(self.keys)):
+            yield from self._case(k)
         yield from self.invalid
 
     def __getitem__(self, index):
-        if isinstance(index, slice):
-            return [self[i] for i in range(*index.indices(len(self)))]
+        if isinstance(index, slice):  # each checkpoint read once
+            wanted = range(*index.indices(len(self)))
+            cases = self._ends[-1] if self._ends else 0
+            found, out = {}, []
+            for i in wanted:
+                if i >= cases:
+                    out.append(self.invalid[i - cases])
+                    continue
+                k = bisect.bisect_right(self._ends, i)
+                if k not in found:
+                    found = {k: self._case(k)}
+                out.append(found[k][i - (self._ends[k - 1] if k else 0)])
+            return out
         n = len(self)
         i = index + n if index < 0 else index
         if not 0 <= i < n:
@@ -67,7 +82,7 @@ class StudyRecords(Sequence):
         if i >= cases:
             return self.invalid[i - cases]
         k = bisect.bisect_right(self._ends, i)
-        return self._case(self.keys[k])[i - (self._ends[k - 1] if k else 0)]
+        return self._case(k)[i - (self._ends[k - 1] if k else 0)]
 
 
 @dataclass

@@ -57,6 +57,7 @@ def run_case(case: Case) -> list[dict]:
 
 def _run_case(case: Case) -> list[dict]:
     from ...analysis.tuning import get_objective
+    from ...errors import setting, spelt
     from ...vessel.mapping import map_vessel, vessel_excitation
     from ...waves.spectra import Seaway
     from ...waves.statistics import criterion_value
@@ -74,8 +75,9 @@ def _run_case(case: Case) -> list[dict]:
 
     objective = get_objective(case.objective)
     if objective.spectral and not case.sea_states:
-        return all_records(status="skipped", message="the rms objective needs a sea state: give the row Hs and "
-                                                       "Tp columns or the study --sea-state")
+        return all_records(status="skipped", message=spelt("the rms objective needs a sea state: give the row Hs and "
+                                                             f"Tp columns or the study {setting('sea_states')}",
+                                                             "StudySettings"))
     try:
         mapping = map_vessel(case.vessel, case.model)
     except Exception as exc:  # noqa: BLE001 - a case's failure is its record
@@ -132,11 +134,16 @@ def _run_case(case: Case) -> list[dict]:
     return records
 
 
-def run_batch(cases: list[Case]) -> list[tuple[str, list[dict], float]]:
-    """(key, records, seconds) of each case of a batch, in order: the unit of parallel work."""
+def run_batch(cases: list[Case], spelling: str | None = None) -> list[tuple[str, list[dict], float]]:
+    """(key, records, seconds) of each case of a batch, in order: the unit of parallel work. ``spelling``
+    is the submitting context's (:func:`stabilizer.errors.current_spelling`), so that a message names the
+    settings as it would in that process (a worker process, a dask worker, has none of its own)."""
+    from ...errors import spelling as spelt_as
+
     out = []
-    for case in cases:
-        start = time.perf_counter()
-        records = run_case(case)
-        out.append((case.key, records, time.perf_counter() - start))
+    with spelt_as(spelling):
+        for case in cases:
+            start = time.perf_counter()
+            records = run_case(case)
+            out.append((case.key, records, time.perf_counter() - start))
     return out

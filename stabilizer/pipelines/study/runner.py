@@ -23,6 +23,7 @@ from concurrent.futures import FIRST_COMPLETED, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ...errors import current_spelling
 from .cases import Case
 from .compute import run_batch
 
@@ -236,9 +237,19 @@ def _record_ok(record) -> bool:
     return True
 
 
+def _control_escaped(value):
+    """A record's text with the control characters a checkpoint may not hold shown as escapes (an
+    exception's message can carry one), so that every checkpoint written reads back (:func:`_record_ok`)."""
+    if not isinstance(value, str):
+        return value
+    return "".join(c.encode("unicode_escape").decode("ascii") if (c < " " and c not in "\n\r\t")
+                   or "\x7f" <= c <= "\x9f" else c for c in value)
+
+
 def _write_checkpoint(directory: Path, key: str, records: list[dict], seconds: float) -> str:
     from ...io.atomic import atomic_write_text
 
+    records = [{k: _control_escaped(v) for k, v in rec.items()} for rec in records]
     text = json.dumps({"key": key, "seconds": seconds, "records": records}, allow_nan=True)
     atomic_write_text(checkpoint_path(directory, key), text)
     return text
@@ -282,6 +293,7 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
     say = progress or (lambda done, total, reused: None)
     say(len(results), len(cases), stats.reused)
     cost = {}  # system/objective -> measured median seconds per case
+    spelling = current_spelling()  # the workers name the settings as this process does
 
     def take_batch():
         first = todo[0]
@@ -303,8 +315,8 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
         for key, records, seconds in batch_out:
             # the table is read from the checkpoints (a JSON round trip, exact for floats), so a
             # resumed study's table equals an uninterrupted one's
-            _write_checkpoint(directory, key, records, seconds)
-            results[key] = digest(records)
+            text = _write_checkpoint(directory, key, records, seconds)
+            results[key] = digest(json.loads(text)["records"])
             stats.computed += 1
             stats.case_seconds += seconds
         say(len(results), len(cases), stats.reused)
@@ -325,7 +337,7 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
         if executor is None:
             while todo:
                 batch = take_batch()
-                out = run_batch(batch)
+                out = run_batch(batch, spelling)
                 learn(batch, out)
                 finish(out)
                 stats.tasks += 1
@@ -334,7 +346,7 @@ def run_cases(cases: list[Case], directory, *, executor=None, workers: int = 1, 
             while todo or running:
                 while todo and len(running) < IN_FLIGHT_PER_WORKER * workers:
                     batch = take_batch()
-                    running[executor.submit(run_batch, batch)] = batch
+                    running[executor.submit(run_batch, batch, spelling)] = batch
                     stats.tasks += 1
                 done, _ = wait(list(running), return_when=FIRST_COMPLETED)
                 for future in done:
