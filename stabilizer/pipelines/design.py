@@ -298,14 +298,16 @@ def least_mass(model, start, roll_max: float, *, vary, bounds, gm_loss_max=None,
                          mass_search={"roll_max": roll_max, "tunings": len(calls) + 1, "mu_bracket": [lo, top]})
 
 
-def robust_conditions(mappings: list[VesselMapping]) -> list[Condition]:
-    """The loading conditions of one shared absorber, relative to the first row."""
+def robust_conditions(mappings: list[VesselMapping], stroke_max_m: float | None = None) -> list[Condition]:
+    """The loading conditions of one shared absorber, relative to the first row; each condition's stroke
+    limit is ``stroke_max_m`` [m] where given (the spec's, as for one row), else the row's column."""
     ref = mappings[0]
     v0 = ref.vessel
     out = []
     for m in mappings:
         v = m.vessel
-        stroke = m.bounds.stroke_max / m.GM if m.bounds.stroke_max is not None else math.inf
+        limit = stroke_max_m if stroke_max_m is not None else m.bounds.stroke_max
+        stroke = limit / m.GM if limit is not None else math.inf
         fixed = reference_params(m).as_dict()
         out.append(Condition(
             fixed=fixed,
@@ -335,6 +337,10 @@ def tune_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()) 
 
         if vary is not None and not set(vary) <= {"fill", "kappa", "Q"}:
             raise ValueError("a robust tank design varies each condition's fill and the tank's damping (fill, kappa)")
+        if spec.stroke_max_m is not None:  # refused, never dropped
+            raise SpecError("a robust tank design limits each condition's level within its tank (the tank's own "
+                            "height), not a stroke: leave the stroke limit out, or tune the rows one by one",
+                            field="stroke_max_m")
         return tune_robust_tank(mappings, objective=spec.objective, band=spec.band, Q_range=Q_range,
                                 kappa_range=kappa_range, alpha_range=alpha_range, gm_loss_max=gm_loss_max)
     vary = vary if vary is not None else mappings[0].model.default_vary
@@ -342,7 +348,8 @@ def tune_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()) 
     if len(models) > 1:
         raise ValueError(f"robust tuning needs one absorber system; the rows have "
                          f"{sorted(m.model.system for m in mappings)}")
-    conditions = robust_conditions(mappings)
+    # the spec's stroke limit holds in every condition, as for one row (the rms objective takes none)
+    conditions = robust_conditions(mappings, None if spec.goal.spectral else spec.stroke_max_m)
     bounds = vessel_bounds(mappings[0], Q_range, kappa_range, alpha_range)
     # α of the first row such that every row's absorber is inside its hull
     lo, hi = bounds.alpha

@@ -287,3 +287,24 @@ def test_study_reports_the_tuned_mass_when_it_is_varied(capsys, tmp_path):
     assert float(row["mu"]) == pytest.approx(tuned["mu"], rel=1e-9)
     assert float(row["mu"]) != pytest.approx(float(row["mass_ratio"]), rel=1e-3)
     assert float(row["absorber_mass_t"]) == pytest.approx(tuned["physical"]["absorber_mass"], rel=1e-9)
+
+
+def test_a_robust_tuning_keeps_the_stroke_limit(capsys):
+    """--stroke-max holds in every condition of the shared absorber, as for one row: a limit given is never
+    dropped. Where it cannot be met the tuning says infeasible, and the certified strokes obey its constraint
+    no worse than the unlimited design's."""
+    code, out, _ = run(capsys, "tune", SHIPS, "--robust", "--json")
+    free = json.loads(out)["robust"]
+    code, out, _ = run(capsys, "tune", SHIPS, "--robust", "--stroke-max", "3", "--json")
+    limited = json.loads(out)["robust"]
+    strokes = [c["physical"]["stroke_max"] for c in limited["conditions"]]
+    assert max(c["physical"]["stroke_max"] for c in free["conditions"]) > 3.0  # the limit binds
+    assert limited["status"] in ("optimal", "acceptable") and max(strokes) <= 3.0 * (1 + 1e-6), strokes
+    assert limited["certified_peak_R"] >= free["certified_peak_R"] * (1 - 1e-9)  # a limit costs roll, never gains
+
+
+def test_a_robust_tank_refuses_a_stroke_limit(capsys):
+    """A shared tank's limit is each condition's level in the tank: a stroke limit is refused, not dropped."""
+    tanks = str(ROOT / "examples" / "trawler_utube_two_loadings.csv")
+    code, _, err = run(capsys, "tune", tanks, "--robust", "--stroke-max", "0.3")
+    assert code == 2 and "option --stroke-max: a robust tank design limits each condition's level" in err
