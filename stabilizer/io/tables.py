@@ -698,8 +698,10 @@ def _records(text: str, file: str, suffix: str) -> Table:
 
 def _strict_yaml_loader():
     """A YAML SafeLoader for vessel files: no aliases (``*name``: a few bytes can expand to
-    gigabytes, the "billion laughs"), and numbers as in YAML 1.2 and JSON — no base-60
-    (``15:50`` is text, not 950), no underscores, no ``0x``/``0o``."""
+    gigabytes, the "billion laughs"), and every plain scalar but null kept as the text written — as
+    a CSV cell is. YAML 1.1's implicit types would rename a vessel (``NO`` becomes False, ``1.10``
+    1.1, ``2024-01-05`` a date) and read ``15:50`` as 950; here a name stays its text and a number
+    column parses the text as every other file's cells are parsed (:func:`parse_number`)."""
     import yaml
 
     class Strict(yaml.SafeLoader):
@@ -710,12 +712,8 @@ def _strict_yaml_loader():
                     None, None, "an alias (*name): vessel files may not repeat content by reference", event.start_mark)
             return super().compose_node(parent, index)
 
-    Strict.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag not in (
-        "tag:yaml.org,2002:int", "tag:yaml.org,2002:float")] for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
-    number = re.compile(r"^[-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?$|^[-+]?\.(inf|Inf|INF)$|^\.(nan|NaN|NAN)$")
-    whole = re.compile(r"^[-+]?[0-9]+$")
-    Strict.add_implicit_resolver("tag:yaml.org,2002:int", whole, list("-+0123456789"))
-    Strict.add_implicit_resolver("tag:yaml.org,2002:float", number, list("-+0123456789."))
+    Strict.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag == "tag:yaml.org,2002:null"]
+                                      for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
     return Strict
 
 

@@ -772,3 +772,29 @@ def test_names_that_look_the_same_are_duplicates(tmp_path, capsys):
             csv.writer(f).writerows([HEADER.split(","), *rows])
         code, _, err = run(capsys, "map", path)
         assert code == 2 and "duplicated vessel name (first used in row 2)" in err, (first, second, err)
+
+
+def test_yaml_names_stay_the_text_written(tmp_path, capsys):
+    """YAML 1.1's implicit types would rename vessels (NO → False, 1.10 → 1.1, a date): a name, a system
+    and the notes stay their text, numbers are parsed from theirs as every file's cells are, ~ is empty,
+    and a yes/no in a number column is refused naming the column."""
+    rows = []
+    for name in ("NO", "1.10", "2024-01-05", "yes", "0x10"):
+        rows.append("\n  ".join([f"- name: {name}", "system: I", "displacement [t]: 9.5e2", "KG [m]: 4.10",
+                                    "KM [m]: 4.72", "roll_inertia [t*m^2]: 15200", "roll_period [s]: 10.19",
+                                    "wave_moment [kN*m]: 80.9", "absorber_mass [t]: 3.4", "absorber_KG [m]: 4.2",
+                                    "roll_damping_ratio [-]: 0.05", "depth [m]: ~", "notes: 1.10"]))
+    path = tmp_path / "names.yaml"
+    path.write_text("\n".join(rows) + "\n")
+    code, out, _ = run(capsys, "map", path, "--json")
+    assert code == 0
+    vessels = json.loads(out)["vessels"]
+    assert [v["name"] for v in vessels] == ["NO", "1.10", "2024-01-05", "yes", "0x10"]
+    from stabilizer.io import read_vessels
+
+    rows = read_vessels(path)
+    assert rows[0].vessel.displacement == 950e3 and rows[0].vessel.KG == 4.1 and rows[0].vessel.notes == "1.10"
+    assert rows[0].vessel.depth is None
+    path.write_text(path.read_text().replace("KG [m]: 4.10", "KG [m]: yes", 1))
+    code, _, err = run(capsys, "map", path)
+    assert code == 2 and "column 'KG [m]'" in err and "not a number" in err
