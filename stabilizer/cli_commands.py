@@ -20,6 +20,7 @@ def _load(args, path, loaded=None):
 
     args.loaded = loaded or load_vessels(path, sheet=getattr(args, "sheet", None), external_tables=args.external,
                                          skip_invalid=getattr(args, "skip_invalid", False))
+    print(f"stabilizer {args.command}: note: read sheet {args.loaded.sheet!r}", file=sys.stderr) if args.loaded.sheet_chosen else None
     for problem in (p for bad in args.loaded.rejected for p in bad.problems):
         print(f"stabilizer {args.command}: warning: row left out: {problem}", file=sys.stderr)
     return list(args.loaded.vessels)

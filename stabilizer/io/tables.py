@@ -75,6 +75,8 @@ class Table:
         Whether ``3,69`` is a number here (semicolon- or tab-delimited CSV).
     units : dict
         For records: the ``units`` mapping (column → unit).
+    chosen : bool
+        For workbooks: the sheet was chosen by the reader (:func:`_default_sheet`) among several, not named.
     """
 
     file: str
@@ -85,6 +87,7 @@ class Table:
     header_row: int = 1
     decimal_comma: bool = False
     units: dict = field(default_factory=dict)
+    chosen: bool = False
     _errors: object = None  # row, column index -> the error text of a workbook cell, read on demand
 
     def where(self, row: int | None = None, col: int | None = None, column: str | None = None) -> dict:
@@ -373,8 +376,9 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
                                   f"{str(exc)[:200]})", file=file)]) from None
     if not names:
         raise InputError([Problem("the workbook has no sheets", file=file)])
+    chosen = sheet is None and len(names) > 1
     if sheet is None:
-        sheet = names[0]
+        sheet = _default_sheet(book, names, raw, suffix, file, sheet_from)
     elif sheet not in names:
         hint = ", ".join(repr(n) for n in names)
         raise InputError([Problem(f"{sheet_from}: no sheet {sheet!r} in the workbook; its sheets are {hint}",
@@ -400,7 +404,74 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
         errors = lambda: _xlsx_errors(raw, sheet)  # noqa: E731
     elif suffix == ".ods":
         errors = lambda: _ods_errors(raw, sheet)  # noqa: E731
-    return _table(file, sheet, "spreadsheet", rows, _errors=errors)
+    return _table(file, sheet, "spreadsheet", rows, _errors=errors, chosen=chosen)
+
+
+#: the explanation sheet of the tool's own template (never the vessels, when another sheet is visible)
+TEMPLATE_GUIDE_SHEET = "columns"
+
+
+def _default_sheet(book, names, raw: bytes, suffix: str, file: str, sheet_from: str) -> str:
+    """The sheet read when none is named: the workbook's active sheet (XLSX ``activeTab``, ODS
+    ``ActiveTable``), if it is a visible worksheet and not the template's explanation sheet; else the one
+    visible worksheet there is. Several visible worksheets and no active one that serves: refused, naming
+    them (never a hidden sheet read silently, never a guess)."""
+    try:
+        meta = list(book.sheets_metadata)
+        visible = [m.name for m in meta if str(m.visible).endswith("Visible") and str(m.typ).endswith("WorkSheet")]
+    except Exception:  # noqa: BLE001 - no metadata: every sheet counts as visible
+        visible = list(names)
+    active = _active_sheet(raw, suffix, names)
+    if active in visible and (active != TEMPLATE_GUIDE_SHEET or len(visible) == 1):
+        return active
+    candidates = [n for n in visible if n != TEMPLATE_GUIDE_SHEET] or visible
+    if len(candidates) == 1:
+        return candidates[0]
+    shown = ", ".join(repr(n) for n in candidates[:20])
+    if not candidates:
+        raise InputError([Problem(f"the workbook has no visible worksheet (its sheets are all hidden: "
+                                  f"{', '.join(repr(n) for n in names[:20])}); name the sheet to read with "
+                                  f"{sheet_from.replace('option ', '')} NAME", file=file)])
+    why = ("is the template's explanation sheet" if active == TEMPLATE_GUIDE_SHEET else
+           f"{active!r} is hidden" if active is not None else "cannot be read")
+    raise InputError([Problem(f"the workbook has {len(candidates)} visible sheets ({shown}) and its active sheet {why}: "
+                              f"name the one to read with {sheet_from.replace('option ', '')} NAME", file=file)])
+
+
+def _active_sheet(raw: bytes, suffix: str, names) -> str | None:
+    """The workbook's active sheet as saved; where the file records none (an XLS, an ODS without settings)
+    the first, as every spreadsheet program opens it; None where the record cannot be read."""
+    import zipfile
+    from xml.etree import ElementTree
+
+    try:
+        with zipfile.ZipFile(io.BytesIO(raw)) as z:
+            if suffix in (".xlsx", ".xlsm"):
+                root = ElementTree.fromstring(_read_capped(z, "xl/workbook.xml"))
+                view = next((e for e in root.iter() if e.tag.endswith("}workbookView") or e.tag == "workbookView"),
+                            None)
+                index = int(view.get("activeTab", "0")) if view is not None else 0  # the format's default: the first
+                return names[index] if 0 <= index < len(names) else None
+            if suffix == ".ods":
+                root = ElementTree.fromstring(_read_capped(z, "settings.xml"))
+                for item in root.iter():
+                    if item.tag.endswith("}config-item") and any(v == "ActiveTable" for k, v in item.attrib.items()
+                                                                  if k.endswith("}name")):
+                        return item.text if item.text in names else None
+                return names[0]
+    except KeyError:  # no settings part: the first sheet
+        return names[0]
+    except (ValueError, zipfile.BadZipFile, ElementTree.ParseError):
+        return None
+    return names[0]
+
+
+def _read_capped(z, name: str, limit: int = 8 * 2**20) -> bytes:
+    """A zip member of at most ``limit`` bytes (a workbook's small parts; a bomb is refused)."""
+    info = z.getinfo(name)
+    if info.file_size > limit:
+        raise ValueError(f"{name} of {info.file_size} bytes")
+    return z.read(name)
 
 
 #: an XML start tag of a cell, a row or a sheet's dimension (any namespace prefix) and its attributes

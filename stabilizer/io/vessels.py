@@ -50,6 +50,7 @@ class VesselFile:
     vessels: tuple
     rows: tuple
     rejected: tuple = ()
+    sheet_chosen: bool = False  # the workbook's sheet was chosen among several (its active sheet), not named
 
     def rejected_dicts(self) -> list[dict]:
         return [r.to_dict() for r in self.rejected]
@@ -62,7 +63,7 @@ def read_vessels(path: str | os.PathLike, sheet: str | None = None) -> list[Vess
     ----------
     path : str or PathLike
     sheet : str, optional
-        The workbook sheet (default: the first).
+        The workbook sheet (default: its active sheet, if visible; see the vessel-template docs).
 
     Returns
     -------
@@ -88,7 +89,7 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
     path : str or PathLike
         CSV, XLSX, ODS, JSON or YAML.
     sheet : str, optional
-        The workbook sheet (default: the first).
+        The workbook sheet (default: its active sheet, if visible; see the vessel-template docs).
     skip_invalid : bool
         Keep the valid rows and list the rejected ones instead of raising.
     external_tables : bool
@@ -155,7 +156,7 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
         rows.append(row_number)
     if all_problems and (not skip_invalid or not vessels):
         raise InputError(all_problems)
-    return VesselFile(table.file, table.sheet, tuple(vessels), tuple(rows), tuple(rejected))
+    return VesselFile(table.file, table.sheet, tuple(vessels), tuple(rows), tuple(rejected), table.chosen)
 
 
 def _moment_curve(values, columns, table: Table, row_number, cache, anywhere=False):

@@ -798,3 +798,47 @@ def test_yaml_names_stay_the_text_written(tmp_path, capsys):
     path.write_text(path.read_text().replace("KG [m]: 4.10", "KG [m]: yes", 1))
     code, _, err = run(capsys, "map", path)
     assert code == 2 and "column 'KG [m]'" in err and "not a number" in err
+
+
+def test_a_workbook_is_read_from_its_active_visible_sheet(tmp_path, capsys):
+    """No hidden sheet is read silently: the active sheet is read if visible (the template's explanation
+    sheet never), else the one visible sheet; several visible and none that serves is refused naming them;
+    the command says which sheet it read."""
+    import openpyxl
+
+    from stabilizer.errors import InputError
+    from stabilizer.io.tables import read_table
+
+    rows = list(csv.reader((ROOT / "vessels" / "paper_ship.csv").read_text().splitlines()))
+
+    def book(name, sheets, active, hidden=()):
+        wb = openpyxl.Workbook()
+        wb.remove(wb.active)
+        for title in sheets:
+            ws = wb.create_sheet(title)
+            for r in rows if title == "vessels" else [["decoy", "header"], ["1", "2"]]:
+                ws.append([float(c) if c.replace(".", "", 1).isdigit() else (c or None) for c in r])
+            ws.sheet_state = "hidden" if title in hidden else "visible"
+        wb.active = sheets.index(active)
+        path = tmp_path / name
+        wb.save(path)
+        return path
+
+    assert read_table(book("a.xlsx", ["old", "vessels"], "vessels", hidden=["old"])).sheet == "vessels"
+    assert read_table(book("b.xlsx", ["vessels", "notes"], "notes")).sheet == "notes"  # the active one
+    assert read_table(book("c.xlsx", ["vessels", "columns"], "columns")).sheet == "vessels"
+    assert read_table(book("d.xlsx", ["old", "vessels"], "old", hidden=["old"])).sheet == "vessels"
+    crafted = book("e.xlsx", ["old", "vessels", "notes", "more"], "vessels", hidden=["old"])
+    import zipfile  # a file can name a hidden sheet active (openpyxl itself would not save one)
+
+    with zipfile.ZipFile(crafted) as z:
+        parts = {n: z.read(n) for n in z.namelist()}
+    parts["xl/workbook.xml"] = parts["xl/workbook.xml"].replace(b'activeTab="1"', b'activeTab="0"')
+    with zipfile.ZipFile(crafted, "w") as z:
+        for n, data in parts.items():
+            z.writestr(n, data)
+    with pytest.raises(InputError, match=r"3 visible sheets \('vessels', 'notes', 'more'\) and its active sheet "
+                                         r"'old' is hidden: name the one to read with --sheet NAME"):
+        read_table(crafted)
+    code, _, err = run(capsys, "map", book("f.xlsx", ["old", "vessels"], "vessels", hidden=["old"]))
+    assert code == 0 and "note: read sheet 'vessels'" in err
