@@ -264,8 +264,12 @@ def _columns(table: Table):
             continue
         kind = FIELDS[field][0]
         factor: float | None = 1.0
+        mapped = table.units.get(key, table.units.get(field)) if records else None
+        if unit is not None and mapped is not None and kind != "text" and _si(unit, kind) != _si(mapped, kind):
+            problems.append(Problem(f"the header's unit {unit!r} and the 'units' mapping's {mapped!r} disagree: give "
+                                    "the unit once (in the header or in 'units')", **where(text)))
         if unit is None and records:
-            unit = table.units.get(key, table.units.get(field))
+            unit = mapped
         if kind == "text":
             if unit is not None and unit.strip():
                 problems.append(Problem(f"column {field!r} is text and takes no unit", **where(text)))
@@ -283,6 +287,10 @@ def _columns(table: Table):
     for key in unknown_units:
         problems.append(Problem(f"'units' names an unknown column {key!r}; valid columns are {valid_names}",
                                 file=table.file))
+    absent = [k for k in table.units if k.lower() in lower and lower[k.lower()] not in columns]
+    for key in absent:  # a unit for a column no record has: a misspelt or forgotten column, never ignored
+        problems.append(Problem(f"'units' gives a unit for the column {key!r}, which no record has: drop it, or "
+                                "add the column", file=table.file))
     for field, (kind, required, _) in FIELDS.items():
         if field not in columns:
             if required:
@@ -290,6 +298,14 @@ def _columns(table: Table):
                 problems.append(Problem(f"missing column {field + unit!r} ({FIELDS[field][2]})", **where()))
             columns[field] = (field, None, 1.0)
     return columns, problems
+
+
+def _si(unit: str, kind: str):
+    """The SI factor of ``unit`` for comparing two spellings (None where it does not parse)."""
+    try:
+        return to_si(unit, kind)
+    except UnitProblem:
+        return None
 
 
 _QUANTITY = re.compile(r"^\s*([+-]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")

@@ -842,3 +842,18 @@ def test_a_workbook_is_read_from_its_active_visible_sheet(tmp_path, capsys):
         read_table(crafted)
     code, _, err = run(capsys, "map", book("f.xlsx", ["old", "vessels"], "vessels", hidden=["old"]))
     assert code == 0 and "note: read sheet 'vessels'" in err
+
+
+def test_a_units_mapping_never_chooses_silently(tmp_path, capsys):
+    """A 'units' entry that disagrees with the header's own unit, or names a column no record has, is an
+    error naming it; one that agrees (m and metre) is fine."""
+    record = "\n    ".join(["- name: a", "system: I", "displacement [t]: 936", "KG [m]: 3.69", "KM [m]: 4.42",
+                            "roll_inertia [t*m^2]: 12655", "roll_period [s]: 8.63", "wave_moment [kN*m]: 163",
+                            "absorber_mass [t]: 28.8", "absorber_KG [m]: 1.56", "roll_damping_ratio [-]: 0.05"])
+    path = tmp_path / "u.yaml"
+    for units, code_wanted, words in (("{KG: ft}", 2, "the header's unit 'm' and the 'units' mapping's 'ft' disagree"),
+                                      ("{depth: m}", 2, "'units' gives a unit for the column 'depth', which no record"),
+                                      ("{KG: metre}", 0, "")):
+        path.write_text(f"units: {units}\nvessels:\n  " + record.replace("\n    ", "\n    ") + "\n")
+        code, _, err = run(capsys, "map", path)
+        assert code == code_wanted and words in err, err
