@@ -221,3 +221,19 @@ def test_a_checkpoint_written_always_reads_back(tmp_path):
     _write_checkpoint(tmp_path, "k", [record], 0.1)
     (back,) = load_checkpoint(tmp_path, "k")
     assert back["message"] == "ValueError: bad \\x1b[31m colour \\x85 and\ta tab"
+
+
+def test_repeated_variants_are_merged_the_same_way():
+    """Objectives, mass ratios and sea states given twice (or a row's own sea state given again as the
+    study's) plan each case once, in the order first given."""
+    vessels = read_vessels(BOTH)
+    sea = ("jonswap", 2.0, 8.63, 3.3)
+    once = StudySettings(objectives=("minimax", "mean"), mass_ratios=(0.01, 0.02), sea_states=(sea,))
+    twice = StudySettings(objectives=("minimax", "mean", "minimax"), mass_ratios=(0.01, 0.02, 0.010),
+                          sea_states=(sea, list(sea)))
+    assert twice == once and twice.to_dict() == once.to_dict()
+    a, b = plan_cases(vessels, [2, 3], once, "t"), plan_cases(vessels, [2, 3], twice, "t")
+    assert [c.key for c in a] == [c.key for c in b] and len({c.key for c in b}) == len(b)
+    own = vessels[0].replace(Hs=2.0, Tp=8.63, spectrum="jonswap", gamma=3.3)
+    (case, *_) = plan_cases([own], [2], StudySettings(sea_states=(sea,)), "t")
+    assert case.sea_states == (sea,)

@@ -52,6 +52,15 @@ class StudySettings:
     model: str | None = None
     gm_loss_max: float | None = None
 
+    def __post_init__(self) -> None:
+        """Variants that repeat are merged, the same way for every kind (objectives, mass ratios, sea states),
+        keeping the first order: a repeated variant would plan the same case twice."""
+        for name in ("objectives", "mass_ratios", "sea_states"):
+            value = getattr(self, name)
+            if value is not None:
+                items = [tuple(v) if isinstance(v, list) else v for v in value]
+                object.__setattr__(self, name, tuple(dict.fromkeys(items)))
+
     def check(self) -> "StudySettings":
         """These settings, or :class:`~stabilizer.errors.SpecError` naming the setting a study cannot use."""
         from ...errors import SpecError, setting
@@ -145,7 +154,8 @@ def plan_cases(vessels, rows, settings: StudySettings, version: str) -> list[Cas
         if vessel.tank is not None:  # a tank's effective mass follows its geometry and fill: its own only
             ratios = (hull.absorber_mass / hull.displacement,)
         own = vessel.sea_state
-        seas = tuple(tuple(x) for x in ([own.as_tuple()] if own is not None else []) + list(settings.sea_states))
+        seas = tuple(dict.fromkeys(tuple(x) for x in ([own.as_tuple()] if own is not None else [])
+                                   + list(settings.sea_states)))  # a row's own sea state given again: once
         for mu in ratios:
             v = vessel if settings.mass_ratios is None or vessel.tank is not None else \
                 vessel.replace(absorber_mass=mu * hull.displacement)
