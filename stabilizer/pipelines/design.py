@@ -832,10 +832,46 @@ class RobustDesign:
     mappings: list
     result: TuningResult
     rows: list  # per row: {"name", "Q", "kappa", "alpha", "physical", "warnings"}
+    #: why the rows are not loading conditions of one hull (:func:`hull_difference`), or None
+    different_hulls: str | None = None
 
     def to_dict(self) -> dict:
-        """The tuning's fields and ``conditions``: every row's design in physical terms."""
-        return dict(**self.result.to_dict(), conditions=self.rows)
+        """The tuning's fields, ``conditions`` (every row's design in physical terms) and
+        ``different_hulls`` (None, or why one absorber does not suit these rows)."""
+        return dict(**self.result.to_dict(), conditions=self.rows, different_hulls=self.different_hulls)
+
+
+#: hull dimensions that loading conditions of one ship share (a relative difference beyond 1 %: other hulls)
+HULL_DIMENSIONS = ("beam", "depth", "length_pp")
+#: displacements of one hull's loading conditions differ by less than this factor (lightship to full load)
+LOADING_RANGE = 2.5
+
+
+def hull_difference(mappings) -> str | None:
+    """Why the rows are not loading conditions of one hull, or None: a main dimension that differs by more
+    than 1 % (beam, depth, length_pp where given), a tank of another geometry, or displacements more than
+    :data:`LOADING_RANGE` apart. A robust design shares one absorber (one height, one period) between them:
+    for different ships it is one ship's absorber on the others."""
+    first = mappings[0]
+
+    def dims(m):
+        v = m.vessel
+        return {"beam": v.beam, "depth": v.depth, "length_pp": m.row.main_dimensions.get("length_pp")}
+
+    d0 = dims(first)
+    for m in mappings[1:]:
+        for name, value in dims(m).items():
+            ref = d0[name]
+            if value is not None and ref is not None and abs(value - ref) > 0.01 * max(abs(ref), 1e-9):
+                return (f"{name} {ref:g} m in {first.vessel.name!r} but {value:g} m in {m.vessel.name!r}: the rows are "
+                        "different hulls, not loading conditions of one")
+        if (m.row.tank is None) != (first.row.tank is None) or (m.row.tank is not None and m.row.tank != first.row.tank):
+            return f"{first.vessel.name!r} and {m.vessel.name!r} have different tanks"
+    masses = [m.vessel.displacement for m in mappings]
+    if max(masses) > LOADING_RANGE * min(masses):
+        return (f"the displacements range from {min(masses) / 1e3:g} t to {max(masses) / 1e3:g} t, more than "
+                f"{LOADING_RANGE:g}× apart: different ships, not loading conditions of one")
+    return None
 
 
 def design_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()) -> RobustDesign:
@@ -867,13 +903,16 @@ def design_robust(mappings: list[VesselMapping], spec: DesignSpec = DesignSpec()
     # one absorber for every row: linear damping (κ stands in for a loss)
     r = tune_robust(mappings, spec.replace(vary=linear_vary(mappings[0], vary)))
     rows = []
+    different = hull_difference(mappings)
+    hulls = [f"robust design: {different}; one absorber at one height and period for all of them is one ship's "
+             "absorber on the others: design each ship alone"] if different else []
     for m, p in zip(mappings, r.condition_params):
         physical = physical_design(m, p, band)
         quadratic = ["robust design: linear damping only; this row's quadratic damping (its loss columns) is designed "
                      "for the row alone, under 'damping as built'"] if losses else []
         rows.append(dict(name=m.vessel.name, Q=p.Q, kappa=p.kappa, alpha=getattr(p, "alpha", None),
-                         physical=physical.to_dict(), warnings=design_warnings(m, p, band, physical) + quadratic))
-    return RobustDesign(mappings=list(mappings), result=r, rows=rows)
+                         physical=physical.to_dict(), warnings=hulls + design_warnings(m, p, band, physical) + quadratic))
+    return RobustDesign(mappings=list(mappings), result=r, rows=rows, different_hulls=different)
 
 
 @dataclass

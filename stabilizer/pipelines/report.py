@@ -24,7 +24,7 @@ from ..io import load_vessels
 from ..io.columns import FIELDS
 from ..vessel.schema import COLUMNS
 from ..vessel.mapping import VesselMapping, map_vessel
-from .design import WIDE_BAND, design_robust, design_vessel, reference_params
+from .design import WIDE_BAND, design_robust, design_vessel, hull_difference, reference_params
 from ..errors import SpecError
 from .spec import DesignSpec
 from .tank_design import fill_chart, tank_setup
@@ -454,7 +454,8 @@ def build_design(path, spec: DesignSpec = DesignSpec(), *, robust=None, nonlinea
         tanks = [m.row.tank for m in mappings]
         one_tank = all(t is None for t in tanks) or (all(t is not None and t == tanks[0] for t in tanks)
                                                       and objective == "minimax")
-        robust = len(mappings) > 1 and len(models) == 1 and one_tank
+        # and only for loading conditions of one hull (design.hull_difference): other ships get no shared absorber
+        robust = len(mappings) > 1 and len(models) == 1 and one_tank and hull_difference(mappings) is None
     robust_design = robust_error = None
     if robust:
         say("robust design over all rows")

@@ -308,3 +308,20 @@ def test_a_robust_tank_refuses_a_stroke_limit(capsys):
     tanks = str(ROOT / "examples" / "trawler_utube_two_loadings.csv")
     code, _, err = run(capsys, "tune", tanks, "--robust", "--stroke-max", "0.3")
     assert code == 2 and "option --stroke-max: a robust tank design limits each condition's level" in err
+
+
+def test_a_robust_design_over_different_ships_is_flagged(capsys, tmp_path):
+    """One absorber for rows that are different hulls (beams of 10, 20 and 32 m) is flagged in the text, the
+    JSON and every condition's warnings, and the design report does not make one by default; loading
+    conditions of one hull are not flagged."""
+    code, out, _ = run(capsys, "tune", SHIPS, "--robust", "--json")
+    robust = json.loads(out)["robust"]
+    assert "different hulls" in robust["different_hulls"]
+    assert all(any("design each ship alone" in w for w in c["warnings"]) for c in robust["conditions"])
+    code, out, _ = run(capsys, "tune", SHIPS, "--robust")
+    assert "design each ship alone" in out
+    code, out, _ = run(capsys, "design", SHIPS, "--out", str(tmp_path / "r"), "--no-pdf", "--no-nonlinear", "--json")
+    assert json.loads((tmp_path / "r.json").read_text())["robust"] is None
+    two = str(ROOT / "examples" / "trawler_utube_two_loadings.csv")
+    code, out, _ = run(capsys, "tune", two, "--robust", "--json")
+    assert json.loads(out)["robust"]["different_hulls"] is None
