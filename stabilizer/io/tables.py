@@ -282,12 +282,20 @@ def _decode(raw: bytes, file: str, suffix: str) -> str:
     if raw.startswith(_ZIP_MAGIC) or raw.startswith(_OLE_MAGIC):
         raise InputError([Problem(f"is a spreadsheet workbook (binary), not a text {suffix} file: give it its "
                                   "real extension (.xlsx, .ods, .xls) or export it as CSV", file=file)])
-    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
-        try:
-            return raw.decode("utf-16")
-        except UnicodeDecodeError as exc:
-            raise InputError([Problem(f"is not valid UTF-16 text (byte {exc.start})", file=file)]) from None
+    for bom, codec in ((b"\xff\xfe\x00\x00", "utf-32"), (b"\x00\x00\xfe\xff", "utf-32"),
+                       (b"\xff\xfe", "utf-16"), (b"\xfe\xff", "utf-16")):  # UTF-32's marks begin like UTF-16's
+        if raw.startswith(bom):
+            try:
+                return raw.decode(codec)
+            except UnicodeDecodeError as exc:
+                raise InputError([Problem(f"is not valid {codec.upper()} text (byte {exc.start})", file=file)]) from None
     if b"\x00" in raw:
+        head = raw[:4096]
+        for codec, pattern in (("UTF-32", re.compile(rb"(?:[^\x00]\x00\x00\x00|\x00\x00\x00[^\x00])")),
+                               ("UTF-16", re.compile(rb"(?:[\x20-\x7e]\x00|\x00[\x20-\x7e])"))):
+            if len(pattern.findall(head)) * (4 if codec == "UTF-32" else 2) >= 0.9 * len(head):
+                raise InputError([Problem(f"looks like {codec} text without a byte-order mark: save it as UTF-8 (or "
+                                          f"{codec} with its mark)", file=file)])
         raise InputError([Problem(f"is a binary file, not a text {suffix} file", file=file)])
     try:
         return raw.decode("utf-8-sig")

@@ -857,3 +857,16 @@ def test_a_units_mapping_never_chooses_silently(tmp_path, capsys):
         path.write_text(f"units: {units}\nvessels:\n  " + record.replace("\n    ", "\n    ") + "\n")
         code, _, err = run(capsys, "map", path)
         assert code == code_wanted and words in err, err
+
+
+def test_utf32_files_are_named_as_such(tmp_path, capsys):
+    """A UTF-32 vessel file with its byte-order mark is read; one without is named (not 'a binary file'), as
+    is UTF-16 without its mark."""
+    text = (ROOT / "vessels" / "paper_ship.csv").read_text(encoding="utf-8")
+    (tmp_path / "marked.csv").write_bytes(text.encode("utf-32"))
+    code, _, _ = run(capsys, "map", tmp_path / "marked.csv")
+    assert code == 0
+    for codec, name in (("utf-32-le", "UTF-32"), ("utf-32-be", "UTF-32"), ("utf-16-le", "UTF-16")):
+        (tmp_path / "bare.csv").write_bytes(text.encode(codec))
+        code, _, err = run(capsys, "map", tmp_path / "bare.csv")
+        assert code == 2 and f"looks like {name} text without a byte-order mark" in err, err
