@@ -10,7 +10,7 @@ import os
 import re
 import sys
 
-from .errors import InputError, OptionError, spelling  # stdlib-only, cheap
+from .errors import InputError, OptionError, readable, spelling  # stdlib-only, cheap
 
 EXIT_BAD_INPUT, SYSTEMS_HELP, VESSEL_FILE = 2, "I, II or tmd", "vessel file (CSV, XLSX, ODS, JSON, YAML)"
 
@@ -27,7 +27,7 @@ class _Parser(argparse.ArgumentParser):
         self._negative_number_matcher = re.compile(r"^-(\d|\.\d|inf|nan)", re.I)  # -3:1, -1e-3, -inf: values
 
     def error(self, message):  # noqa: D102 - argparse API
-        raise UsageError(f"{self.prog}: error: {message} (see '{self.prog} --help')")
+        raise UsageError(f"{self.prog}: error: {readable(message)} (see '{self.prog} --help')")
 
 
 # -- option types: the value parsers of :mod:`stabilizer.options` ---------------------------------
@@ -221,7 +221,7 @@ def main(argv: list[str] | None = None) -> int:
         except (InputError, OptionError) as exc:
             prefix = f"stabilizer {args.command}: error: " if args is not None else "stabilizer: error: "
             for problem in exc.problems if isinstance(exc, InputError) else [exc]:
-                print(prefix + str(problem), file=sys.stderr)
+                print(prefix + readable(str(problem)), file=sys.stderr)
             return EXIT_BAD_INPUT
         except BrokenPipeError:  # the reader went away (e.g. piped into head): stop quietly
             devnull = os.open(os.devnull, os.O_WRONLY)

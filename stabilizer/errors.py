@@ -8,7 +8,8 @@ import dataclasses
 import re
 from dataclasses import dataclass
 
-__all__ = ["Problem", "InputError", "OptionError", "SpecError", "setting", "spelling", "spelt", "current_spelling"]
+__all__ = ["Problem", "InputError", "OptionError", "SpecError", "setting", "spelling", "spelt", "current_spelling",
+           "readable"]
 
 
 @dataclass(frozen=True)
@@ -188,3 +189,19 @@ class SpecError(OptionError):
 
 def _spec_error(reason, field, owner, where) -> SpecError:
     return SpecError(reason, field=field, owner=owner, where=where)
+
+
+#: Python's refusal of a long integer, with advice meant for programmers
+_INT_DIGITS = re.compile(r"Exceeds the limit \(\d+ digits\) for integer string conversion: value has (\d+) digits; "
+                         r"use sys\.set_int_max_str_digits\(\) to increase the limit")
+#: a run of this many characters without a space is an echoed value, shortened
+_LONG_RUN = 400
+
+
+def readable(message: str) -> str:
+    """A message for a user: Python's own advice replaced by what it means (a number of too many digits),
+    and any echoed value longer than :data:`_LONG_RUN` characters shortened, saying how long it was."""
+    message = _INT_DIGITS.sub(lambda m: f"a number of {m.group(1)} digits (the most a number may have is 300)",
+                              message)
+    return re.sub(r"[^\s'\";,:()]{%d,}" % (_LONG_RUN + 1),
+                  lambda m: f"{m.group(0)[:40]}… ({len(m.group(0))} characters)", message)

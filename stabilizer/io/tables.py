@@ -705,8 +705,14 @@ def _records(text: str, file: str, suffix: str) -> Table:
                 raise ValueError(f"the number {literal[:40]} is beyond the range of a float (about 1.8e308)")
             return value
 
+        def whole(literal):  # Python refuses to convert more than 4300 digits (with advice meant for programmers)
+            if len(literal.lstrip("-")) > 300:
+                raise ValueError(f"the number {literal[:20]}… has {len(literal.lstrip('-'))} digits, beyond the range "
+                                 "of a float (about 1.8e308)")
+            return int(literal)
+
         try:
-            doc = json.loads(text, object_pairs_hook=unique, parse_float=finite)
+            doc = json.loads(text, object_pairs_hook=unique, parse_float=finite, parse_int=whole)
         except json.JSONDecodeError as exc:
             raise InputError([Problem(f"is not valid JSON: {exc.msg} at line {exc.lineno}, column {exc.colno}",
                                       file=file)]) from None

@@ -870,3 +870,13 @@ def test_utf32_files_are_named_as_such(tmp_path, capsys):
         (tmp_path / "bare.csv").write_bytes(text.encode(codec))
         code, _, err = run(capsys, "map", tmp_path / "bare.csv")
         assert code == 2 and f"looks like {name} text without a byte-order mark" in err, err
+
+
+def test_messages_echo_no_huge_value_and_no_python_advice(capsys):
+    """A 30 000-character argument is not echoed back whole, and a 5000-digit number gets a user's message,
+    not Python's advice to programmers (sys.set_int_max_str_digits)."""
+    code, _, err = run(capsys, "tune", "--system", "X" * 30000)
+    assert code == 2 and len(err) < 2000 and "(30000 characters)" in err
+    code, _, err = run(capsys, "tune", "--system", "I", "--eps", "0.02", "--mu", "0.01", "--alpha", "1",
+                       "--kappa0", "0.05", "--starts", "9" * 5000)
+    assert code == 2 and "set_int_max_str_digits" not in err and "5000 digits" in err
