@@ -9,7 +9,17 @@ import re
 from dataclasses import dataclass
 
 __all__ = ["Problem", "InputError", "OptionError", "SpecError", "setting", "spelling", "spelt", "current_spelling",
-           "readable"]
+           "readable", "shown_path"]
+
+
+def shown_path(path) -> str:
+    """A path for a message: every control character (a newline, a tab, an escape) shown as its escape, so
+    that a file name cannot forge a line of output or move the terminal's cursor."""
+    text = str(path)
+    if not any(c < " " or "\x7f" <= c <= "\x9f" for c in text):
+        return text
+    named = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}  # as the terminal's own escaping shows the others: \u001b
+    return "".join(named.get(c, f"\\u{ord(c):04x}") if c < " " or "\x7f" <= c <= "\x9f" else c for c in text)
 
 
 @dataclass(frozen=True)
@@ -47,8 +57,8 @@ class Problem:
 
     def where(self) -> str:
         parts = []
-        if self.file is not None:
-            parts.append(str(self.file))
+        if self.file is not None:  # a path as the user can read it back: control characters (a newline) escaped
+            parts.append(shown_path(self.file))
         if self.sheet is not None:
             parts.append(f"sheet {self.sheet!r}")
         if self.item is not None:

@@ -15,7 +15,7 @@ import os
 import re
 
 from .analysis.tuning.objectives import get_objective
-from .errors import OptionError
+from .errors import OptionError, shown_path
 from .models import registry
 from .models.parameters import ParameterError
 
@@ -88,7 +88,7 @@ def model_inputs(system: str | None, given: dict, *, mapping=None, source: str =
     if mapping is not None:
         mapping = dataclasses.replace(mapping, model=model)
         if given.get("kappa") is None and mapping.vessel.absorber_damping_ratio is None:
-            raise OptionError(f"option --kappa is required: {source} gives no absorber_damping_ratio for this vessel")
+            raise OptionError(f"option --kappa is required: {shown_path(source)} gives no absorber_damping_ratio for this vessel")
     else:
         missing = [par.cli_option for par in spec if given[par.name] is None]
         if missing:
@@ -100,7 +100,7 @@ def model_inputs(system: str | None, given: dict, *, mapping=None, source: str =
             overrides = {k: v for k, v in given.items() if v is not None and k not in ("Q", "kappa")}
             params = mapping.params(Q=given.get("Q"), kappa=given.get("kappa"), **overrides)
     except ParameterError as exc:
-        where = "" if given.get(exc.name) is not None or mapping is None else f" (from {source})"
+        where = "" if given.get(exc.name) is not None or mapping is None else f" (from {shown_path(source)})"
         raise OptionError(f"option {model.params_type.parameter(exc.name).cli_option}{where}: {exc}") from None
     return model, params, mapping
 
@@ -276,7 +276,7 @@ def own_sea_states(mappings, loaded, source: str) -> list:
     missing = [f"row {row_of[m.vessel.name]} ({m.vessel.name!r})" for m in mappings if m.row.sea_state is None]
     if missing:
         names = ", ".join(missing[:5]) + (" …" if len(missing) > 5 else "")
-        raise OptionError(f"{source}: no sea state for {names}: give --spectrum, --hs and --tp for every row, or fill "
+        raise OptionError(f"{shown_path(source)}: no sea state for {names}: give --spectrum, --hs and --tp for every row, or fill "
                           "the rows' Hs and Tp columns (and spectrum, gamma)")
     return [m.row.sea_state for m in mappings]
 
@@ -427,9 +427,9 @@ def choose_vessel(rows, name: str | None, source: str):
     names = ", ".join(repr(v.name) for v in rows)
     chosen = [v for v in rows if name is None or v.name == name]
     if not chosen:
-        raise OptionError(f"option --name: no vessel {name!r} in {source}; valid names are {names}")
+        raise OptionError(f"option --name: no vessel {name!r} in {shown_path(source)}; valid names are {names}")
     if len(chosen) > 1:
-        raise OptionError(f"option --name is required: {source} has {len(rows)} vessels ({names})")
+        raise OptionError(f"option --name is required: {shown_path(source)} has {len(rows)} vessels ({names})")
     return chosen[0]
 
 

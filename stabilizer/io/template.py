@@ -13,7 +13,7 @@ import json
 import os
 from pathlib import Path
 
-from ..errors import InputError, Problem
+from ..errors import InputError, Problem, shown_path
 from .atomic import atomic_write, atomic_write_text
 from .columns import EXAMPLES, FIELDS, TEMPLATE_UNITS, template_header
 from .units import DIMENSIONS
@@ -60,7 +60,7 @@ def write_template(path, force: bool = False) -> str:
     from ..errors import OptionError
 
     if os.path.exists(path) and not force:
-        raise OptionError(f"{path}: the file exists; choose another name or pass --force to overwrite it")
+        raise OptionError(f"{shown_path(path)}: the file exists; choose another name or pass --force to overwrite it")
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in TEMPLATE_FORMATS:

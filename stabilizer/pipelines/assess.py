@@ -31,6 +31,7 @@ from ..waves.statistics import RollStatistics, criterion_value, rayleigh_exceeda
 from ..analysis.nonlinear.equivalent import has_equivalent
 from .design import tune_vessel, vessel_bounds
 from .spec import DesignSpec, Goal
+from ..errors import shown_path
 
 __all__ = ["assess", "assess_scatter", "Assessment", "linearity", "assess_rows", "SeawayRun", "assess_scatter_rows",
            "linearity_rows"]
@@ -310,7 +311,7 @@ def assess_scatter_rows(mappings, scatter, *, criterion=None, duration_s=3 * 360
     linear = [m for m in mappings if m.model.linear]
     if not linear:
         labels = " and ".join(dict.fromkeys(m.model.label for m in mappings))
-        raise SpecError(f"{source} has only {labels} vessels; a scatter diagram needs linear statistics (System I or "
+        raise SpecError(f"{shown_path(source)} has only {labels} vessels; a scatter diagram needs linear statistics (System I or "
                         f"TMD); assess them one sea state at a time with {setting('sea_state', api='a Seaway')}",
                         field="scatter", owner="assess_scatter_rows")
     results = []
@@ -405,8 +406,8 @@ def assess_rows(mappings, sea=None, *, seas=None, criterion=None, duration_h=3.0
             from ..errors import OptionError, SpecError
 
             if isinstance(exc, SpecError):
-                raise exc.within(f"{source}: vessel {m.vessel.name!r}") from None
-            raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
+                raise exc.within(f"{shown_path(source)}: vessel {m.vessel.name!r}") from None
+            raise OptionError(f"{shown_path(source)}: vessel {m.vessel.name!r}: {exc}") from None
         except Exception as exc:  # noqa: BLE001 - one row's failure is that row's alone
             failed.append((m.vessel.name, RowFailure(m.vessel.name, f"{type(exc).__name__}: {exc}")))
     names = {n for n, _ in failed}

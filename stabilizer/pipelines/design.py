@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 
 
 from ..analysis.tuning import Bounds, Condition, TuningResult, default_bounds, tune
-from ..errors import InputError, setting, spelt
+from ..errors import InputError, setting, shown_path, spelt
 from ..memo import once
 from ..memo import scope as memo_scope
 from .spec import DesignSpec, SpecError
@@ -1063,9 +1063,9 @@ def design_rows(mappings, spec: DesignSpec = DesignSpec(), *, robust=False, sour
             with memo_scope():  # the row's work, each piece once
                 designs.append(design_vessel(m, spec, on_start=on_start))
         except SpecError as exc:  # a setting the row cannot be tuned with
-            raise exc.within(f"{source}: vessel {m.vessel.name!r}") from None
+            raise exc.within(f"{shown_path(source)}: vessel {m.vessel.name!r}") from None
         except ValueError as exc:  # the row's data cannot be tuned as asked: bad input
-            raise OptionError(f"{source}: vessel {m.vessel.name!r}: {exc}") from None
+            raise OptionError(f"{shown_path(source)}: vessel {m.vessel.name!r}: {exc}") from None
         except Exception as exc:  # noqa: BLE001 - a failure in one row's computing is that row's alone
             failed.append(RowFailure(m.vessel.name, f"{type(exc).__name__}: {str(exc).strip() or 'no message'}"))
         if on_row is not None:
@@ -1076,7 +1076,7 @@ def design_rows(mappings, spec: DesignSpec = DesignSpec(), *, robust=False, sour
         try:
             shared = design_robust(mappings, spec)
         except ValueError as exc:
-            raise SpecError(f"{source}: {setting('robust')}: {exc}", owner="design_rows") from None
+            raise SpecError(f"{shown_path(source)}: {setting('robust')}: {exc}", owner="design_rows") from None
     own = [m.row.sea_state for m in mappings if m.vessel.name not in {f.name for f in failed}] \
         if spec.goal.spectral and spec.sea is None else None
     return DesignSet(spec.objective, spec.band, designs, shared, own, failed)

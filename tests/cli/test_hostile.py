@@ -880,3 +880,14 @@ def test_messages_echo_no_huge_value_and_no_python_advice(capsys):
     code, _, err = run(capsys, "tune", "--system", "I", "--eps", "0.02", "--mu", "0.01", "--alpha", "1",
                        "--kappa0", "0.05", "--starts", "9" * 5000)
     assert code == 2 and "set_int_max_str_digits" not in err and "5000 digits" in err
+
+
+def test_a_path_with_control_characters_is_echoed_escaped(tmp_path, capsys):
+    """A file name with a newline (or an escape) cannot forge a line of output: every echoed path shows it
+    as its escape, in a row's problem and in the messages that name the source file."""
+    folder = tmp_path / "evil\ndir"
+    folder.mkdir()
+    path = folder / "bad\x1b[2Kname.csv"
+    path.write_text((ROOT / "vessels" / "paper_ship.csv").read_text().replace(",I,", ",IV,"))
+    code, _, err = run(capsys, "map", path)
+    assert code == 2 and "evil\\ndir/bad\\u001b[2Kname.csv, row 2" in err and err.count("\n") == 1
