@@ -77,7 +77,7 @@ def _periods(p):
 
 F, T = {"type": _finite}, {"action": "store_true"}
 FILE = ("file", VESSEL_FILE, {"metavar": "VESSEL_FILE"})
-INPUT = (("--sheet", "workbook sheet to read (XLSX/ODS; default the first)", {"metavar": "NAME"}),
+INPUT = (("--sheet", "workbook sheet to read (XLSX/ODS; default the active visible one)", {"metavar": "NAME"}),
          ("--skip-invalid", "process the valid rows and list the invalid ones (default: any invalid row is an error)",
           {**T, "dest": "skip_invalid"}))
 JSON, QUIET = ("--json", "print JSON to stdout", T), ("--quiet", "no progress on stderr", T)

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from .cli import parameter_options
-from .errors import OptionError
+from .errors import OptionError, readable, shown_path
 from .output.progress import reporter as _say
 from . import options as inputs
 
@@ -22,14 +22,14 @@ def _load(args, path, loaded=None):
                                          skip_invalid=getattr(args, "skip_invalid", False))
     print(f"stabilizer {args.command}: note: read sheet {args.loaded.sheet!r}", file=sys.stderr) if args.loaded.sheet_chosen else None
     for problem in (p for bad in args.loaded.rejected for p in bad.problems):
-        print(f"stabilizer {args.command}: warning: row left out: {problem}", file=sys.stderr)
+        print(f"stabilizer {args.command}: warning: row left out: {readable(str(problem))}", file=sys.stderr)
     return list(args.loaded.vessels)
 
 
 def _mappings(args):
     rows = [v for v in _load(args, args.file) if getattr(args, "name", None) in (None, v.name)]
     if not rows:
-        raise OptionError(f"option --name: no vessel {args.name!r} in {args.file}")
+        raise OptionError(f"option --name: no vessel {args.name!r} in {shown_path(args.file)}")
     return [inputs.map_row(v, args.model) for v in rows]
 
 

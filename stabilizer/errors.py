@@ -211,7 +211,6 @@ _LONG_RUN = 400
 def readable(message: str) -> str:
     """A message for a user: Python's own advice replaced by what it means (a number of too many digits),
     and any echoed value longer than :data:`_LONG_RUN` characters shortened, saying how long it was."""
-    message = _INT_DIGITS.sub(lambda m: f"a number of {m.group(1)} digits (the most a number may have is 300)",
-                              message)
-    return re.sub(r"[^\s'\";,:()]{%d,}" % (_LONG_RUN + 1),
+    message = _INT_DIGITS.sub(lambda m: f"a number of {m.group(1)} digits", message)
+    return re.sub(r"[^\s'\";,:()/]{%d,}" % (_LONG_RUN + 1),  # a path's parts, each shorter, stay whole
                   lambda m: f"{m.group(0)[:40]}… ({len(m.group(0))} characters)", message)

@@ -312,7 +312,7 @@ def parse_eta_range(text: str):
              "e.g. 0.5:1.5:201")
     parts = text.split(":")
     start, stop = _numbers(":".join(parts[:2]), ":", valid, (2,)) if len(parts) == 3 else (None, None)
-    if start is None or not re.fullmatch(r"[0-9]+", parts[2].strip()) or not 0 <= start <= MAX_ETA or \
+    if start is None or not re.fullmatch(r"[0-9]{1,18}", parts[2].strip()) or not 0 <= start <= MAX_ETA or \
             not 0 <= stop <= MAX_ETA or not 1 <= int(parts[2]) <= MAX_POINTS:
         raise _bad(text, valid)
     return start, stop, int(parts[2])
@@ -392,7 +392,7 @@ def parse_sea_state(text: str):
 
 
 def parse_positive_int(text: str) -> int:
-    if not re.fullmatch(r"\s*[0-9]+\s*", text) or int(text) < 1:
+    if not re.fullmatch(r"\s*[0-9]{1,18}\s*", text) or int(text) < 1:  # more digits: beyond any count
         raise _bad(text, "expected a whole number ≥ 1")
     return int(text)
 
@@ -415,7 +415,7 @@ def parse_angle(text: str) -> float:
 
 def parse_starts(text: str) -> int:
     """A multi-start count from 1 to :data:`MAX_STARTS`."""
-    if not re.fullmatch(r"\s*[0-9]+\s*", text) or not 1 <= int(text) <= MAX_STARTS:
+    if not re.fullmatch(r"\s*[0-9]{1,18}\s*", text) or not 1 <= int(text) <= MAX_STARTS:
         raise _bad(text, f"expected a whole number of starts from 1 to {MAX_STARTS} (each costs about as much as one "
                          "tuning; 4 is the default)")
     return int(text)
@@ -550,13 +550,21 @@ def _same_study(directory, settings, source, loaded) -> None:
         with open(manifest, encoding="utf-8") as handle:
             old = json.load(handle)
     except (OSError, ValueError):
-        raise OptionError(f"option --out: {manifest} exists but is not a study manifest this tool wrote; give "
+        raise OptionError(f"option --out: {shown_path(manifest)} exists but is not a study manifest this tool wrote; give "
                           "another --out, or remove it") from None
     if not isinstance(old, dict) or old.get("tool") != "stabilizer study":
-        raise OptionError(f"option --out: {manifest} is not a stabilizer study manifest; give another --out")
+        raise OptionError(f"option --out: {shown_path(manifest)} is not a stabilizer study manifest; give another --out")
     differ = []
+    recorded = old.get("settings") or {}
+    try:  # as this version reads them (repeated variants merged), so that an older study resumes
+        from .pipelines.study import StudySettings
+
+        recorded = StudySettings(**{k: tuple(tuple(x) if isinstance(x, list) else x for x in v)
+                                    if isinstance(v, list) else v for k, v in recorded.items()}).to_dict()
+    except (TypeError, ValueError):
+        pass
     for key, value in settings.to_dict().items():
-        before = (old.get("settings") or {}).get(key)
+        before = recorded.get(key)
         if json.loads(json.dumps(value)) != before:
             differ.append(f"{key} {before!r} there, {value!r} here")
     if source is not None and old.get("source") is not None and \
@@ -565,7 +573,7 @@ def _same_study(directory, settings, source, loaded) -> None:
     if loaded is not None and old.get("sheet") != loaded.sheet:
         differ.append(f"sheet {old.get('sheet')!r} there, {loaded.sheet!r} here")
     if differ:
-        raise OptionError(f"option --out: {directory} holds a study with other options ({'; '.join(differ)}); "
+        raise OptionError(f"option --out: {shown_path(directory)} holds a study with other options ({'; '.join(differ)}); "
                           "rerun with the same options to resume it, or give another --out")
 
 

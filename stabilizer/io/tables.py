@@ -12,7 +12,8 @@ CSV (``.csv``, ``.txt``)
     row: comma, semicolon or tab. With semicolons or tabs a decimal comma (``3,69``) is read
     as a number, as spreadsheet programs in most of Europe write it.
 XLSX, XLSM, XLS, ODS
-    Read with python-calamine. ``sheet`` picks the sheet; the default is the first sheet.
+    Read with python-calamine. ``sheet`` picks the sheet; without it a vessel file is read from its active
+    visible sheet and any other table from its first visible one (:func:`_default_sheet`).
     Excel error values (``#DIV/0!``, ``#N/A``) are reported as such.
 JSON, YAML (``.json``, ``.yaml``, ``.yml``)
     A list of records, or a mapping with a ``vessels`` list and an optional ``units``
@@ -182,7 +183,7 @@ def parse_number(cell, decimal_comma: bool = False):
         if _DECIMAL_COMMA.match(text):
             return ("a decimal comma in a comma-separated file: write the number with a decimal point, e.g. "
                     "3.69, or save the file with semicolons")
-        if text.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+        if text.lower().lstrip("+-").lstrip(".") in ("nan", "inf", "infinity"):
             return "not a finite number"
         return "not a number"
     value = float(text)
@@ -191,10 +192,13 @@ def parse_number(cell, decimal_comma: bool = False):
     return value
 
 
-def read_table(path: str | os.PathLike, sheet: str | None = None, sheet_from: str = "option --sheet") -> Table:
+def read_table(path: str | os.PathLike, sheet: str | None = None, sheet_from: str = "option --sheet", *,
+               vessels: bool = False) -> Table:
     """The raw cells of a CSV, workbook or JSON/YAML file.
 
-    ``sheet_from`` names where ``sheet`` came from, for the error when there is no such sheet.
+    ``sheet_from`` names where ``sheet`` came from, for the error when there is no such sheet. Without a
+    ``sheet``, a vessel file's workbook (``vessels``) is read from its active visible sheet, any other from
+    its first visible one (:func:`_default_sheet`).
 
     Raises
     ------
@@ -213,7 +217,7 @@ def read_table(path: str | os.PathLike, sheet: str | None = None, sheet_from: st
                                   + ", ".join(SPREADSHEETS) + " workbooks", file=file)])
     raw = read_regular_file(path)
     if suffix in SPREADSHEETS:
-        return _workbook(path, raw, sheet, sheet_from)
+        return _workbook(path, raw, sheet, sheet_from, vessels)
     text = _decode(raw, file, suffix)
     if suffix in (".json", ".yaml", ".yml"):
         return _records(text, file, suffix)
@@ -292,7 +296,7 @@ def _decode(raw: bytes, file: str, suffix: str) -> str:
     if b"\x00" in raw:
         head = raw[:4096]
         for codec, pattern in (("UTF-32", re.compile(rb"(?:[^\x00]\x00\x00\x00|\x00\x00\x00[^\x00])")),
-                               ("UTF-16", re.compile(rb"(?:[\x20-\x7e]\x00|\x00[\x20-\x7e])"))):
+                               ("UTF-16", re.compile(rb"(?:[\x09\x0a\x0d\x20-\x7e]\x00|\x00[\x09\x0a\x0d\x20-\x7e])"))):
             if len(pattern.findall(head)) * (4 if codec == "UTF-32" else 2) >= 0.9 * len(head):
                 raise InputError([Problem(f"looks like {codec} text without a byte-order mark: save it as UTF-8 (or "
                                           f"{codec} with its mark)", file=file)])
@@ -364,7 +368,8 @@ def _table(file, sheet, kind, rows, **extra) -> Table:
     return Table(file, sheet, kind, header, data, header_row=header_row, **extra)
 
 
-def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "option --sheet") -> Table:
+def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "option --sheet",
+              vessels: bool = False) -> Table:
     file = str(path)
     suffix = path.suffix.lower()
     expected = _OLE_MAGIC if suffix == ".xls" else _ZIP_MAGIC
@@ -386,7 +391,7 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
         raise InputError([Problem("the workbook has no sheets", file=file)])
     chosen = sheet is None and len(names) > 1
     if sheet is None:
-        sheet = _default_sheet(book, names, raw, suffix, file, sheet_from)
+        sheet = _default_sheet(book, names, raw, suffix, file, sheet_from, vessels)
     elif sheet not in names:
         hint = ", ".join(repr(n) for n in names)
         raise InputError([Problem(f"{sheet_from}: no sheet {sheet!r} in the workbook; its sheets are {hint}",
@@ -415,24 +420,32 @@ def _workbook(path: Path, raw: bytes, sheet: str | None, sheet_from: str = "opti
     return _table(file, sheet, "spreadsheet", rows, _errors=errors, chosen=chosen)
 
 
-#: the explanation sheet of the tool's own template (never the vessels, when another sheet is visible)
-TEMPLATE_GUIDE_SHEET = "columns"
+#: the sheets of the tool's own template that hold no vessels (its explanation and its moment table)
+TEMPLATE_OTHER_SHEETS = ("columns", "RAO")
 
 
-def _default_sheet(book, names, raw: bytes, suffix: str, file: str, sheet_from: str) -> str:
-    """The sheet read when none is named: the workbook's active sheet (XLSX ``activeTab``, ODS
-    ``ActiveTable``), if it is a visible worksheet and not the template's explanation sheet; else the one
-    visible worksheet there is. Several visible worksheets and no active one that serves: refused, naming
-    them (never a hidden sheet read silently, never a guess)."""
+def _default_sheet(book, names, raw: bytes, suffix: str, file: str, sheet_from: str, vessels: bool) -> str:
+    """The sheet read when none is named.
+
+    A vessel file (``vessels``): the workbook's active sheet (XLSX ``activeTab``, ODS ``ActiveTable``; the
+    first where the file records none), if it is a visible worksheet and not one of the template's other
+    sheets (:data:`TEMPLATE_OTHER_SHEETS`: then its ``vessels`` sheet); else the one visible worksheet there
+    is. Several visible worksheets and none that serves: refused, naming them. Any other table (a scatter
+    diagram, a moment table named without a sheet): its first visible sheet. A hidden sheet is never read
+    unnamed."""
     try:
         meta = list(book.sheets_metadata)
         visible = [m.name for m in meta if str(m.visible).endswith("Visible") and str(m.typ).endswith("WorkSheet")]
     except Exception:  # noqa: BLE001 - no metadata: every sheet counts as visible
         visible = list(names)
+    if not vessels and visible:
+        return visible[0]
     active = _active_sheet(raw, suffix, names)
-    if active in visible and (active != TEMPLATE_GUIDE_SHEET or len(visible) == 1):
+    if active in visible and (active not in TEMPLATE_OTHER_SHEETS or len(visible) == 1):
         return active
-    candidates = [n for n in visible if n != TEMPLATE_GUIDE_SHEET] or visible
+    if active in TEMPLATE_OTHER_SHEETS and "vessels" in visible:
+        return "vessels"
+    candidates = [n for n in visible if n not in TEMPLATE_OTHER_SHEETS] or visible
     if len(candidates) == 1:
         return candidates[0]
     shown = ", ".join(repr(n) for n in candidates[:20])
@@ -440,7 +453,7 @@ def _default_sheet(book, names, raw: bytes, suffix: str, file: str, sheet_from: 
         raise InputError([Problem(f"the workbook has no visible worksheet (its sheets are all hidden: "
                                   f"{', '.join(repr(n) for n in names[:20])}); name the sheet to read with "
                                   f"{sheet_from.replace('option ', '')} NAME", file=file)])
-    why = ("is the template's explanation sheet" if active == TEMPLATE_GUIDE_SHEET else
+    why = ("is one of the template's other sheets" if active in TEMPLATE_OTHER_SHEETS else
            f"{active!r} is hidden" if active is not None else "cannot be read")
     raise InputError([Problem(f"the workbook has {len(candidates)} visible sheets ({shown}) and its active sheet {why}: "
                               f"name the one to read with {sheet_from.replace('option ', '')} NAME", file=file)])
@@ -452,6 +465,8 @@ def _active_sheet(raw: bytes, suffix: str, names) -> str | None:
     import zipfile
     from xml.etree import ElementTree
 
+    if suffix not in (".xlsx", ".xlsm", ".ods"):  # XLS: the first, as it opens
+        return names[0]
     try:
         with zipfile.ZipFile(io.BytesIO(raw)) as z:
             if suffix in (".xlsx", ".xlsm"):
@@ -705,11 +720,8 @@ def _records(text: str, file: str, suffix: str) -> Table:
                 raise ValueError(f"the number {literal[:40]} is beyond the range of a float (about 1.8e308)")
             return value
 
-        def whole(literal):  # Python refuses to convert more than 4300 digits (with advice meant for programmers)
-            if len(literal.lstrip("-")) > 300:
-                raise ValueError(f"the number {literal[:20]}… has {len(literal.lstrip('-'))} digits, beyond the range "
-                                 "of a float (about 1.8e308)")
-            return int(literal)
+        def whole(literal):  # a float beyond 300 digits (Python refuses int() of 4300, advising programmers)
+            return int(literal) if len(literal) <= 300 else float(literal)
 
         try:
             doc = json.loads(text, object_pairs_hook=unique, parse_float=finite, parse_int=whole)
@@ -730,7 +742,7 @@ def _records(text: str, file: str, suffix: str) -> Table:
             at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
             reason = getattr(exc, "problem", None) or type(exc).__name__
             raise InputError([Problem(f"is not valid YAML: {reason}{at}", file=file)]) from None
-        except (ValueError, TypeError, OverflowError, RecursionError) as exc:  # odd scalars, deep nesting
+        except (ValueError, TypeError, OverflowError, RecursionError, IndexError) as exc:  # odd scalars, deep nesting
             raise InputError([Problem(f"is not valid YAML: {type(exc).__name__}", file=file)]) from None
     shape = ("expected a list of records, or a mapping with a 'vessels' list (and optionally a 'units' "
              "mapping of column to unit)")

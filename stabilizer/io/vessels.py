@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-
 import os
 import re
 from pathlib import Path
@@ -105,7 +104,7 @@ def load_vessels(path: str | os.PathLike, sheet: str | None = None, skip_invalid
     InputError
         With every problem found.
     """
-    table = read_table(path, sheet)
+    table = read_table(path, sheet, vessels=True)
     columns, problems = _columns(table)
     if not table.rows and not problems:
         problems.append(Problem("the file has a header but no vessel rows", **table.where()))
@@ -241,6 +240,7 @@ def _columns(table: Table):
     valid_names = ", ".join(FIELDS)
     lower = {name.lower(): name for name in FIELDS}
     records = table.kind == "records"
+    units_by_name = {k.lower(): v for k, v in table.units.items()}  # column names compared as the header's are
 
     def where(text=None):
         return table.where(None if records else table.header_row, None, text)
@@ -264,8 +264,8 @@ def _columns(table: Table):
             continue
         kind = FIELDS[field][0]
         factor: float | None = 1.0
-        mapped = table.units.get(key, table.units.get(field)) if records else None
-        if unit is not None and mapped is not None and kind != "text" and _si(unit, kind) != _si(mapped, kind):
+        mapped = units_by_name.get(field.lower()) if records else None
+        if unit is not None and mapped is not None and kind != "text" and not _same_unit(unit, mapped, kind):
             problems.append(Problem(f"the header's unit {unit!r} and the 'units' mapping's {mapped!r} disagree: give "
                                     "the unit once (in the header or in 'units')", **where(text)))
         if unit is None and records:
@@ -287,10 +287,10 @@ def _columns(table: Table):
     for key in unknown_units:
         problems.append(Problem(f"'units' names an unknown column {key!r}; valid columns are {valid_names}",
                                 file=table.file))
-    absent = [k for k in table.units if k.lower() in lower and lower[k.lower()] not in columns]
-    for key in absent:  # a unit for a column no record has: a misspelt or forgotten column, never ignored
-        problems.append(Problem(f"'units' gives a unit for the column {key!r}, which no record has: drop it, or "
-                                "add the column", file=table.file))
+    twice = sorted({k.lower() for k in table.units if sum(j.lower() == k.lower() for j in table.units) > 1})
+    for key in twice:  # KG and kg both given: which one holds would be a silent choice
+        problems.append(Problem(f"'units' gives the column {key!r} twice (its names differ only in case): give it once",
+                                file=table.file))
     for field, (kind, required, _) in FIELDS.items():
         if field not in columns:
             if required:
@@ -300,12 +300,14 @@ def _columns(table: Table):
     return columns, problems
 
 
-def _si(unit: str, kind: str):
-    """The SI factor of ``unit`` for comparing two spellings (None where it does not parse)."""
+def _same_unit(a: str, b: str, kind: str) -> bool:
+    """Whether two spellings are one unit (their SI factors equal to rounding: g/cm^3 and t/m^3); a unit that
+    does not parse is reported where it is used."""
     try:
-        return to_si(unit, kind)
+        fa, fb = to_si(a, kind), to_si(b, kind)
     except UnitProblem:
-        return None
+        return True
+    return math.isclose(fa, fb, rel_tol=1e-9, abs_tol=1e-300)
 
 
 _QUANTITY = re.compile(r"^\s*([+-]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")

@@ -843,32 +843,38 @@ class RobustDesign:
 
 #: hull dimensions that loading conditions of one ship share (a relative difference beyond 1 %: other hulls)
 HULL_DIMENSIONS = ("beam", "depth", "length_pp")
-#: displacements of one hull's loading conditions differ by less than this factor (lightship to full load)
+#: without a main dimension to compare, displacements more than this factor apart are taken for different
+#: ships (a ship's loading conditions in a stability booklet span less; lightship to full load can span more)
 LOADING_RANGE = 2.5
 
 
 def hull_difference(mappings) -> str | None:
     """Why the rows are not loading conditions of one hull, or None: a main dimension that differs by more
-    than 1 % (beam, depth, length_pp where given), a tank of another geometry, or displacements more than
-    :data:`LOADING_RANGE` apart. A robust design shares one absorber (one height, one period) between them:
-    for different ships it is one ship's absorber on the others."""
-    first = mappings[0]
-
+    than 1 % between rows that give it (beam, depth, length_pp), a tank of another geometry, or, where no
+    main dimension can be compared, displacements more than :data:`LOADING_RANGE` apart. A robust design
+    shares one absorber (one height, one period) between them: for different ships it is one ship's
+    absorber on the others."""
     def dims(m):
         v = m.vessel
         return {"beam": v.beam, "depth": v.depth, "length_pp": m.row.main_dimensions.get("length_pp")}
 
-    d0 = dims(first)
+    compared = False
+    for name in ("beam", "depth", "length_pp"):
+        given = [(m, dims(m)[name]) for m in mappings if dims(m)[name] is not None]
+        if len(given) < 2:
+            continue
+        compared = True
+        (ref_m, ref), *others = given
+        for m, value in others:
+            if abs(value - ref) > 0.01 * max(abs(ref), 1e-9):
+                return (f"{name} {ref:g} m in {ref_m.vessel.name!r} but {value:g} m in {m.vessel.name!r}: the rows "
+                        "are different hulls, not loading conditions of one")
+    first = mappings[0]
     for m in mappings[1:]:
-        for name, value in dims(m).items():
-            ref = d0[name]
-            if value is not None and ref is not None and abs(value - ref) > 0.01 * max(abs(ref), 1e-9):
-                return (f"{name} {ref:g} m in {first.vessel.name!r} but {value:g} m in {m.vessel.name!r}: the rows are "
-                        "different hulls, not loading conditions of one")
         if (m.row.tank is None) != (first.row.tank is None) or (m.row.tank is not None and m.row.tank != first.row.tank):
             return f"{first.vessel.name!r} and {m.vessel.name!r} have different tanks"
     masses = [m.vessel.displacement for m in mappings]
-    if max(masses) > LOADING_RANGE * min(masses):
+    if not compared and max(masses) > LOADING_RANGE * min(masses):
         return (f"the displacements range from {min(masses) / 1e3:g} t to {max(masses) / 1e3:g} t, more than "
                 f"{LOADING_RANGE:g}× apart: different ships, not loading conditions of one")
     return None

@@ -824,10 +824,14 @@ def test_a_workbook_is_read_from_its_active_visible_sheet(tmp_path, capsys):
         wb.save(path)
         return path
 
-    assert read_table(book("a.xlsx", ["old", "vessels"], "vessels", hidden=["old"])).sheet == "vessels"
-    assert read_table(book("b.xlsx", ["vessels", "notes"], "notes")).sheet == "notes"  # the active one
-    assert read_table(book("c.xlsx", ["vessels", "columns"], "columns")).sheet == "vessels"
-    assert read_table(book("d.xlsx", ["old", "vessels"], "old", hidden=["old"])).sheet == "vessels"
+    def sheet(path):
+        return read_table(path, vessels=True).sheet
+
+    assert sheet(book("a.xlsx", ["old", "vessels"], "vessels", hidden=["old"])) == "vessels"
+    assert sheet(book("b.xlsx", ["vessels", "notes"], "notes")) == "notes"  # the active one
+    assert sheet(book("c.xlsx", ["vessels", "columns"], "columns")) == "vessels"
+    assert sheet(book("d.xlsx", ["old", "vessels"], "old", hidden=["old"])) == "vessels"
+    assert read_table(book("g.xlsx", ["old", "scatter"], "scatter", hidden=["old"])).sheet == "scatter"  # not vessels
     crafted = book("e.xlsx", ["old", "vessels", "notes", "more"], "vessels", hidden=["old"])
     import zipfile  # a file can name a hidden sheet active (openpyxl itself would not save one)
 
@@ -839,21 +843,23 @@ def test_a_workbook_is_read_from_its_active_visible_sheet(tmp_path, capsys):
             z.writestr(n, data)
     with pytest.raises(InputError, match=r"3 visible sheets \('vessels', 'notes', 'more'\) and its active sheet "
                                          r"'old' is hidden: name the one to read with --sheet NAME"):
-        read_table(crafted)
+        read_table(crafted, vessels=True)
     code, _, err = run(capsys, "map", book("f.xlsx", ["old", "vessels"], "vessels", hidden=["old"]))
     assert code == 0 and "note: read sheet 'vessels'" in err
 
 
 def test_a_units_mapping_never_chooses_silently(tmp_path, capsys):
-    """A 'units' entry that disagrees with the header's own unit, or names a column no record has, is an
-    error naming it; one that agrees (m and metre) is fine."""
+    """A 'units' entry that disagrees with the header's own unit (compared to rounding), or a
+    column given twice in names that differ only in case, is an error naming it; an entry for a column the
+    records leave out is fine (the template lists every column)."""
     record = "\n    ".join(["- name: a", "system: I", "displacement [t]: 936", "KG [m]: 3.69", "KM [m]: 4.42",
                             "roll_inertia [t*m^2]: 12655", "roll_period [s]: 8.63", "wave_moment [kN*m]: 163",
                             "absorber_mass [t]: 28.8", "absorber_KG [m]: 1.56", "roll_damping_ratio [-]: 0.05"])
     path = tmp_path / "u.yaml"
     for units, code_wanted, words in (("{KG: ft}", 2, "the header's unit 'm' and the 'units' mapping's 'ft' disagree"),
-                                      ("{depth: m}", 2, "'units' gives a unit for the column 'depth', which no record"),
-                                      ("{KG: metre}", 0, "")):
+                                      ("{KG: m, kg: ft}", 2, "'units' gives the column 'kg' twice"),
+                                      ("{kg: ft}", 2, "the 'units' mapping's 'ft' disagree"),
+                                      ("{depth: m, KG: metre}", 0, "")):
         path.write_text(f"units: {units}\nvessels:\n  " + record.replace("\n    ", "\n    ") + "\n")
         code, _, err = run(capsys, "map", path)
         assert code == code_wanted and words in err, err
@@ -879,7 +885,7 @@ def test_messages_echo_no_huge_value_and_no_python_advice(capsys):
     assert code == 2 and len(err) < 2000 and "(30000 characters)" in err
     code, _, err = run(capsys, "tune", "--system", "I", "--eps", "0.02", "--mu", "0.01", "--alpha", "1",
                        "--kappa0", "0.05", "--starts", "9" * 5000)
-    assert code == 2 and "set_int_max_str_digits" not in err and "5000 digits" in err
+    assert code == 2 and "set_int_max_str_digits" not in err and "expected a whole number of starts from 1" in err
 
 
 def test_a_path_with_control_characters_is_echoed_escaped(tmp_path, capsys):
@@ -891,3 +897,33 @@ def test_a_path_with_control_characters_is_echoed_escaped(tmp_path, capsys):
     path.write_text((ROOT / "vessels" / "paper_ship.csv").read_text().replace(",I,", ",IV,"))
     code, _, err = run(capsys, "map", path)
     assert code == 2 and "evil\\ndir/bad\\u001b[2Kname.csv, row 2" in err and err.count("\n") == 1
+
+
+def test_the_templates_read_back_filled_whichever_sheet_is_active(tmp_path, capsys):
+    """The tool's own templates, filled with the required columns only: the YAML one (its 'units' mapping
+    lists every column) reads back, and the XLSX one reads its vessels whether saved on the 'vessels',
+    'columns' or 'RAO' tab; an XLS opens at its first sheet."""
+    import openpyxl
+    import yaml
+
+    from stabilizer.io import read_vessels
+    from stabilizer.io.tables import _active_sheet
+
+    required = {"name": "a", "system": "I", "displacement": 936, "KG": 3.69, "KM": 4.42, "roll_inertia": 12655,
+                "roll_period": 8.63, "wave_moment": 163, "absorber_mass": 28.8, "absorber_KG": 1.56,
+                "roll_damping_ratio": 0.05}
+    assert run(capsys, "template", tmp_path / "t.yaml")[0] == 0
+    doc = yaml.safe_load((tmp_path / "t.yaml").read_text())
+    doc["vessels"] = [required]
+    (tmp_path / "t.yaml").write_text(yaml.safe_dump(doc))
+    assert read_vessels(tmp_path / "t.yaml")[0].vessel.KG == 3.69
+    assert run(capsys, "template", tmp_path / "t.xlsx")[0] == 0
+    book = openpyxl.load_workbook(tmp_path / "t.xlsx")
+    ws = book["vessels"]
+    header = [c.value for c in ws[1]]
+    ws.append([required.get(h.split(" [")[0]) if h else None for h in header])
+    for active in ("vessels", "columns", "RAO"):
+        book.active = book.sheetnames.index(active)
+        book.save(tmp_path / f"t_{active}.xlsx")
+        assert read_vessels(tmp_path / f"t_{active}.xlsx")[0].name == "a", active
+    assert _active_sheet(b"\xd0\xcf\x11\xe0", ".xls", ["Sheet1", "Sheet2"]) == "Sheet1"

@@ -234,14 +234,14 @@ def _lock(directory: Path):
     another study holds it (two studies on one directory would interleave their tables)."""
     import fcntl
 
-    from ...errors import SpecError, setting
+    from ...errors import SpecError, setting, shown_path
 
     handle = open(directory / ".lock", "a+")  # noqa: SIM115 - held open for the run
     try:
         fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
         handle.close()
-        raise SpecError(f"another study is running in {directory} (it holds {directory / '.lock'}); wait for it to "
+        raise SpecError(f"another study is running in {shown_path(directory)} (it holds {shown_path(directory / '.lock')}); wait for it to "
                         f"finish, or give another {setting('directory')}", field="directory", owner="run_study") from None
     return handle
 
