@@ -53,7 +53,11 @@ def start_and_stop(fleet, out, how):
     process only, as `kill -9 PID`) or SIGINT (the whole process group, as Ctrl-C)."""
     logs = out.parent / f"{how}.stdout", out.parent / f"{how}.stderr"
     with open(logs[0], "w") as stdout, open(logs[1], "w") as stderr:
-        proc = subprocess.Popen(study_command(fleet, out), stdout=stdout, stderr=stderr, start_new_session=True)
+        # the study starts with Ctrl-C's default disposition, as from a terminal: an ignored SIGINT would be
+        # inherited from this test process (some library of an earlier test may leave it ignored), and a
+        # process that starts with SIGINT ignored keeps it ignored (POSIX; nohup relies on it)
+        proc = subprocess.Popen(study_command(fleet, out), stdout=stdout, stderr=stderr, start_new_session=True,
+                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 300
     while checkpoints(out) < 25:
         assert proc.poll() is None, logs[1].read_text()
