@@ -266,6 +266,19 @@ def refined_peaks(model, params, band, n: int = 2001, xtol: float = 1e-12):
 
 
 # -- the Hamiltonian proof (linear models) ---------------------------------------------------
+def _undamped_in(poles, eta1, eta2) -> list:
+    """The frequencies in [η1, η2] of the undamped poles (|Re λ| ≤ :data:`UNDAMPED`·max(1, |λ|))."""
+    return [float(abs(p.imag)) for p in poles if abs(p.real) <= UNDAMPED * max(1.0, abs(p))
+            and eta1 <= abs(p.imag) <= eta2]
+
+
+def _hamiltonian_axis(A, BBt, CtC, gamma):
+    """(eigenvalues, flagged as on the imaginary axis) of H_γ (Boyd & Balakrishnan 1990), formed as
+    [[A, BBᵀ/γ], [−CᵀC/γ, −Aᵀ]]: similar to H_γ (diag(I, γI)), its off-diagonal blocks balanced."""
+    lam = np.linalg.eigvals(np.block([[A, BBt / gamma], [-CtC / gamma, -A.T]]))
+    return lam, np.abs(lam.real) <= AXIS * np.maximum(1.0, np.abs(lam))
+
+
 def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60, unstable: bool = False):
     """Bracket of max over the band of g(η) = |C(iηI − A)⁻¹B| (see the module docstring).
 
@@ -290,8 +303,7 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60, uns
     """
     eta1, eta2 = float(band[0]), float(band[1])
     poles = np.linalg.eigvals(A)
-    undamped = [float(abs(p.imag)) for p in poles if abs(p.real) <= UNDAMPED * max(1.0, abs(p))
-                and eta1 <= abs(p.imag) <= eta2]
+    undamped = _undamped_in(poles, eta1, eta2)
     points = sorted({eta1, eta2, *undamped, *(float(e) for e in candidates if eta1 <= e <= eta2)})
     values = [g(e) for e in points]
     k = int(np.argmax(values))
@@ -319,9 +331,7 @@ def hamiltonian_bracket(A, B, C, band, g, candidates, *, max_iter: int = 60, uns
     found = []
     for _ in range(max_iter):
         gamma = lower * (1.0 + DELTA)
-        # [[A, BBᵀ/γ], [−CᵀC/γ, −Aᵀ]] is similar to H_γ (diag(I, γI)), its off-diagonal blocks balanced
-        lam = np.linalg.eigvals(np.block([[A, BBt / gamma], [-CtC / gamma, -A.T]]))
-        axis = np.abs(lam.real) <= AXIS * np.maximum(1.0, np.abs(lam))
+        lam, axis = _hamiltonian_axis(A, BBt, CtC, gamma)
         flagged = {float(w): abs(float(x)) for w, x in zip(lam[axis].imag, lam[axis].real) if eta1 < w < eta2}
         crossings = sorted(flagged)
         if not crossings:
@@ -369,14 +379,12 @@ def below_level(A, B, C, band, g, level) -> bool:
     eta1, eta2 = float(band[0]), float(band[1])
     if not (level > 0.0 and math.isfinite(level)):
         return False
-    poles = np.linalg.eigvals(A)
-    if any(abs(p.real) <= UNDAMPED * max(1.0, abs(p)) and eta1 <= abs(p.imag) <= eta2 for p in poles):
+    if _undamped_in(np.linalg.eigvals(A), eta1, eta2):
         return False
     start = g(eta1)
     if not start < level:  # NaN too
         return False
-    lam = np.linalg.eigvals(np.block([[A, B @ B.T / level], [-(C.T @ C) / level, -A.T]]))
-    axis = np.abs(lam.real) <= AXIS * np.maximum(1.0, np.abs(lam))
+    lam, axis = _hamiltonian_axis(A, B @ B.T, C.T @ C, level)
     return not np.any(axis & (lam.imag >= eta1) & (lam.imag <= eta2))
 
 

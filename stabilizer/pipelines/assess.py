@@ -30,8 +30,8 @@ from ..waves.spectra import Seaway
 from ..waves.statistics import RollStatistics, criterion_value, rayleigh_exceedance, roll_statistics
 from ..analysis.nonlinear.equivalent import has_equivalent
 from .design import tune_vessel, vessel_bounds
-from .spec import DesignSpec, Goal
 from ..errors import shown_path
+from .spec import DesignSpec, Goal
 
 __all__ = ["assess", "assess_scatter", "Assessment", "linearity", "assess_rows", "SeawayRun", "assess_scatter_rows",
            "linearity_rows"]
